@@ -1,0 +1,19 @@
+# app: scenes, loaders, the render loop shared by viewer and headless mode, the command line, the viewer.
+add_library(app_core
+  cli.cpp
+  crash_log.cpp
+  default_scene.cpp
+  depth_image.cpp
+  headless.cpp
+  image_io.cpp
+  render_2d.cpp
+  scene_json.cpp
+  trace.cpp
+)
+target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(app_core PUBLIC raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu_warnings)
+
+add_executable(rendu main.cpp)
+target_link_libraries(rendu PRIVATE app_core rendu_warnings)
+# backtrace_symbols needs the dynamic symbol table to name our own functions.
+set_target_properties(rendu PROPERTIES ENABLE_EXPORTS ON)

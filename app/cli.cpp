@@ -1,0 +1,76 @@
+#include "app/cli.h"
+
+#include "app/error.h"
+#include "app/scene_json.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <regex>
+
+namespace app {
+namespace {
+
+constexpr const char* kDescription =
+    "rendu: a CPU projective renderer, the OpenGL pipeline in plain C++ (lines, triangles, depth, projection,\n"
+    "Phong lighting, textures).\n\n"
+    "  rendu [SCENE]                          open the viewer (the built-in scene without SCENE)\n"
+    "  rendu --frames 1 --out OUT.png SCENE   render one image without a window\n"
+    "  rendu --frames N --out DIR SCENE       render N frames into DIR/frame_0000.png ...\n\n"
+    "SCENE is a JSON scene (docs/scene.md). Exit status: 0 ok, 1 bad input or render failure, 2 bad usage.\n";
+
+std::pair<int, int> parse_size(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern)) throw UsageError("--size: expected WxH, e.g. 640x480, got '" + text + "'");
+    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+        throw UsageError("--size: " + text + " outside 1x1.." + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
+    return {w, h};
+}
+
+}  // namespace
+
+std::optional<Options> parse_cli(int argc, const char* const* argv) {
+    Options o;
+    CLI::App cli(kDescription, "rendu");
+    cli.set_version_flag("--version", "rendu 0.1");
+    cli.add_option("scene", o.input, "Scene file (.json); default: the built-in scene")->check(CLI::ExistingFile);
+    cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
+        ->check(CLI::Range(1, 100000));
+    cli.add_option("--out", o.out, "Output: a .png or .ppm file when --frames is 1, otherwise a folder (created)");
+    std::string size;
+    cli.add_option("--size", size, "Image size WxH, overriding the scene's");
+    cli.add_flag("--trace", o.trace, "Print what the handout's code prints for each 2D primitive (pixels, weights, scanline tables)");
+    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png or .ppm)");
+    const std::map<std::string, DepthMapping> depth_maps{{"handout", DepthMapping::Handout}, {"linear", DepthMapping::Linear}};
+    cli.add_option("--depth-map", o.depth_mapping,
+                   "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
+                   "(default)")
+        ->transform(CLI::CheckedTransformer(depth_maps, CLI::ignore_case));
+    const std::map<std::string, PpmEncoding> ppm_kinds{{"ascii", PpmEncoding::Ascii}, {"binary", PpmEncoding::Binary}};
+    cli.add_option("--ppm", o.ppm, "PPM flavour for .ppm outputs: ascii (P3, as the handout; default) or binary (P6)")
+        ->transform(CLI::CheckedTransformer(ppm_kinds, CLI::ignore_case));
+    cli.add_flag("-q,--quiet", o.quiet, "No progress or notes on stderr");
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << cli.help();
+        return std::nullopt;
+    } catch (const CLI::CallForVersion&) {
+        std::cout << "rendu 0.1\n";
+        return std::nullopt;
+    } catch (const CLI::ParseError& e) {
+        std::string message = e.what();
+        for (char& ch : message) if (ch == '\n') ch = ' ';
+        throw UsageError(message);
+    }
+    if (!size.empty()) o.size = parse_size(size);
+    if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
+    if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
+    if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png or .ppm file");
+    return o;
+}
+
+}  // namespace app

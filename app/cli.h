@@ -1,0 +1,28 @@
+// The command line: parse_cli() turns argv into Options or throws UsageError (exit 2); --help prints and exits 0.
+#pragma once
+
+#include "app/image_io.h"
+
+#include <optional>
+#include <string>
+
+namespace app {
+
+enum class DepthMapping { Handout, Linear };
+
+struct Options {
+    std::string input;                  // scene (.json) or model file; empty = the built-in default scene
+    int frames = 0;                     // 0 = interactive viewer
+    std::string out;                    // a .png/.ppm file when frames == 1, else a folder
+    bool trace = false;
+    std::string depth_out;              // also save the z-buffer there
+    DepthMapping depth_mapping = DepthMapping::Linear;
+    PpmEncoding ppm = PpmEncoding::Ascii;
+    std::optional<std::pair<int, int>> size;
+    bool quiet = false;
+};
+
+// Returns nullopt when --help or --version was printed.
+std::optional<Options> parse_cli(int argc, const char* const* argv);
+
+}  // namespace app

@@ -1,0 +1,205 @@
+#include "app/image_io.h"
+
+#include "app/error.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace app {
+namespace fs = std::filesystem;
+
+Rgb8Image to_rgb8(const raster::ColorImage& image) {
+    Rgb8Image out{image.width(), image.height(), {}};
+    out.rgb.reserve(image.size() * 3);
+    for (std::size_t i = 0; i < image.size(); ++i) {
+        const raster::Color& c = image.data()[i];
+        out.rgb.push_back(raster::to_byte(c.r));
+        out.rgb.push_back(raster::to_byte(c.g));
+        out.rgb.push_back(raster::to_byte(c.b));
+    }
+    return out;
+}
+
+raster::ColorImage to_color_image(const Rgb8Image& image) {
+    raster::ColorImage out(image.width, image.height);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out.data()[i] = {raster::from_byte(image.rgb[3 * i]), raster::from_byte(image.rgb[3 * i + 1]),
+                         raster::from_byte(image.rgb[3 * i + 2])};
+    return out;
+}
+
+static std::string lower_extension(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return ext;
+}
+
+bool is_supported_output(const fs::path& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".png" || ext == ".ppm";
+}
+
+std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding) {
+    std::string header = (encoding == PpmEncoding::Ascii ? "P3\n" : "P6\n") + std::to_string(image.width) + " " +
+                         std::to_string(image.height) + "\n255\n";
+    std::vector<std::uint8_t> out(header.begin(), header.end());
+    if (encoding == PpmEncoding::Binary) {
+        out.insert(out.end(), image.rgb.begin(), image.rgb.end());
+        return out;
+    }
+    // One pixel per line, as the handout's writer does.
+    char buffer[16];
+    for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+        const int n = std::snprintf(buffer, sizeof buffer, "%d %d %d\n", image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]);
+        out.insert(out.end(), buffer, buffer + n);
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> encode_png(const Rgb8Image& image) {
+    std::vector<std::uint8_t> out;
+    auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &out, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+        throw InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " PNG");
+    return out;
+}
+
+void write_file_atomically(const fs::path& path, const void* bytes, std::size_t size) {
+    const fs::path temporary = path.string() + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+        if (!file) throw InputError(path.string() + ": cannot write: " + std::strerror(errno));
+        file.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+        file.flush();
+        if (!file) {
+            std::error_code ignored;
+            fs::remove(temporary, ignored);
+            throw InputError(path.string() + ": write failed: " + std::strerror(errno));
+        }
+    }
+    std::error_code ec;
+    fs::rename(temporary, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw InputError(path.string() + ": cannot write: " + ec.message());
+    }
+}
+
+void write_image(const fs::path& path, const Rgb8Image& image, PpmEncoding ppm) {
+    const std::string ext = lower_extension(path);
+    std::vector<std::uint8_t> bytes;
+    if (ext == ".png") bytes = encode_png(image);
+    else if (ext == ".ppm") bytes = encode_ppm(image, ppm);
+    else throw InputError(path.string() + ": unknown image format '" + ext + "' (use .png or .ppm)");
+    write_file_atomically(path, bytes.data(), bytes.size());
+}
+
+void write_image(const fs::path& path, const raster::ColorImage& image, PpmEncoding ppm) { write_image(path, to_rgb8(image), ppm); }
+
+namespace {
+
+// A reader of the PPM header tokens: whitespace and '#' comments between them.
+class PpmTokens {
+public:
+    PpmTokens(std::string_view bytes, const std::string& name) : bytes_(bytes), name_(name) {}
+
+    long number(const char* what) {
+        skip_space_and_comments();
+        const std::size_t start = pos_;
+        long value = 0;
+        while (pos_ < bytes_.size() && std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
+            value = value * 10 + (bytes_[pos_] - '0');
+            if (value > 1'000'000'000) fail(std::string(what) + " is too large");
+            ++pos_;
+        }
+        if (pos_ == start) fail(pos_ >= bytes_.size() ? std::string("truncated before the ") + what : std::string("expected ") + what);
+        return value;
+    }
+    // After maxval, a single whitespace byte separates the header from P6 data.
+    void end_of_header() {
+        if (pos_ >= bytes_.size() || !std::isspace(static_cast<unsigned char>(bytes_[pos_]))) fail("no whitespace after the header");
+        ++pos_;
+    }
+    std::size_t position() const { return pos_; }
+    [[noreturn]] void fail(const std::string& problem) const { throw InputError(name_ + ": " + problem); }
+
+private:
+    void skip_space_and_comments() {
+        while (pos_ < bytes_.size()) {
+            if (std::isspace(static_cast<unsigned char>(bytes_[pos_]))) ++pos_;
+            else if (bytes_[pos_] == '#') while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+            else break;
+        }
+    }
+    std::string_view bytes_;
+    std::string name_;
+    std::size_t pos_ = 2;  // after the magic
+};
+
+}  // namespace
+
+Rgb8Image decode_ppm(std::string_view bytes, const std::string& name) {
+    if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '3' && bytes[1] != '6'))
+        throw InputError(name + ": not a PPM file (expected P3 or P6)");
+    const bool ascii = bytes[1] == '3';
+    PpmTokens tokens(bytes, name);
+    const long width = tokens.number("width"), height = tokens.number("height"), maxval = tokens.number("maxval");
+    if (width <= 0 || height <= 0) tokens.fail("image size " + std::to_string(width) + " x " + std::to_string(height) + " is empty");
+    if (width > 65536 || height > 65536 || width * height > (1L << 28)) tokens.fail("image size is too large");
+    if (maxval <= 0 || maxval > 65535) tokens.fail("maxval " + std::to_string(maxval) + " outside 1..65535");
+    Rgb8Image image{static_cast<int>(width), static_cast<int>(height), {}};
+    const std::size_t samples = static_cast<std::size_t>(width * height * 3);
+    image.rgb.resize(samples);
+    auto to_byte = [maxval](long v) { return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval); };
+    if (ascii) {
+        for (std::size_t i = 0; i < samples; ++i) {
+            const long v = tokens.number("a sample");
+            if (v > maxval) tokens.fail("sample " + std::to_string(v) + " above maxval " + std::to_string(maxval));
+            image.rgb[i] = to_byte(v);
+        }
+        return image;
+    }
+    tokens.end_of_header();
+    const std::size_t sample_bytes = maxval > 255 ? 2 : 1;
+    const std::size_t start = tokens.position();
+    if (bytes.size() - start < samples * sample_bytes)
+        tokens.fail("truncated pixel data (" + std::to_string(bytes.size() - start) + " of " + std::to_string(samples * sample_bytes) + " bytes)");
+    for (std::size_t i = 0; i < samples; ++i) {
+        const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * sample_bytes);
+        const long v = sample_bytes == 2 ? (p[0] << 8 | p[1]) : p[0];
+        if (v > maxval) tokens.fail("sample " + std::to_string(v) + " above maxval " + std::to_string(maxval));
+        image.rgb[i] = to_byte(v);
+    }
+    return image;
+}
+
+Rgb8Image read_image(const fs::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path.string() + ": cannot open: " + std::strerror(errno));
+    std::ostringstream content;
+    content << file.rdbuf();
+    const std::string bytes = content.str();
+    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '3' || bytes[1] == '6')) return decode_ppm(bytes, path.string());
+    int width = 0, height = 0, channels = 0;
+    stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
+                                            &height, &channels, 3);
+    if (!pixels) throw InputError(path.string() + ": cannot decode image: " + stbi_failure_reason());
+    Rgb8Image image{width, height, std::vector<std::uint8_t>(pixels, pixels + static_cast<std::size_t>(width) * height * 3)};
+    stbi_image_free(pixels);
+    return image;
+}
+
+}  // namespace app

@@ -1,0 +1,39 @@
+// Image files: PPM (P3 ASCII as in the handout, and P6) and PNG/JPEG through stb. Files are written whole or not at
+// all: the bytes go to a temporary file in the same folder, which is then renamed over the target.
+#pragma once
+
+#include "raster/image.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+namespace app {
+
+enum class PpmEncoding { Ascii, Binary };
+
+struct Rgb8Image {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgb;  // 3 bytes per pixel, row-major, top row first
+};
+
+Rgb8Image to_rgb8(const raster::ColorImage& image);
+raster::ColorImage to_color_image(const Rgb8Image& image);
+
+// Format from the extension: .png, .ppm (P3 unless `ppm` says Binary). Throws InputError naming the path.
+void write_image(const std::filesystem::path& path, const Rgb8Image& image, PpmEncoding ppm = PpmEncoding::Ascii);
+void write_image(const std::filesystem::path& path, const raster::ColorImage& image, PpmEncoding ppm = PpmEncoding::Ascii);
+// PPM (P3 or P6, any maxval up to 65535), PNG or JPEG, by content. Throws InputError naming the path.
+Rgb8Image read_image(const std::filesystem::path& path);
+
+Rgb8Image decode_ppm(std::string_view bytes, const std::string& name);
+std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
+std::vector<std::uint8_t> encode_png(const Rgb8Image& image);
+
+// Writes `bytes` to `path` atomically (temporary file + rename).
+void write_file_atomically(const std::filesystem::path& path, const void* bytes, std::size_t size);
+
+bool is_supported_output(const std::filesystem::path& path);
+
+}  // namespace app

@@ -1,0 +1,17 @@
+// Draws a scene's 2D primitives in list order with the classic algorithms. One z-buffer, cleared to +1 (far), is
+// shared by the depth-tested primitives; the others ignore it.
+#pragma once
+
+#include "app/scene.h"
+#include "raster/image.h"
+
+namespace app {
+
+struct Frame2D {
+    raster::ColorImage color;
+    raster::DepthImage depth;
+};
+
+Frame2D render_2d(const Scene& scene);
+
+}  // namespace app

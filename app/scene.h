@@ -1,0 +1,45 @@
+// A scene as the user writes it (docs/scene.md). The 2D part is the handout's §2-5: primitives in pixel coordinates,
+// drawn in list order with the classic algorithms.
+#pragma once
+
+#include "raster/color.h"
+
+#include <glm/vec2.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace app {
+
+struct PointDraw {
+    glm::ivec2 p;
+    raster::Color c;
+    std::optional<float> z;
+};
+struct LineDraw {
+    glm::ivec2 p0, p1;
+    raster::Color c0, c1;
+    std::optional<std::array<float, 2>> z;
+};
+struct WireframeDraw {
+    std::array<glm::ivec2, 3> p;
+    raster::Color c;
+};
+struct TriangleDraw {
+    std::array<glm::ivec2, 3> p;
+    std::array<raster::Color, 3> c;
+    std::optional<std::array<float, 3>> z;
+};
+using Draw2D = std::variant<PointDraw, LineDraw, WireframeDraw, TriangleDraw>;
+
+struct Scene {
+    std::string name = "built-in";  // file path, for messages
+    int width = 640, height = 480;
+    raster::Color background{0.0f, 0.0f, 0.0f};
+    std::vector<Draw2D> draws;
+};
+
+}  // namespace app

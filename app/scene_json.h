@@ -1,0 +1,17 @@
+// Reads a scene from JSON (docs/scene.md). Every problem is an InputError naming the file, the key path and what
+// was expected, e.g. "a.json: draw[2].triangle.p: expected 3 points".
+#pragma once
+
+#include "app/scene.h"
+
+#include <filesystem>
+#include <string_view>
+
+namespace app {
+
+Scene load_scene(const std::filesystem::path& path);
+Scene parse_scene(std::string_view text, const std::string& name);
+
+inline constexpr int kMaxImageSide = 16384;
+
+}  // namespace app

@@ -1,0 +1,13 @@
+// --trace: what the handout's code prints for each 2D primitive. A line gives its discrete pixels with their
+// interpolation weights; a triangle gives its scanline table, one row per y with the left and right ends and values.
+#pragma once
+
+#include "app/scene.h"
+
+#include <iosfwd>
+
+namespace app {
+
+void print_trace(const Scene& scene, std::ostream& out);
+
+}  // namespace app

@@ -1,0 +1,33 @@
+// Colours: linear float RGB in [0, 1] while rendering; bytes only at the very end.
+// The one place where a float colour becomes 8 bits (CONVENTIONS.md: round(255 * clamp(c, 0, 1))).
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace raster {
+
+using Color = glm::vec3;
+
+inline std::uint8_t to_byte(float c) {
+    // NaN fails both comparisons in clamp's favour only if tested first: map it to 0 explicitly.
+    if (!(c > 0.0f)) return 0;
+    if (c >= 1.0f) return 255;
+    return static_cast<std::uint8_t>(std::lround(255.0f * c));
+}
+
+inline float from_byte(std::uint8_t b) { return static_cast<float>(b) / 255.0f; }
+
+// Packed R, G, B, A bytes in memory order (0xAABBGGRR on little-endian), what OpenGL's GL_RGBA8 upload expects.
+struct Rgba8 {
+    std::uint8_t r = 0, g = 0, b = 0, a = 255;
+    friend bool operator==(const Rgba8&, const Rgba8&) = default;
+};
+
+inline Rgba8 to_rgba8(const Color& c) { return {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255}; }
+inline Color from_rgba8(const Rgba8& p) { return {from_byte(p.r), from_byte(p.g), from_byte(p.b)}; }
+
+}  // namespace raster
