@@ -7,6 +7,7 @@ add_library(app_core
   headless.cpp
   image_io.cpp
   render_2d.cpp
+  renderer.cpp
   scene_json.cpp
   trace.cpp
 )

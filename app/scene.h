@@ -2,6 +2,8 @@
 // drawn in list order with the classic algorithms.
 #pragma once
 
+#include "app/model.h"
+#include "app/render_settings.h"
 #include "raster/color.h"
 
 #include <glm/vec2.hpp>
@@ -35,11 +37,17 @@ struct TriangleDraw {
 };
 using Draw2D = std::variant<PointDraw, LineDraw, WireframeDraw, TriangleDraw>;
 
+// 2D primitives are drawn first, in list order, then the 3D models over them with the scene's camera and settings.
 struct Scene {
     std::string name = "built-in";  // file path, for messages
     int width = 640, height = 480;
     raster::Color background{0.0f, 0.0f, 0.0f};
     std::vector<Draw2D> draws;
+    Model model;                    // 3D content; empty for a 2D scene
+    CameraSettings camera;
+    RenderSettings settings;
+
+    bool has_3d() const { return !model.meshes.empty(); }
 };
 
 }  // namespace app

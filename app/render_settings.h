@@ -1,0 +1,70 @@
+// Everything a frame depends on besides the scene's geometry: camera, shading, view mode, pipeline switches.
+// The viewer's panels edit these plain structs; the command line and scene files set them; render_frame reads them.
+#pragma once
+
+#include "app/model.h"
+#include "raster/color.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+
+namespace app {
+
+enum class Shading { Unlit, Flat, Gouraud, Phong, Blinn };
+enum class ViewMode { Shaded, Wireframe, ShadedWireframe, Depth, Normals, Overdraw };
+enum class RasterizerKind { Halfspace, Scanline };
+enum class DepthView { Linear, Handout };
+
+// The handout's Phong coefficients and their defaults (CONVENTIONS.md).
+struct PhongParams {
+    float ka = 0.2f, kd = 0.8f, ks = 0.6f, shininess = 128.0f;
+};
+
+// Which Phong terms to show: the handout's figure 5 shows each alone and their sum.
+struct LightingTerms {
+    bool ambient = true, diffuse = true, specular = true;
+};
+
+struct LightSettings {
+    bool headlight = true;            // a point light at the eye (the default)
+    bool view_space = true;           // position is in view space (else world space)
+    glm::vec3 position{0.0f, 0.0f, 0.0f};
+    raster::Color color{1.0f, 1.0f, 1.0f};
+};
+
+// Orbit camera (CONVENTIONS.md): eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)); or an explicit look-at.
+struct CameraSettings {
+    float azimuth_deg = 0.0f, elevation_deg = 0.0f, distance = 3.0f;
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    std::optional<glm::vec3> look_at_eye;  // set: look from here at target, up +Y
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    bool perspective = true;
+    float fov_deg = 60.0f, near_plane = 0.1f, far_plane = 100.0f;
+    float ortho_height = 2.0f;         // for orthographic projection
+};
+
+struct RenderSettings {
+    Shading shading = Shading::Phong;
+    ViewMode view = ViewMode::Shaded;
+    RasterizerKind rasterizer = RasterizerKind::Halfspace;
+    bool cull_back = true;
+    bool perspective_correct = true;  // false: screen-space (affine) varyings, as the handout
+    int threads = 0;                  // 0 = one per core
+    PhongParams phong;
+    LightSettings light;
+    LightingTerms terms;
+    Filter filter = Filter::Bilinear;
+    bool srgb = false;
+    DepthView depth_view = DepthView::Linear;
+    raster::Color wireframe_color{1.0f, 1.0f, 1.0f};
+};
+
+struct FrameStats {
+    double ms = 0.0;
+    std::uint64_t triangles_in = 0, triangles_clipped = 0, triangles_culled = 0, triangles_drawn = 0;
+    std::uint64_t fragments_shaded = 0;
+};
+
+}  // namespace app

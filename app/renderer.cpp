@@ -1,0 +1,28 @@
+#include "app/renderer.h"
+
+#include "app/render_2d.h"
+
+#include <chrono>
+
+namespace app {
+
+FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
+                        raster::Framebuffer& frame, bool keep_size) {
+    (void)camera;
+    (void)settings;
+    const auto start = std::chrono::steady_clock::now();
+    if (!keep_size) frame.resize(scene.width, scene.height);
+    frame.clear(scene.background);
+    FrameStats stats;
+    if (!scene.draws.empty()) {
+        Scene sized = scene;
+        sized.width = frame.width();
+        sized.height = frame.height();
+        const Frame2D flat = render_2d(sized);
+        for (std::size_t i = 0; i < flat.color.size(); ++i) frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
+    }
+    stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return stats;
+}
+
+}  // namespace app
