@@ -1,0 +1,13 @@
+# glref: the OpenGL (Mesa llvmpipe, headless EGL) reference renderer, and the tests that compare rendu with it.
+# The library needs only GLM from rendu, so a benchmark or the viewer's diff view can link it too.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+
+add_library(glref STATIC gl_reference.cpp)
+target_include_directories(glref PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(glref PRIVATE GL_GLEXT_PROTOTYPES)   # libOpenGL exports the 3.3 core entry points
+target_link_libraries(glref PUBLIC rendu::glm PRIVATE OpenGL::OpenGL OpenGL::EGL rendu_warnings)
+
+add_executable(test_glref_fill_rule test_fill_rule.cpp)
+target_link_libraries(test_glref_fill_rule PRIVATE glref GTest::gtest_main rendu_warnings)
+gtest_discover_tests(test_glref_fill_rule TEST_PREFIX "glref." PROPERTIES TIMEOUT 60)

@@ -1,0 +1,444 @@
+// The OpenGL reference renderer: a surfaceless EGL context on Mesa's llvmpipe, one FBO, one GLSL program per
+// shading mode. The steps follow shared/spec/GL_REFERENCE_RECIPE.md; the lighting is the handout's (CONVENTIONS.md).
+#include "tests/glref/gl_reference.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/glcorearb.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+namespace glref {
+namespace {
+
+// Attribute locations, shared by the C++ side and every program.
+constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kColorLocation = 2, kUvLocation = 3;
+
+std::string egl_error_text(const char* what) {
+    char code[32];
+    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
+    return std::string(what) + " failed (EGL error " + code + ")";
+}
+
+bool has_extension(const char* extension_list, const char* name) {
+    if (extension_list == nullptr) return false;
+    const std::size_t length = std::strlen(name);
+    for (const char* p = extension_list; (p = std::strstr(p, name)) != nullptr; p += length) {
+        const bool starts_word = p == extension_list || p[-1] == ' ';
+        const bool ends_word = p[length] == ' ' || p[length] == '\0';
+        if (starts_word && ends_word) return true;
+    }
+    return false;
+}
+
+// [SECTION] GLSL. One source, specialised per mode by a #define, so all modes share the same lighting code.
+
+constexpr const char* kLightingGlsl = R"glsl(
+uniform float u_ka, u_kd, u_ks, u_shininess;
+uniform vec3 u_light_position_view, u_light_color;
+uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
+
+// The handout: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the origin.
+vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
+    vec3 to_light = normalize(u_light_position_view - pos_view);
+    vec3 to_eye = normalize(-pos_view);
+    float diffuse = clamp(dot(n, to_light), 0.0, 1.0);
+#ifdef SHADING_BLINN
+    float specular_base = clamp(dot(n, normalize(to_light + to_eye)), 0.0, 1.0);
+#else
+    float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
+#endif
+    float specular = pow(specular_base, u_shininess);
+    return (u_terms.x * u_ka + u_terms.y * u_kd * diffuse) * albedo * u_light_color
+         + u_terms.z * u_ks * specular * u_light_color;
+}
+)glsl";
+
+constexpr const char* kVertexGlsl = R"glsl(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_color;
+layout(location = 3) in vec2 a_uv;
+uniform mat4 u_clip_from_view, u_view_from_model;
+uniform mat3 u_normal_view_from_model;
+out vec3 v_color;
+out vec3 v_pos_view;
+out vec3 v_normal_view;
+
+void main() {
+    vec4 pos_view = u_view_from_model * vec4(a_position, 1.0);
+    v_pos_view = pos_view.xyz;
+    v_normal_view = u_normal_view_from_model * a_normal;
+#ifdef SHADING_GOURAUD
+    v_color = handout_lighting(normalize(v_normal_view), v_pos_view, a_color);
+#else
+    v_color = a_color;
+#endif
+    gl_Position = u_clip_from_view * pos_view;
+}
+)glsl";
+
+constexpr const char* kFragmentGlsl = R"glsl(
+in vec3 v_color;
+in vec3 v_pos_view;
+in vec3 v_normal_view;
+layout(location = 0) out vec4 o_color;
+
+void main() {
+#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD)
+    vec3 c = v_color;
+#elif defined(SHADING_FLAT)
+    // Screen-space derivatives of a point on the plane lie in the plane, so their cross product is the face
+    // normal; with GL's y-up window it points to the viewer's side, whatever the winding.
+    vec3 c = handout_lighting(normalize(cross(dFdx(v_pos_view), dFdy(v_pos_view))), v_pos_view, v_color);
+#elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
+    vec3 c = handout_lighting(normalize(v_normal_view), v_pos_view, v_color);
+#elif defined(SHADING_NORMALS)
+    vec3 c = normalize(v_normal_view) * 0.5 + 0.5;
+#elif defined(SHADING_DEPTH)
+    vec3 c = vec3(gl_FragCoord.z);
+#endif
+    o_color = vec4(c, 1.0);
+}
+)glsl";
+
+const char* shading_define(Shading shading) {
+    switch (shading) {
+        case Shading::Unlit: return "SHADING_UNLIT";
+        case Shading::Flat: return "SHADING_FLAT";
+        case Shading::Gouraud: return "SHADING_GOURAUD";
+        case Shading::Phong: return "SHADING_PHONG";
+        case Shading::Blinn: return "SHADING_BLINN";
+        case Shading::Normals: return "SHADING_NORMALS";
+        case Shading::Depth: return "SHADING_DEPTH";
+    }
+    throw std::invalid_argument("unknown shading mode " + std::to_string(static_cast<int>(shading)));
+}
+
+GLuint compile_shader(GLenum stage, const std::string& source) {
+    const GLuint shader = glCreateShader(stage);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::array<char, 4096> log{};
+        glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+        glDeleteShader(shader);
+        throw std::runtime_error(std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                                 " shader does not compile: " + log.data());
+    }
+    return shader;
+}
+
+GLuint link_program(Shading shading) {
+    const std::string header = std::string("#version 330 core\n#define ") + shading_define(shading) + "\n";
+    const GLuint vertex = compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl);
+    const GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl);
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vertex);
+    glAttachShader(program, fragment);
+    glLinkProgram(program);
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::array<char, 4096> log{};
+        glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+        glDeleteProgram(program);
+        throw std::runtime_error(std::string("program for ") + shading_define(shading) + " does not link: " + log.data());
+    }
+    return program;
+}
+
+// CONVENTIONS.md: sum the unnormalised face cross products at each vertex, then normalise.
+std::vector<glm::vec3> area_weighted_normals(const GlScene& scene) {
+    std::vector<glm::vec3> normals(scene.positions.size(), glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < scene.indices.size(); i += 3) {
+        const std::uint32_t a = scene.indices[i], b = scene.indices[i + 1], c = scene.indices[i + 2];
+        const glm::vec3 face = glm::cross(scene.positions[b] - scene.positions[a], scene.positions[c] - scene.positions[a]);
+        normals[a] += face;
+        normals[b] += face;
+        normals[c] += face;
+    }
+    for (glm::vec3& n : normals) {
+        const float length = glm::length(n);
+        n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    return normals;
+}
+
+void validate(const GlScene& scene) {
+    auto fail = [](const std::string& why) { throw std::invalid_argument("GlScene: " + why); };
+    if (scene.width <= 0 || scene.height <= 0)
+        fail("size " + std::to_string(scene.width) + " x " + std::to_string(scene.height) + " is not positive");
+    if (scene.indices.size() % 3 != 0) fail(std::to_string(scene.indices.size()) + " indices is not whole triangles");
+    const std::size_t n = scene.positions.size();
+    auto check_stream = [&](std::size_t size, const char* name) {
+        if (size != 0 && size != n)
+            fail(std::string(name) + " has " + std::to_string(size) + " entries for " + std::to_string(n) + " positions");
+    };
+    check_stream(scene.normals.size(), "normals");
+    check_stream(scene.colors.size(), "colors");
+    check_stream(scene.uvs.size(), "uvs");
+    for (std::uint32_t index : scene.indices)
+        if (index >= n) fail("index " + std::to_string(index) + " outside " + std::to_string(n) + " positions");
+}
+
+void check_gl(const char* what) {
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+        char code[16];
+        std::snprintf(code, sizeof code, "0x%04x", error);
+        throw std::runtime_error(std::string(what) + ": GL error " + code);
+    }
+}
+
+}  // namespace
+
+// [SECTION] Context and GL objects.
+
+struct GlReference::State {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    GLuint framebuffer = 0, color_buffer = 0, depth_buffer = 0;
+    GLuint vertex_array = 0, index_buffer = 0;
+    std::array<GLuint, 4> attribute_buffers{};  // by attribute location
+    int framebuffer_width = 0, framebuffer_height = 0;
+    std::map<Shading, GLuint> programs;
+    // (shading, cull) pairs drawn once already: llvmpipe has JIT-compiled their variants.
+    std::set<std::pair<Shading, bool>> warmed_up;
+
+    void make_current() const {
+        if (eglGetCurrentContext() != context && !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+            throw std::runtime_error(egl_error_text("eglMakeCurrent"));
+    }
+
+    void resize_framebuffer(int width, int height) {
+        if (width == framebuffer_width && height == framebuffer_height) return;
+        glBindRenderbuffer(GL_RENDERBUFFER, color_buffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_buffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("framebuffer " + std::to_string(width) + " x " + std::to_string(height) +
+                                     " (RGBA8 + DEPTH_COMPONENT32F) is incomplete");
+        framebuffer_width = width;
+        framebuffer_height = height;
+    }
+
+    GLuint program(Shading shading) {
+        auto found = programs.find(shading);
+        if (found == programs.end()) found = programs.emplace(shading, link_program(shading)).first;
+        return found->second;
+    }
+};
+
+GlReference::GlReference(std::unique_ptr<State> state) : state_(std::move(state)) {}
+
+GlReference::~GlReference() {
+    State& s = *state_;
+    if (eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context)) {
+        for (const auto& [shading, program] : s.programs) glDeleteProgram(program);
+        glDeleteBuffers(static_cast<GLsizei>(s.attribute_buffers.size()), s.attribute_buffers.data());
+        glDeleteBuffers(1, &s.index_buffer);
+        glDeleteVertexArrays(1, &s.vertex_array);
+        glDeleteRenderbuffers(1, &s.color_buffer);
+        glDeleteRenderbuffers(1, &s.depth_buffer);
+        glDeleteFramebuffers(1, &s.framebuffer);
+        eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    eglDestroyContext(s.display, s.context);
+    // No eglTerminate: the surfaceless display is one per process, and other references may still use it.
+}
+
+GlReferenceOrError GlReference::create() {
+    // The caller's choice wins (overwrite = 0), e.g. to try another driver on purpose.
+    setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
+    setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+
+    auto state = std::make_unique<State>();
+    const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (has_extension(client_extensions, "EGL_MESA_platform_surfaceless")) {
+        const auto get_platform_display =
+            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        if (get_platform_display != nullptr)
+            state->display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    }
+    if (state->display == EGL_NO_DISPLAY) state->display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (state->display == EGL_NO_DISPLAY)
+        return {nullptr, "no EGL display (is libegl-mesa0 installed?): " + egl_error_text("eglGetDisplay")};
+
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(state->display, &major, &minor))
+        return {nullptr, egl_error_text("eglInitialize") + " (is libegl-mesa0 installed?)"};
+    if (!eglBindAPI(EGL_OPENGL_API)) return {nullptr, egl_error_text("eglBindAPI(EGL_OPENGL_API)")};
+
+    // Surfaceless: no window, so ask for a pbuffer-capable config (the default, EGL_WINDOW_BIT, matches none).
+    const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint config_count = 0;
+    if (!eglChooseConfig(state->display, config_attributes, &config, 1, &config_count) || config_count == 0)
+        return {nullptr, "no EGL config for desktop OpenGL: " + egl_error_text("eglChooseConfig")};
+
+    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    state->context = eglCreateContext(state->display, config, EGL_NO_CONTEXT, context_attributes);
+    if (state->context == EGL_NO_CONTEXT)
+        return {nullptr, "no OpenGL 3.3 core context: " + egl_error_text("eglCreateContext")};
+    if (!eglMakeCurrent(state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state->context)) {
+        std::string error = "surfaceless context not usable: " + egl_error_text("eglMakeCurrent");
+        eglDestroyContext(state->display, state->context);
+        return {nullptr, std::move(error)};
+    }
+
+    const auto* renderer_text = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    std::string renderer = renderer_text != nullptr ? renderer_text : "";
+    if (renderer.rfind("llvmpipe", 0) != 0) {
+        eglMakeCurrent(state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(state->display, state->context);
+        return {nullptr, "GL_RENDERER is \"" + renderer + "\", not llvmpipe: refusing to use it as the reference"};
+    }
+
+    glGenFramebuffers(1, &state->framebuffer);
+    glGenRenderbuffers(1, &state->color_buffer);
+    glGenRenderbuffers(1, &state->depth_buffer);
+    glGenVertexArrays(1, &state->vertex_array);  // a core profile draws nothing without one
+    glGenBuffers(static_cast<GLsizei>(state->attribute_buffers.size()), state->attribute_buffers.data());
+    glGenBuffers(1, &state->index_buffer);
+
+    std::unique_ptr<GlReference> reference(new GlReference(std::move(state)));
+    reference->renderer_ = std::move(renderer);
+    return {std::move(reference), ""};
+}
+
+// [SECTION] Drawing.
+
+Image GlReference::render(const GlScene& scene) {
+    validate(scene);
+    State& s = *state_;
+    s.make_current();
+    s.resize_framebuffer(scene.width, scene.height);
+
+    // Every attribute is always an array (defaults filled in here), so the vertex layout, and with it
+    // llvmpipe's JIT-compiled fetch code, is the same for every scene.
+    const std::size_t n = scene.positions.size();
+    const std::vector<glm::vec3> normals = scene.normals.empty() ? area_weighted_normals(scene) : scene.normals;
+    const std::vector<glm::vec3> colors = scene.colors.empty() ? std::vector<glm::vec3>(n, glm::vec3(1.0f)) : scene.colors;
+    const std::vector<glm::vec2> uvs = scene.uvs.empty() ? std::vector<glm::vec2>(n, glm::vec2(0.0f)) : scene.uvs;
+
+    glBindVertexArray(s.vertex_array);
+    auto upload = [&](GLuint location, const void* data, std::size_t bytes, GLint components) {
+        glBindBuffer(GL_ARRAY_BUFFER, s.attribute_buffers[location]);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    upload(kPositionLocation, scene.positions.data(), n * sizeof(glm::vec3), 3);
+    upload(kNormalLocation, normals.data(), n * sizeof(glm::vec3), 3);
+    upload(kColorLocation, colors.data(), n * sizeof(glm::vec3), 3);
+    upload(kUvLocation, uvs.data(), n * sizeof(glm::vec2), 2);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.index_buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(std::uint32_t)),
+                 scene.indices.data(), GL_STREAM_DRAW);
+
+    const GLuint program = s.program(scene.shading);
+    glUseProgram(program);
+    auto uniform = [program](const char* name) { return glGetUniformLocation(program, name); };
+    const glm::mat3 normal_view_from_model = glm::inverseTranspose(glm::mat3(scene.view_from_model));
+    glUniformMatrix4fv(uniform("u_clip_from_view"), 1, GL_FALSE, glm::value_ptr(scene.clip_from_view));
+    glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(scene.view_from_model));
+    glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));
+    const Lighting& l = scene.lighting;
+    glUniform1f(uniform("u_ka"), l.ka);
+    glUniform1f(uniform("u_kd"), l.kd);
+    glUniform1f(uniform("u_ks"), l.ks);
+    glUniform1f(uniform("u_shininess"), l.shininess);
+    glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(l.light_position_view));
+    glUniform3fv(uniform("u_light_color"), 1, glm::value_ptr(l.light_color));
+    glUniform3f(uniform("u_terms"), l.ambient ? 1.0f : 0.0f, l.diffuse ? 1.0f : 0.0f, l.specular ? 1.0f : 0.0f);
+
+    // The recipe's state: depth range [0, 1], LESS, depth cleared to 1, no dither, no blend, CCW front.
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glViewport(0, 0, scene.width, scene.height);
+    glDepthRange(0.0, 1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DITHER);
+    glDisable(GL_BLEND);
+    glDisable(GL_MULTISAMPLE);
+    glFrontFace(GL_CCW);
+    if (scene.cull_back) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    glClearColor(scene.clear_color.r, scene.clear_color.g, scene.clear_color.b, 1.0f);
+    glClearDepth(1.0);
+    check_gl("setting up the draw");
+
+    const auto index_count = static_cast<GLsizei>(scene.indices.size());
+    auto clear_and_draw = [index_count] {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+    };
+    if (s.warmed_up.insert({scene.shading, scene.cull_back}).second) {
+        clear_and_draw();
+        glFinish();
+    }
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
+    clear_and_draw();
+    glFinish();
+    const auto t1 = std::chrono::steady_clock::now();
+    last_draw_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    check_gl("drawing");
+
+    Image image{scene.width, scene.height, std::vector<std::uint8_t>(std::size_t(scene.width) * scene.height * 4)};
+    std::vector<std::uint8_t> bottom_up(image.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, scene.width, scene.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    check_gl("reading the colour buffer");
+    const std::size_t row_bytes = std::size_t(scene.width) * 4;
+    for (int y = 0; y < scene.height; ++y)  // GL's row 0 is the bottom of the view
+        std::memcpy(image.rgba.data() + row_bytes * y, bottom_up.data() + row_bytes * (scene.height - 1 - y), row_bytes);
+    return image;
+}
+
+DepthImage GlReference::read_depth() {
+    State& s = *state_;
+    s.make_current();
+    const int width = s.framebuffer_width, height = s.framebuffer_height;
+    DepthImage image{width, height, std::vector<float>(std::size_t(width) * height)};
+    if (width == 0 || height == 0) return image;
+    std::vector<float> bottom_up(image.depth.size());
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, bottom_up.data());
+    check_gl("reading the depth buffer");
+    for (int y = 0; y < height; ++y)
+        std::memcpy(image.depth.data() + std::size_t(width) * y, bottom_up.data() + std::size_t(width) * (height - 1 - y),
+                    std::size_t(width) * sizeof(float));
+    return image;
+}
+
+}  // namespace glref
