@@ -1,5 +1,6 @@
 # app: scenes, loaders, the render loop shared by viewer and headless mode, the command line, the viewer.
 add_library(app_core
+  camera.cpp
   cli.cpp
   crash_log.cpp
   default_scene.cpp
@@ -7,6 +8,7 @@ add_library(app_core
   headless.cpp
   image_io.cpp
   render_2d.cpp
+  render_3d.cpp
   renderer.cpp
   scene_json.cpp
   trace.cpp

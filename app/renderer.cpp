@@ -1,6 +1,7 @@
 #include "app/renderer.h"
 
 #include "app/render_2d.h"
+#include "app/render_3d.h"
 
 #include <chrono>
 
@@ -8,11 +9,10 @@ namespace app {
 
 FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
                         raster::Framebuffer& frame, bool keep_size) {
-    (void)camera;
-    (void)settings;
     const auto start = std::chrono::steady_clock::now();
     if (!keep_size) frame.resize(scene.width, scene.height);
-    frame.clear(scene.background);
+    // Overdraw counts fragments in the red channel, so it starts from black.
+    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background);
     FrameStats stats;
     if (!scene.draws.empty()) {
         Scene sized = scene;
@@ -21,6 +21,7 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
         const Frame2D flat = render_2d(sized);
         for (std::size_t i = 0; i < flat.color.size(); ++i) frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
     }
+    if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame);
     stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

@@ -1,0 +1,149 @@
+#include "app/render_3d.h"
+
+#include "app/camera.h"
+#include "raster/draw.h"
+#include "shaders_cpu/debug_views.h"
+#include "shaders_cpu/flat.h"
+#include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/phong.h"
+#include "shaders_cpu/unlit.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <thread>
+
+namespace app {
+namespace {
+
+raster::MeshView view_of(const Mesh& mesh) {
+    return {mesh.positions, mesh.normals, mesh.colors, mesh.uvs, mesh.triangles};
+}
+
+struct MeshContext {
+    const Mesh& mesh;
+    shaders::Transforms transforms;
+    glm::vec3 base_color;
+    shaders::LightingUniforms lighting;
+};
+
+template <class S>
+S make_shader(const MeshContext& m) {
+    S s;
+    s.mesh = view_of(m.mesh);
+    s.transforms = m.transforms;
+    s.base_color = m.base_color;
+    if constexpr (requires { s.lighting; }) s.lighting = m.lighting;
+    return s;
+}
+
+template <class S>
+raster::DrawStats draw_mesh(const S& shader, const Mesh& mesh, const raster::DrawState& state, raster::Framebuffer& frame) {
+    return raster::draw(shader, static_cast<std::uint32_t>(mesh.positions.size()), mesh.triangles, state, frame);
+}
+
+// Runtime choice of shading becomes a type here, once per mesh.
+template <shaders::Albedo A>
+raster::DrawStats draw_shaded(const MeshContext& m, const RenderSettings& settings, const raster::DrawState& state,
+                              raster::Framebuffer& frame) {
+    using namespace shaders;
+    switch (settings.shading) {
+        case Shading::Unlit: return draw_mesh(make_shader<UnlitShader<A>>(m), m.mesh, state, frame);
+        case Shading::Flat: return draw_mesh(make_shader<FlatShader<A>>(m), m.mesh, state, frame);
+        case Shading::Gouraud: return draw_mesh(make_shader<GouraudShader<A>>(m), m.mesh, state, frame);
+        case Shading::Blinn: return draw_mesh(make_shader<PhongShader<A, Specular::Blinn>>(m), m.mesh, state, frame);
+        case Shading::Phong: break;
+    }
+    return draw_mesh(make_shader<PhongShader<A, Specular::Phong>>(m), m.mesh, state, frame);
+}
+
+glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
+    if (mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()))
+        return scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color;
+    return glm::vec3(1.0f);
+}
+
+}  // namespace
+
+FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
+    FrameStats stats;
+    if (frame.width() == 0 || frame.height() == 0) return stats;
+    const float aspect = static_cast<float>(frame.width()) / static_cast<float>(frame.height());
+    const glm::mat4 view = view_from_world(camera);
+    const glm::mat4 projection = clip_from_view(camera, aspect);
+
+    raster::DrawState state;
+    state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
+    state.perspective_correct = settings.perspective_correct;
+    state.threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    state.rasterizer = settings.rasterizer == RasterizerKind::Scanline ? raster::Rasterizer::Scanline : raster::Rasterizer::Halfspace;
+    state.polygon_mode = settings.view == ViewMode::Wireframe         ? raster::PolygonMode::Line
+                         : settings.view == ViewMode::ShadedWireframe ? raster::PolygonMode::FillAndLine
+                                                                      : raster::PolygonMode::Fill;
+    state.line_color = settings.wireframe_color;
+    if (settings.view == ViewMode::Overdraw) {
+        state.cull = raster::Cull::None;
+        state.depth_test = false;
+    }
+
+    shaders::LightingUniforms lighting;
+    lighting.material = {settings.phong.ka, settings.phong.kd, settings.phong.ks, settings.phong.shininess};
+    lighting.terms = {settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f, settings.terms.specular ? 1.0f : 0.0f};
+    lighting.light.color = settings.light.color;
+    lighting.light.position_view = settings.light.headlight   ? glm::vec3(0.0f)
+                                   : settings.light.view_space ? settings.light.position
+                                                               : glm::vec3(view * glm::vec4(settings.light.position, 1.0f));
+
+    // The depth view stretches the model's distance range over black..white.
+    float depth_lo = camera.near_plane, depth_hi = camera.far_plane;
+    if (settings.view == ViewMode::Depth && settings.depth_view == DepthView::Linear) {
+        const glm::mat4 view_model_eye = view;
+        float lo = camera.far_plane, hi = camera.near_plane;
+        for (const Mesh& mesh : scene.model.meshes)
+            for (const glm::vec3& p : mesh.positions) {
+                const float d = glm::length(glm::vec3(view_model_eye * mesh.world_from_model * glm::vec4(p, 1.0f)));
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
+            }
+        depth_lo = std::max(camera.near_plane, lo);
+        depth_hi = std::min(camera.far_plane, hi);
+        if (!(depth_hi > depth_lo)) depth_hi = depth_lo + 1.0f;
+    }
+
+    raster::DrawStats total;
+    for (const Mesh& mesh : scene.model.meshes) {
+        if (mesh.triangles.empty()) continue;
+        const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), material_color(scene, mesh), lighting};
+        const bool has_colors = mesh.colors.size() == mesh.positions.size();
+        switch (settings.view) {
+            case ViewMode::Normals: total += draw_mesh(make_shader<shaders::NormalsShader>(m), mesh, state, frame); break;
+            case ViewMode::Overdraw: total += draw_mesh(make_shader<shaders::OverdrawShader>(m), mesh, state, frame); break;
+            case ViewMode::Depth: {
+                auto s = make_shader<shaders::DepthShader>(m);
+                if (settings.depth_view == DepthView::Handout) {
+                    s.distance = shaders::DepthShader::ndc_z();
+                    s.lo = -1.0f;
+                    s.hi = 1.0f;
+                } else {
+                    s.distance = camera.perspective ? shaders::DepthShader::perspective_distance(camera.near_plane, camera.far_plane)
+                                                    : shaders::DepthShader::orthographic_distance(camera.near_plane, camera.far_plane);
+                    s.lo = depth_lo;
+                    s.hi = depth_hi;
+                }
+                total += draw_mesh(s, mesh, state, frame);
+                break;
+            }
+            default:
+                total += has_colors ? draw_shaded<shaders::Albedo::VertexColor>(m, settings, state, frame)
+                                    : draw_shaded<shaders::Albedo::Uniform>(m, settings, state, frame);
+        }
+    }
+    stats.triangles_in = total.triangles_in;
+    stats.triangles_clipped = total.triangles_clipped;
+    stats.triangles_culled = total.triangles_culled;
+    stats.triangles_drawn = total.triangles_drawn;
+    stats.fragments_shaded = total.fragments_shaded;
+    return stats;
+}
+
+}  // namespace app

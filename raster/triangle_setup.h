@@ -1,0 +1,125 @@
+// Triangle setup for the half-space rasterizer: window coordinates snapped to 8 sub-pixel bits, integer edge
+// functions with the fill rule folded in, and planes for depth, 1/w and each varying.
+// Window space: x right, y down, row 0 at the top, pixel centres at (x + 0.5, y + 0.5) (CONVENTIONS.md, fast rules).
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace raster {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr int kSubpixelScale = 1 << kSubpixelBits;
+// Window coordinates stay within +-2^21 pixels (the guard band), so snapped values fit 30 bits and every edge
+// function product fits comfortably in 64 bits.
+inline constexpr double kGuardBandPixels = double(1 << 21);
+
+// Which pixels on an edge belong to the triangle, seen in rendu's y-down image. OpenGL through Mesa's llvmpipe draws
+// into a y-up framebuffer with the top-left rule there, which the row flip turns into the bottom-left rule here.
+enum class FillRule { TopLeft, BottomLeft };
+inline constexpr FillRule kFillRule = FillRule::BottomLeft;
+
+// An attribute plane f(x, y) = f0 + dx (x - x0) + dy (y - y0), anchored at the first pixel centre of the triangle's
+// bounding box so that large window coordinates lose no precision.
+struct Plane {
+    float f0 = 0.0f, dx = 0.0f, dy = 0.0f;
+    float at(float ox, float oy) const { return f0 + dx * ox + dy * oy; }
+};
+
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+struct WindowVertex {
+    double x, y;   // window pixels
+    float z;       // window depth in [0, 1]
+    float inv_w;   // 1 / w_clip
+};
+
+template <int N>
+struct TriangleSetup {
+    std::array<std::int64_t, 3> edge_a, edge_b, edge_c;  // E(X, Y) = a X + b Y + c in fixed point, >= 0 inside
+    PixelRect bounds;                                    // pixels whose centre may be covered
+    Plane z, inv_w;
+    std::array<Plane, N> v;                              // v or v / w (perspective), per varying float
+    bool front_facing = true;
+    std::array<glm::ivec2, 3> snapped;                   // fixed-point vertices, for the wireframe
+    std::array<float, 3> vertex_z;
+    unsigned edge_mask = 7;                              // edges of the original polygon (wireframe draws these)
+};
+
+inline std::int64_t snap(double window_coordinate) { return std::llround(window_coordinate * kSubpixelScale); }
+
+// 2 x the signed area of the snapped triangle; > 0 when it runs clockwise on screen, i.e. counter-clockwise in OpenGL's
+// y-up window space: the front face.
+inline std::int64_t doubled_area(const std::array<std::int64_t, 3>& X, const std::array<std::int64_t, 3>& Y) {
+    return (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+}
+
+// Plane through three (x, y, f) points given relative to the anchor; det is the doubled area in the same units.
+inline Plane make_plane(const std::array<double, 3>& x, const std::array<double, 3>& y, const std::array<double, 3>& f, double det) {
+    const double a = ((f[1] - f[0]) * (y[2] - y[0]) - (f[2] - f[0]) * (y[1] - y[0])) / det;
+    const double b = ((x[1] - x[0]) * (f[2] - f[0]) - (x[2] - x[0]) * (f[1] - f[0])) / det;
+    return {static_cast<float>(f[0] - a * x[0] - b * y[0]), static_cast<float>(a), static_cast<float>(b)};
+}
+
+// Builds the setup of a triangle whose vertices run clockwise on screen (positive doubled area) or returns false when
+// it covers no pixel centre of `viewport`. `vary` holds the three vertices' interpolated values (v/w when perspective).
+template <int N>
+bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::array<float, N>, 3>& vary,
+                    const PixelRect& viewport, TriangleSetup<N>& s) {
+    std::array<std::int64_t, 3> X, Y;
+    for (int i = 0; i < 3; ++i) {
+        X[i] = snap(w[i].x);
+        Y[i] = snap(w[i].y);
+        s.snapped[i] = {static_cast<int>(X[i]), static_cast<int>(Y[i])};
+        s.vertex_z[i] = w[i].z;
+    }
+    const std::int64_t area = doubled_area(X, Y);
+    if (area <= 0) return false;
+
+    // Pixel centre P = (256 px + 128, 256 py + 128) may be covered when it lies inside the snapped bounding box.
+    constexpr std::int64_t half = kSubpixelScale / 2;
+    auto first_centre = [](std::int64_t v) { return static_cast<int>(std::max<std::int64_t>(0, (v - half + kSubpixelScale - 1) >> kSubpixelBits) ); };
+    auto last_centre = [](std::int64_t v) { return static_cast<int>((v - half) >> kSubpixelBits); };
+    const std::int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
+    const std::int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
+    if (max_x < half || max_y < half) return false;
+    s.bounds = {std::max(viewport.x0, first_centre(min_x)), std::max(viewport.y0, first_centre(min_y)),
+                std::min(viewport.x1, last_centre(max_x) + 1), std::min(viewport.y1, last_centre(max_y) + 1)};
+    if (s.bounds.empty()) return false;
+
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
+        // E(P) = dx (Py - Yi) - dy (Px - Xi): a = -dy, b = dx, c = dy Xi - dx Yi.
+        s.edge_a[i] = -dy;
+        s.edge_b[i] = dx;
+        s.edge_c[i] = dy * X[i] - dx * Y[i];
+        // Inside is E > 0, or E == 0 on the edges the fill rule owns. E is an integer, so both become E' >= 0 with
+        // E' = E - 1 on the other edges, and the rasterizer tests three sign bits at once.
+        const bool left = dy < 0;
+        const bool horizontal_owned = kFillRule == FillRule::TopLeft ? (dy == 0 && dx > 0) : (dy == 0 && dx < 0);
+        if (!(left || horizontal_owned)) s.edge_c[i] -= 1;
+    }
+
+    // Attribute planes from the snapped positions, relative to the first pixel centre of the bounds.
+    const double ox = s.bounds.x0 + 0.5, oy = s.bounds.y0 + 0.5;
+    std::array<double, 3> px, py;
+    for (int i = 0; i < 3; ++i) {
+        px[i] = static_cast<double>(X[i]) / kSubpixelScale - ox;
+        py[i] = static_cast<double>(Y[i]) / kSubpixelScale - oy;
+    }
+    const double det = static_cast<double>(area) / (double(kSubpixelScale) * kSubpixelScale);
+    s.z = make_plane(px, py, {w[0].z, w[1].z, w[2].z}, det);
+    s.inv_w = make_plane(px, py, {w[0].inv_w, w[1].inv_w, w[2].inv_w}, det);
+    for (int k = 0; k < N; ++k) s.v[k] = make_plane(px, py, {vary[0][k], vary[1][k], vary[2][k]}, det);
+    return true;
+}
+
+}  // namespace raster

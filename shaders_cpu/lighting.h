@@ -1,0 +1,64 @@
+// The handout's Phong model (CONVENTIONS.md), as pure functions shared by the per-vertex and per-fragment shaders:
+//   c = (Ka + Kd <n, uL>) c + Ks <s, t>^es white,   <a, b> = clamp(dot(a, b), 0, 1)
+// uL: unit vector to the light, s: its mirror about n, t: unit vector to the camera. Blinn-Phong replaces <s, t> by
+// <n, h>, h = normalize(uL + t). The light colour scales the diffuse and specular terms.
+#pragma once
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shaders {
+
+struct PhongMaterial {
+    float ka = 0.2f, kd = 0.8f, ks = 0.6f, shininess = 128.0f;
+};
+
+// 1 or 0 per term, so that showing a term alone (the handout's figure 5) costs a multiply, not a branch.
+struct TermMask {
+    float ambient = 1.0f, diffuse = 1.0f, specular = 1.0f;
+};
+
+struct PointLight {
+    glm::vec3 position_view{0.0f};  // view space; the eye is at the origin
+    glm::vec3 color{1.0f};
+};
+
+struct LightingUniforms {
+    PhongMaterial material;
+    TermMask terms;
+    PointLight light;
+};
+
+inline float clamped_dot(const glm::vec3& a, const glm::vec3& b) { return std::clamp(glm::dot(a, b), 0.0f, 1.0f); }
+
+// n must be unit length; pos_view is the shaded point in view space.
+inline glm::vec3 phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
+    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
+    const glm::vec3 to_eye = glm::normalize(-pos_view);
+    const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
+    const float ambient = u.terms.ambient * u.material.ka;
+    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
+    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(mirrored, to_eye), u.material.shininess);
+    return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
+}
+
+inline glm::vec3 blinn_phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
+    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
+    const glm::vec3 to_eye = glm::normalize(-pos_view);
+    const glm::vec3 halfway = glm::normalize(to_light + to_eye);
+    const float ambient = u.terms.ambient * u.material.ka;
+    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
+    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(n, halfway), u.material.shininess);
+    return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
+}
+
+// A zero vector (a degenerate normal) stays zero instead of becoming NaN.
+inline glm::vec3 safe_normalize(const glm::vec3& v) {
+    const float len2 = glm::dot(v, v);
+    return len2 > 0.0f ? v / std::sqrt(len2) : glm::vec3(0.0f);
+}
+
+}  // namespace shaders

@@ -1,0 +1,27 @@
+// Shared vertex-side plumbing of the 3D shaders: position to view and clip space, albedo fetch.
+#pragma once
+
+#include "shaders_cpu/lighting.h"
+#include "shaders_cpu/transforms.h"
+#include "raster/shader_contract.h"
+
+#include <glm/vec4.hpp>
+
+namespace shaders {
+
+struct MeshShaderBase {
+    raster::MeshView mesh;
+    Transforms transforms;
+    glm::vec3 base_color{1.0f};  // material colour; multiplies vertex colours
+
+    glm::vec3 pos_view(std::uint32_t i) const { return glm::vec3(transforms.view_from_model * glm::vec4(mesh.positions[i], 1.0f)); }
+    glm::vec4 pos_clip(const glm::vec3& view) const { return transforms.clip_from_view * glm::vec4(view, 1.0f); }
+    glm::vec3 normal_view(std::uint32_t i) const { return safe_normalize(transforms.normal_view_from_model * mesh.normals[i]); }
+    template <Albedo A>
+    glm::vec3 albedo(std::uint32_t i) const {
+        if constexpr (A == Albedo::VertexColor) return base_color * mesh.colors[i];
+        else return base_color;
+    }
+};
+
+}  // namespace shaders

@@ -1,0 +1,78 @@
+// Shaders called directly on known inputs, against the handout's formula written out by hand.
+#include "shaders_cpu/debug_views.h"
+#include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/phong.h"
+
+#include <glm/ext/matrix_transform.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+TEST(Lighting, HandoutPhongAtKnownGeometry) {
+    shaders::LightingUniforms u;  // Ka 0.2, Kd 0.8, Ks 0.6, es 128, white light
+    u.light.position_view = {0, 0, 0};
+    // Point straight ahead, normal facing the eye: <n, uL> = 1, s = t, so c = (0.2 + 0.8) albedo + 0.6 white.
+    const glm::vec3 c = shaders::phong({0, 0, 1}, {0, 0, -2}, {0.5f, 0.25f, 0.0f}, u);
+    EXPECT_NEAR(c.r, 0.5f + 0.6f, 1e-6);
+    EXPECT_NEAR(c.g, 0.25f + 0.6f, 1e-6);
+    EXPECT_NEAR(c.b, 0.6f, 1e-6);
+    // Normal at 60 degrees from the light direction: diffuse 0.8 * 0.5; mirror direction 120 degrees from t: no specular.
+    const glm::vec3 n{std::sin(1.0471976f), 0.0f, std::cos(1.0471976f)};
+    const glm::vec3 c2 = shaders::phong(n, {0, 0, -2}, glm::vec3(1.0f), u);
+    EXPECT_NEAR(c2.r, 0.2f + 0.8f * 0.5f, 1e-5);
+    // Light behind the surface: ambient only (the specular term's mirror points away from the eye too).
+    u.light.position_view = {0, 0, -10};
+    const glm::vec3 c3 = shaders::phong({0, 0, 1}, {0, 0, -2}, glm::vec3(1.0f), u);
+    EXPECT_NEAR(c3.r, 0.2f, 1e-6);
+}
+
+TEST(Lighting, TermMaskShowsEachTermAlone) {
+    shaders::LightingUniforms u;
+    u.terms = {0.0f, 0.0f, 1.0f};
+    const glm::vec3 specular_only = shaders::phong({0, 0, 1}, {0, 0, -2}, glm::vec3(1.0f), u);
+    EXPECT_NEAR(specular_only.r, 0.6f, 1e-6);
+    u.terms = {1.0f, 0.0f, 0.0f};
+    EXPECT_NEAR(shaders::phong({0, 0, 1}, {0, 0, -2}, glm::vec3(1.0f), u).g, 0.2f, 1e-6);
+}
+
+TEST(Lighting, BlinnUsesTheHalfVector) {
+    shaders::LightingUniforms u;
+    u.light.position_view = {2, 0, -2};
+    const glm::vec3 n{0, 0, 1}, p{0, 0, -2};
+    const glm::vec3 to_light = glm::normalize(u.light.position_view - p), to_eye = glm::normalize(-p);
+    const glm::vec3 h = glm::normalize(to_light + to_eye);
+    const float expected = 0.2f + 0.8f * std::max(0.0f, glm::dot(n, to_light)) + 0.6f * std::pow(glm::dot(n, h), 128.0f);
+    EXPECT_NEAR(shaders::blinn_phong(n, p, glm::vec3(1.0f), u).r, expected, 1e-5);
+}
+
+TEST(Shaders, GouraudVertexStageLightsAndProjects) {
+    const std::vector<glm::vec3> pos = {{0, 0, -2}}, normal = {{0, 0, 1}};
+    shaders::GouraudShader<shaders::Albedo::Uniform> s;
+    s.mesh.positions = pos;
+    s.mesh.normals = normal;
+    s.transforms = shaders::Transforms::make(glm::mat4(1.0f), glm::mat4(1.0f));
+    const auto out = s.vertex(0);
+    EXPECT_FLOAT_EQ(out.pos_clip.z, -2.0f);
+    EXPECT_NEAR(out.varyings.color.r, 1.6f, 1e-6);  // (0.2 + 0.8) + 0.6
+}
+
+TEST(Shaders, NormalsUseTheInverseTransposeOfModelview) {
+    const std::vector<glm::vec3> pos = {{0, 0, 0}}, normal = {{1, 1, 0}};
+    shaders::NormalsShader s;
+    s.mesh.positions = pos;
+    s.mesh.normals = normal;
+    // Non-uniform scale: x stretched by 4. The tangent (1, -1, 0) becomes (4, -1, 0); the normal must stay orthogonal.
+    s.transforms = shaders::Transforms::make(glm::scale(glm::mat4(1.0f), glm::vec3(4, 1, 1)), glm::mat4(1.0f));
+    const glm::vec3 n = s.vertex(0).varyings.normal_view;
+    EXPECT_NEAR(glm::dot(n, glm::vec3(4, -1, 0)), 0.0f, 1e-5);
+    EXPECT_NEAR(glm::length(n), 1.0f, 1e-5);
+}
+
+TEST(Shaders, VaryingCountsArePaidOnlyForWhatIsUsed) {
+    EXPECT_EQ(raster::kFloatCount<shaders::DepthShader::Varyings>, 0);
+    EXPECT_EQ(raster::kFloatCount<shaders::OverdrawShader::Varyings>, 0);
+    EXPECT_EQ(raster::kFloatCount<shaders::GouraudShader<shaders::Albedo::Uniform>::Varyings>, 3);
+    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings>), 6);
+    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Blinn>::Varyings>), 9);
+}
