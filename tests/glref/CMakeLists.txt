@@ -11,3 +11,7 @@ target_link_libraries(glref PUBLIC rendu::glm PRIVATE OpenGL::OpenGL OpenGL::EGL
 add_executable(test_glref_fill_rule test_fill_rule.cpp)
 target_link_libraries(test_glref_fill_rule PRIVATE glref GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_glref_fill_rule TEST_PREFIX "glref." PROPERTIES TIMEOUT 60)
+
+add_executable(test_glref_vs_gl test_vs_gl.cpp)
+target_link_libraries(test_glref_vs_gl PRIVATE glref raster shaders_cpu GTest::gtest_main rendu_warnings)
+gtest_discover_tests(test_glref_vs_gl TEST_PREFIX "glref." PROPERTIES TIMEOUT 120)

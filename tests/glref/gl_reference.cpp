@@ -7,7 +7,7 @@
 #include <GL/glcorearb.h>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -52,6 +52,7 @@ uniform vec3 u_light_position_view, u_light_color;
 uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
 
 // The handout: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the origin.
+// The light colour scales the diffuse and specular terms, not the ambient one (as shaders_cpu/lighting.h).
 vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
     vec3 to_light = normalize(u_light_position_view - pos_view);
     vec3 to_eye = normalize(-pos_view);
@@ -62,9 +63,22 @@ vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
     float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
 #endif
     float specular = pow(specular_base, u_shininess);
-    return (u_terms.x * u_ka + u_terms.y * u_kd * diffuse) * albedo * u_light_color
+    return u_terms.x * u_ka * albedo + u_terms.y * u_kd * diffuse * u_light_color * albedo
          + u_terms.z * u_ks * specular * u_light_color;
 }
+
+// A zero vector (a degenerate normal) stays zero instead of becoming NaN.
+vec3 safe_normalize(vec3 v) {
+    float length_squared = dot(v, v);
+    return length_squared > 0.0 ? v / sqrt(length_squared) : vec3(0.0);
+}
+
+// Flat shading hands one colour per face to every fragment, uninterpolated.
+#ifdef SHADING_FLAT
+#define FACE_CONSTANT flat
+#else
+#define FACE_CONSTANT
+#endif
 )glsl";
 
 constexpr const char* kVertexGlsl = R"glsl(
@@ -74,40 +88,73 @@ layout(location = 2) in vec3 a_color;
 layout(location = 3) in vec2 a_uv;
 uniform mat4 u_clip_from_view, u_view_from_model;
 uniform mat3 u_normal_view_from_model;
-out vec3 v_color;
-out vec3 v_pos_view;
-out vec3 v_normal_view;
+out Varyings {  // without a geometry stage (all but Flat) the fragment stage reads these
+    vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} vs_out;
 
 void main() {
     vec4 pos_view = u_view_from_model * vec4(a_position, 1.0);
-    v_pos_view = pos_view.xyz;
-    v_normal_view = u_normal_view_from_model * a_normal;
+    vs_out.pos_view = pos_view.xyz;
+    vs_out.normal_view = safe_normalize(u_normal_view_from_model * a_normal);
 #ifdef SHADING_GOURAUD
-    v_color = handout_lighting(normalize(v_normal_view), v_pos_view, a_color);
+    vs_out.color = handout_lighting(vs_out.normal_view, vs_out.pos_view, a_color);
 #else
-    v_color = a_color;
+    vs_out.color = a_color;
 #endif
     gl_Position = u_clip_from_view * pos_view;
 }
 )glsl";
 
+// Flat only: one lighting evaluation per triangle, with the face normal (from the winding: counter-clockwise is
+// front, facing +n) at the centroid and the mean albedo. That is what rendu's FlatShader computes, and it cannot be
+// had from dFdx/dFdy (which light every fragment at its own position) nor from a provoking vertex (a vertex normal).
+constexpr const char* kGeometryGlsl = R"glsl(
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in Varyings {
+    vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} gs_in[];
+out Varyings {
+    flat vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} gs_out;
+
+void main() {
+    vec3 p0 = gs_in[0].pos_view, p1 = gs_in[1].pos_view, p2 = gs_in[2].pos_view;
+    vec3 face_normal = safe_normalize(cross(p1 - p0, p2 - p0));
+    vec3 albedo_mean = (gs_in[0].color + gs_in[1].color + gs_in[2].color) / 3.0;
+    vec3 face_color = handout_lighting(face_normal, (p0 + p1 + p2) / 3.0, albedo_mean);
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = gl_in[i].gl_Position;
+        gs_out.color = face_color;
+        gs_out.pos_view = gs_in[i].pos_view;
+        gs_out.normal_view = face_normal;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+)glsl";
+
 constexpr const char* kFragmentGlsl = R"glsl(
-in vec3 v_color;
-in vec3 v_pos_view;
-in vec3 v_normal_view;
+in Varyings {
+    FACE_CONSTANT vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} fs_in;
 layout(location = 0) out vec4 o_color;
 
 void main() {
-#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD)
-    vec3 c = v_color;
-#elif defined(SHADING_FLAT)
-    // Screen-space derivatives of a point on the plane lie in the plane, so their cross product is the face
-    // normal; with GL's y-up window it points to the viewer's side, whatever the winding.
-    vec3 c = handout_lighting(normalize(cross(dFdx(v_pos_view), dFdy(v_pos_view))), v_pos_view, v_color);
+#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
+    vec3 c = fs_in.color;
 #elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
-    vec3 c = handout_lighting(normalize(v_normal_view), v_pos_view, v_color);
+    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, fs_in.color);
 #elif defined(SHADING_NORMALS)
-    vec3 c = normalize(v_normal_view) * 0.5 + 0.5;
+    vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
 #elif defined(SHADING_DEPTH)
     vec3 c = vec3(gl_FragCoord.z);
 #endif
@@ -139,22 +186,21 @@ GLuint compile_shader(GLenum stage, const std::string& source) {
         std::array<char, 4096> log{};
         glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
         glDeleteShader(shader);
-        throw std::runtime_error(std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                                 " shader does not compile: " + log.data());
+        const char* name = stage == GL_VERTEX_SHADER ? "vertex" : stage == GL_GEOMETRY_SHADER ? "geometry" : "fragment";
+        throw std::runtime_error(std::string(name) + " shader does not compile: " + log.data());
     }
     return shader;
 }
 
 GLuint link_program(Shading shading) {
     const std::string header = std::string("#version 330 core\n#define ") + shading_define(shading) + "\n";
-    const GLuint vertex = compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl);
-    const GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl);
+    std::vector<GLuint> stages = {compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl),
+                                  compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl)};
+    if (shading == Shading::Flat) stages.push_back(compile_shader(GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl));
     const GLuint program = glCreateProgram();
-    glAttachShader(program, vertex);
-    glAttachShader(program, fragment);
+    for (GLuint stage : stages) glAttachShader(program, stage);
     glLinkProgram(program);
-    glDeleteShader(vertex);
-    glDeleteShader(fragment);
+    for (GLuint stage : stages) glDeleteShader(stage);
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
@@ -362,7 +408,8 @@ Image GlReference::render(const GlScene& scene) {
     const GLuint program = s.program(scene.shading);
     glUseProgram(program);
     auto uniform = [program](const char* name) { return glGetUniformLocation(program, name); };
-    const glm::mat3 normal_view_from_model = glm::inverseTranspose(glm::mat3(scene.view_from_model));
+    // The inverse transpose of the whole modelview, as rendu computes it (shaders_cpu/transforms.h).
+    const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(scene.view_from_model)));
     glUniformMatrix4fv(uniform("u_clip_from_view"), 1, GL_FALSE, glm::value_ptr(scene.clip_from_view));
     glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(scene.view_from_model));
     glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));

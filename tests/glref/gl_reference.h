@@ -17,15 +17,16 @@ namespace glref {
 // The shading modes of rendu's CPU shaders, plus the debug views. All lighting happens in view space.
 enum class Shading {
     Unlit,    // vertex colour, else white
-    Flat,     // per fragment, with the face normal cross(dFdx(pos_view), dFdy(pos_view)) (see docs/gl_reference.md)
+    Flat,     // one colour per face (geometry shader): face normal from the winding, lit at the centroid, mean albedo
     Gouraud,  // the handout's Phong per vertex in the vertex shader; GL interpolates the colour
     Phong,    // per fragment: view-space position and normal interpolated, normal renormalised
     Blinn,    // as Phong, with the half vector: Ks <n, h>^es
-    Normals,  // view-space normal (interpolated, renormalised) as colour: n * 0.5 + 0.5
+    Normals,  // view-space normal (unit per vertex, interpolated, renormalised) as colour: n * 0.5 + 0.5
     Depth,    // window depth (NDC z / 2 + 1 / 2) as grey, the handout's z-buffer picture
 };
 
-// The handout's lighting: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, with <a, b> = clamp(dot(a, b), 0, 1).
+// The handout's lighting: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, with <a, b> = clamp(dot(a, b), 0, 1);
+// the light colour scales the diffuse and specular terms.
 struct Lighting {
     float ka = 0.2f, kd = 0.8f, ks = 0.6f, shininess = 128.0f;
     glm::vec3 light_position_view{0.0f, 0.0f, 0.0f};  // the eye: a headlight

@@ -1,0 +1,419 @@
+// rendu's default pipeline (halfspace rasterizer, shaders_cpu/) against OpenGL (llvmpipe) on the same scenes:
+// the same pixels covered, exactly, and the same colours up to rounding. Each case prints its figures: coverage
+// mismatches, max colour difference, RMSE, PSNR, pixels that differ, and the largest depth difference.
+#include "raster/draw.h"
+#include "shaders_cpu/debug_views.h"
+#include "shaders_cpu/flat.h"
+#include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/phong.h"
+#include "shaders_cpu/unlit.h"
+#include "tests/glref/gl_reference.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using glref::Shading;
+
+// [SECTION] Meshes.
+
+struct Mesh {
+    std::vector<glm::vec3> positions, normals, colors;
+    std::vector<std::uint32_t> indices;
+};
+
+// Unit sphere, counter-clockwise seen from outside, normals = positions.
+Mesh uv_sphere(int stacks, int slices) {
+    Mesh m;
+    for (int i = 0; i <= stacks; ++i) {
+        const float theta = glm::pi<float>() * static_cast<float>(i) / static_cast<float>(stacks);
+        for (int j = 0; j <= slices; ++j) {
+            const float phi = 2.0f * glm::pi<float>() * static_cast<float>(j) / static_cast<float>(slices);
+            const glm::vec3 p{std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)};
+            m.positions.push_back(p);
+            m.normals.push_back(p);
+        }
+    }
+    const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            if (i > 0) m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+            if (i + 1 < stacks) m.indices.insert(m.indices.end(), {at(i, j + 1), at(i + 1, j), at(i + 1, j + 1)});
+        }
+    return m;
+}
+
+// Unit cube, 4 vertices per face so that each face has its own normal.
+Mesh cube() {
+    Mesh m;
+    const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int axis = 0; axis < 3; ++axis)
+        for (float side : {1.0f, -1.0f}) {
+            const glm::vec3 n = side * axes[axis];
+            const glm::vec3 u = axes[(axis + 1) % 3] * side, v = axes[(axis + 2) % 3];
+            const auto base = static_cast<std::uint32_t>(m.positions.size());
+            for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+                m.positions.push_back(n + c.x * u + c.y * v);
+                m.normals.push_back(n);
+            }
+            // u x v = n (side folded into u), so (0, 1, 2) runs counter-clockwise seen from outside.
+            m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+        }
+    return m;
+}
+
+// Unshared random triangles in [-1, 1]^3 with random vertex colours: intersections, slivers, both windings.
+Mesh triangle_soup(int triangle_count, unsigned seed) {
+    Mesh m;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<float> coordinate(-1.0f, 1.0f), channel(0.0f, 1.0f);
+    for (int t = 0; t < triangle_count; ++t) {
+        const glm::vec3 centre{coordinate(random), coordinate(random), coordinate(random)};
+        for (int k = 0; k < 3; ++k) {
+            m.positions.push_back(centre + 0.5f * glm::vec3(coordinate(random), coordinate(random), coordinate(random)));
+            m.colors.push_back({channel(random), channel(random), channel(random)});
+            m.indices.push_back(static_cast<std::uint32_t>(m.indices.size()));
+        }
+    }
+    return m;
+}
+
+// Small triangles given in image coordinates (y down, pixel centres at + 0.5), one shape per 8 x 8 cell of a
+// size x size target, turned into NDC (exact in float: all values are dyadic). Normals face the viewer.
+Mesh probes(const std::vector<std::vector<glm::vec2>>& shapes, int size) {
+    Mesh m;
+    const int cells = size / 8;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+        const glm::vec2 cell_origin{8.0f * static_cast<float>(k % cells), 8.0f * static_cast<float>(k / cells)};
+        for (const glm::vec2& corner : shapes[k]) {
+            const glm::vec2 p = cell_origin + corner;
+            const float n = static_cast<float>(size);
+            m.positions.push_back({2.0f * p.x / n - 1.0f, 1.0f - 2.0f * p.y / n, 0.0f});
+            m.normals.push_back({0.0f, 0.0f, 1.0f});
+            m.indices.push_back(static_cast<std::uint32_t>(m.indices.size()));
+        }
+    }
+    return m;
+}
+
+constexpr float kStep = 1.0f / 256.0f;  // one step of the 8-bit sub-pixel grid
+
+std::vector<glm::vec2> square(float left, float top, float right, float bottom) {
+    return {{left, top}, {right, top}, {right, bottom}, {left, top}, {right, bottom}, {left, bottom}};
+}
+
+// Edges through pixel centres, and vertices a fraction of a step off them (test_fill_rule.cpp pins GL's answers).
+Mesh pixel_centre_probes() {
+    std::vector<std::vector<glm::vec2>> shapes = {
+        square(1.5f, 1.5f, 5.5f, 5.5f),
+        {{1.5f, 1.5f}, {5.5f, 1.5f}, {5.5f, 5.5f}},
+        {{1.5f, 1.5f}, {5.5f, 5.5f}, {1.5f, 5.5f}},
+        {{1.5f, 1.5f}, {5.5f, 1.5f}, {1.5f, 5.5f}},
+        {{5.5f, 1.5f}, {5.5f, 5.5f}, {1.5f, 5.5f}},
+        {{1.5f, 1.5f}, {1.5f, 5.5f}, {5.5f, 5.5f}},  // clockwise
+    };
+    std::vector<glm::vec2> fan;
+    const std::vector<glm::vec2> ring = {{0.5f, 0.5f}, {4.5f, 0.5f}, {7.5f, 0.5f}, {7.5f, 4.5f},
+                                         {7.5f, 7.5f}, {4.5f, 7.5f}, {0.5f, 7.5f}, {0.5f, 4.5f}};
+    for (std::size_t i = 0; i < ring.size(); ++i) fan.insert(fan.end(), {{4.5f, 4.5f}, ring[i], ring[(i + 1) % ring.size()]});
+    shapes.push_back(fan);
+    for (float off : {-0.75f, -0.25f, 0.25f, 0.75f, 1.0f}) {
+        shapes.push_back(square(1.5f, 1.5f, 5.5f + off * kStep, 5.5f));
+        shapes.push_back(square(1.5f + off * kStep, 1.5f, 5.5f, 5.5f));
+        shapes.push_back(square(1.5f, 1.5f + off * kStep, 5.5f, 5.5f));
+        shapes.push_back(square(1.5f, 1.5f, 5.5f, 5.5f + off * kStep));
+    }
+    return probes(shapes, 64);
+}
+
+// Vertices exactly half a step off the grid: GL rounds them to the even step.
+Mesh snap_tie_probes() {
+    std::vector<std::vector<glm::vec2>> shapes;
+    for (float off : {-2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f}) {
+        shapes.push_back(square(1.5f, 1.5f, 5.5f + off * kStep, 5.5f));
+        shapes.push_back(square(1.5f + off * kStep, 1.5f, 5.5f, 5.5f));
+        shapes.push_back(square(1.5f, 1.5f + off * kStep, 5.5f, 5.5f));
+        shapes.push_back(square(1.5f, 1.5f, 5.5f, 5.5f + off * kStep));
+    }
+    // Levers: the edge from (2.5 - a, 1.5) to (2.5 + b, 5.5) passes through pixel (2, 3)'s centre iff b == a.
+    for (const glm::vec2 ab : {glm::vec2(0.0f, 0.5f), glm::vec2(1.0f, 1.5f), glm::vec2(2.0f, 2.5f), glm::vec2(3.0f, 3.5f)}) {
+        shapes.push_back({{2.5f - ab.x * kStep, 1.5f}, {2.5f + ab.y * kStep, 5.5f}, {0.5f, 3.5f}});
+        shapes.push_back({{1.5f, 2.5f - ab.x * kStep}, {5.5f, 2.5f + ab.y * kStep}, {3.5f, 0.5f}});
+    }
+    return probes(shapes, 64);
+}
+
+// CONVENTIONS.md's default for meshes without normals; both renderers get the same ones.
+void add_area_weighted_normals(Mesh& m) {
+    m.normals.assign(m.positions.size(), glm::vec3(0.0f));
+    for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+        const std::uint32_t a = m.indices[i], b = m.indices[i + 1], c = m.indices[i + 2];
+        const glm::vec3 face = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+        for (std::uint32_t v : {a, b, c}) m.normals[v] += face;
+    }
+    for (glm::vec3& n : m.normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+}
+
+Mesh colored(Mesh m) {
+    m.colors.clear();
+    for (const glm::vec3& p : m.positions) m.colors.push_back(glm::clamp(p * 0.5f + 0.5f, 0.0f, 1.0f));
+    return m;
+}
+
+// [SECTION] Cases.
+
+struct Case {
+    std::string name;
+    const Mesh* mesh;
+    int width, height;
+    Shading shading;
+    bool cull_back;
+    float azimuth_deg, elevation_deg;
+    bool ndc_positions = false;  // positions are NDC already: identity matrices (the pixel-centre probes)
+};
+
+// gtest names a failing case by this instead of its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+// Orbit camera of CONVENTIONS.md at distance 3 around the origin, 60 degree vertical field of view.
+glm::mat4 view_from_model(const Case& c) {
+    if (c.ndc_positions) return glm::mat4(1.0f);
+    const float az = glm::radians(c.azimuth_deg), el = glm::radians(c.elevation_deg);
+    const glm::vec3 eye = 3.0f * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+glm::mat4 clip_from_view(const Case& c) {
+    if (c.ndc_positions) return glm::mat4(1.0f);
+    return glm::perspective(glm::radians(60.0f), static_cast<float>(c.width) / static_cast<float>(c.height), 0.1f, 100.0f);
+}
+
+struct Rendered {
+    std::vector<std::uint8_t> rgba;  // top row first
+    std::vector<float> depth;
+};
+
+Rendered render_gl(glref::GlReference& gl, const Case& c) {
+    glref::GlScene scene;
+    scene.width = c.width;
+    scene.height = c.height;
+    scene.positions = c.mesh->positions;
+    scene.normals = c.mesh->normals;
+    scene.colors = c.mesh->colors;
+    scene.indices = c.mesh->indices;
+    scene.clip_from_view = clip_from_view(c);
+    scene.view_from_model = view_from_model(c);
+    scene.cull_back = c.cull_back;
+    scene.shading = c.shading;
+    Rendered out;
+    out.rgba = gl.render(scene).rgba;
+    out.depth = gl.read_depth().depth;
+    return out;
+}
+
+template <class S>
+void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangles, raster::Framebuffer& fb) {
+    const Mesh& m = *c.mesh;
+    shader.mesh = raster::MeshView{m.positions, m.normals, m.colors, {}, triangles};
+    shader.transforms = shaders::Transforms::make(view_from_model(c), clip_from_view(c));
+    raster::DrawState state;
+    state.cull = c.cull_back ? raster::Cull::Back : raster::Cull::None;
+    state.rasterizer = raster::Rasterizer::Halfspace;
+    raster::draw(shader, static_cast<std::uint32_t>(m.positions.size()), std::span<const glm::uvec3>(triangles), state, fb);
+}
+
+template <shaders::Albedo A>
+void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triangles, raster::Framebuffer& fb) {
+    using shaders::Specular;
+    switch (c.shading) {
+        case Shading::Unlit: return draw_rendu(shaders::UnlitShader<A>{}, c, triangles, fb);
+        case Shading::Flat: return draw_rendu(shaders::FlatShader<A>{}, c, triangles, fb);
+        case Shading::Gouraud: return draw_rendu(shaders::GouraudShader<A>{}, c, triangles, fb);
+        case Shading::Phong: return draw_rendu(shaders::PhongShader<A, Specular::Phong>{}, c, triangles, fb);
+        case Shading::Blinn: return draw_rendu(shaders::PhongShader<A, Specular::Blinn>{}, c, triangles, fb);
+        case Shading::Normals: return draw_rendu(shaders::NormalsShader{}, c, triangles, fb);
+        case Shading::Depth: {
+            shaders::DepthShader depth;  // the handout's mapping: gray = (NDC z + 1) / 2, i.e. window depth
+            depth.distance = shaders::DepthShader::ndc_z();
+            depth.lo = -1.0f;
+            depth.hi = 1.0f;
+            return draw_rendu(depth, c, triangles, fb);
+        }
+    }
+}
+
+Rendered render_rendu(const Case& c) {
+    const Mesh& m = *c.mesh;
+    std::vector<glm::uvec3> triangles;
+    for (std::size_t i = 0; i < m.indices.size(); i += 3) triangles.push_back({m.indices[i], m.indices[i + 1], m.indices[i + 2]});
+    raster::Framebuffer fb(c.width, c.height);
+    fb.clear(raster::Color(0.0f));
+    if (m.colors.empty()) draw_rendu_with_albedo<shaders::Albedo::Uniform>(c, triangles, fb);
+    else draw_rendu_with_albedo<shaders::Albedo::VertexColor>(c, triangles, fb);
+    Rendered out;
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x) {
+            const raster::Rgba8 p = fb.color(x, y);
+            out.rgba.insert(out.rgba.end(), {p.r, p.g, p.b, p.a});
+            out.depth.push_back(fb.depth(x, y));
+        }
+    return out;
+}
+
+// [SECTION] Comparison.
+
+struct Comparison {
+    int covered = 0;                // pixels either renderer drew
+    int only_rendu = 0, only_gl = 0;
+    std::string first_mismatches;   // "(x, y) rendu|gl" for the first few
+    int max_diff = 0;               // per channel, over pixels both drew
+    double rmse = 0.0, psnr_db = 0.0;
+    int differing = 0, beyond_tolerance = 0;
+    double max_depth_diff = 0.0;
+};
+
+// 8-bit steps per channel. Both sides evaluate the same formulas in float, in another order and with llvmpipe's own
+// pow/rsqrt approximations and fused multiply-adds, so a colour within about 1e-4 of a rounding boundary may land on
+// either side of it: 1 step. Anything larger is a different formula.
+constexpr int kTolerance = 1;
+constexpr double kDepthTolerance = 2e-4;
+
+Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl) {
+    Comparison r;
+    double squared_sum = 0.0;
+    int channels = 0, listed = 0;
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(x + c.width * y);
+            const bool in_rendu = rendu.depth[i] != 1.0f, in_gl = gl.depth[i] != 1.0f;
+            if (!in_rendu && !in_gl) continue;
+            ++r.covered;
+            if (in_rendu != in_gl) {
+                (in_rendu ? r.only_rendu : r.only_gl)++;
+                if (listed++ < 8) r.first_mismatches += " (" + std::to_string(x) + ", " + std::to_string(y) + ") " + (in_rendu ? "rendu" : "gl");
+                continue;
+            }
+            r.max_depth_diff = std::max(r.max_depth_diff, std::abs(double(rendu.depth[i]) - double(gl.depth[i])));
+            int pixel_max = 0;
+            for (int k = 0; k < 3; ++k) {
+                const int d = std::abs(int(rendu.rgba[4 * i + k]) - int(gl.rgba[4 * i + k]));
+                pixel_max = std::max(pixel_max, d);
+                squared_sum += double(d) * d;
+                ++channels;
+            }
+            r.max_diff = std::max(r.max_diff, pixel_max);
+            if (pixel_max > 0) ++r.differing;
+            if (pixel_max > kTolerance) ++r.beyond_tolerance;
+        }
+    r.rmse = channels > 0 ? std::sqrt(squared_sum / channels) : 0.0;
+    r.psnr_db = r.rmse > 0.0 ? 20.0 * std::log10(255.0 / r.rmse) : std::numeric_limits<double>::infinity();
+    return r;
+}
+
+class VsGl : public ::testing::TestWithParam<Case> {
+protected:
+    static void SetUpTestSuite() {
+        auto created = glref::GlReference::create();
+        gl_ = created.reference.release();
+        skip_reason_ = created.error;
+    }
+    static void TearDownTestSuite() {
+        delete gl_;
+        gl_ = nullptr;
+    }
+    void SetUp() override {
+        if (gl_ == nullptr) GTEST_SKIP() << "no OpenGL reference: " << skip_reason_;
+    }
+    static glref::GlReference* gl_;
+    static std::string skip_reason_;
+};
+glref::GlReference* VsGl::gl_ = nullptr;
+std::string VsGl::skip_reason_;
+
+TEST_P(VsGl, SameCoverageAndColours) {
+    const Case& c = GetParam();
+    const Rendered gl = render_gl(*gl_, c);
+    const double gl_ms = gl_->last_draw_ms();
+    const Rendered rendu = render_rendu(c);
+    const Comparison r = compare(c, rendu, gl);
+    std::printf("%-24s %4d x %-4d covered %6d, coverage mismatches %d (rendu only %d, gl only %d), max diff %d, "
+                "RMSE %.3f, PSNR %.1f dB, %d pixels differ (%d by more than %d), max depth diff %.3g; GL draw %.2f ms\n",
+                c.name.c_str(), c.width, c.height, r.covered, r.only_rendu + r.only_gl, r.only_rendu, r.only_gl, r.max_diff,
+                r.rmse, r.psnr_db, r.differing, r.beyond_tolerance, kTolerance, r.max_depth_diff, gl_ms);
+    RecordProperty("coverage_mismatches", r.only_rendu + r.only_gl);
+    RecordProperty("max_diff", r.max_diff);
+    RecordProperty("differing_pixels", r.differing);
+    ASSERT_GT(r.covered, 0) << "nothing drawn: the case tests nothing";
+    EXPECT_EQ(r.only_rendu + r.only_gl, 0) << "coverage differs at" << r.first_mismatches;
+    // Window depth is interpolated from differently set-up float planes on each side: observed within 5e-5. More
+    // means the two drew different surfaces, e.g. opposite faces culled.
+    EXPECT_LE(r.max_depth_diff, kDepthTolerance) << "the renderers drew different surfaces (culling? winding?)";
+    // A handful of pixels may round differently by more than one step, e.g. where two soup triangles are nearly
+    // equally deep and each renderer's depth plane picks another one: at most 0.1% of the covered pixels.
+    EXPECT_LE(r.beyond_tolerance, r.covered / 1000) << "max diff " << r.max_diff;
+}
+
+const Mesh& sphere_mesh() {
+    static const Mesh m = uv_sphere(24, 32);
+    return m;
+}
+const Mesh& colored_sphere_mesh() {
+    static const Mesh m = colored(uv_sphere(16, 24));
+    return m;
+}
+const Mesh& cube_mesh() {
+    static const Mesh m = cube();
+    return m;
+}
+const Mesh& soup_mesh() {
+    static const Mesh m = [] {
+        Mesh soup = triangle_soup(200, 12345);
+        add_area_weighted_normals(soup);
+        return soup;
+    }();
+    return m;
+}
+
+const Mesh& pixel_centre_mesh() {
+    static const Mesh m = pixel_centre_probes();
+    return m;
+}
+const Mesh& snap_tie_mesh() {
+    static const Mesh m = snap_tie_probes();
+    return m;
+}
+
+std::vector<Case> cases() {
+    std::vector<Case> all;
+    all.push_back({"pixel_centre_edges_64x64", &pixel_centre_mesh(), 64, 64, Shading::Unlit, false, 0.0f, 0.0f, true});
+    all.push_back({"snap_ties_64x64", &snap_tie_mesh(), 64, 64, Shading::Unlit, false, 0.0f, 0.0f, true});
+    const struct { const char* name; Shading shading; } shadings[] = {
+        {"unlit", Shading::Unlit},     {"flat", Shading::Flat},       {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong},
+        {"blinn", Shading::Blinn},     {"normals", Shading::Normals}, {"depth", Shading::Depth}};
+    for (const auto& s : shadings) {
+        all.push_back({std::string("sphere_") + s.name + "_96x64", &sphere_mesh(), 96, 64, s.shading, true, 30.0f, 20.0f});
+        all.push_back({std::string("sphere_") + s.name + "_128x128", &sphere_mesh(), 128, 128, s.shading, true, -40.0f, -10.0f});
+        all.push_back({std::string("cube_") + s.name + "_128x128", &cube_mesh(), 128, 128, s.shading, true, 35.0f, 25.0f});
+        all.push_back({std::string("cube_") + s.name + "_96x64", &cube_mesh(), 96, 64, s.shading, true, -20.0f, 40.0f});
+        all.push_back({std::string("soup_") + s.name + "_128x128", &soup_mesh(), 128, 128, s.shading, false, 10.0f, 10.0f});
+        all.push_back({std::string("colored_") + s.name + "_96x64", &colored_sphere_mesh(), 96, 64, s.shading, true, 60.0f, 30.0f});
+        // Closed meshes again without culling: the depth test alone must pick the same front faces.
+        all.push_back({std::string("sphere_") + s.name + "_nocull_96x64", &sphere_mesh(), 96, 64, s.shading, false, 30.0f, 20.0f});
+        all.push_back({std::string("cube_") + s.name + "_nocull_128x128", &cube_mesh(), 128, 128, s.shading, false, 35.0f, 25.0f});
+    }
+    return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, VsGl, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
+
+}  // namespace
