@@ -3,6 +3,7 @@ add_library(raster
   error.cpp
   bresenham.cpp
   drawer.cpp
+  texture.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(raster PUBLIC rendu::glm PRIVATE rendu_warnings)

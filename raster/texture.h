@@ -1,0 +1,77 @@
+// Texture2D: an RGBA8 image with its mip chain, sampled nearest / bilinear / trilinear with GL wrap modes.
+// Texture space follows CONVENTIONS.md: (u, v) in [0, 1], u to the right, v = 0 at the BOTTOM row of the image
+// (the image itself is stored top row first, like every raster::Image). No I/O, no allocation after construction.
+#pragma once
+
+#include "raster/color.h"
+#include "raster/image.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace raster {
+
+enum class TextureWrap : std::uint8_t { Repeat, MirroredRepeat, ClampToEdge };
+// Nearest and Bilinear read level 0 only (GL_NEAREST, GL_LINEAR); Trilinear is GL_LINEAR_MIPMAP_LINEAR.
+enum class TextureFilter : std::uint8_t { Nearest, Bilinear, Trilinear };
+// How the colour bytes are encoded. Alpha is always linear. Srgb texels are decoded to linear when fetched.
+enum class TexelEncoding : std::uint8_t { Linear, Srgb };
+
+struct Sampler {
+    TextureFilter filter = TextureFilter::Bilinear;
+    TextureWrap wrap_s = TextureWrap::Repeat;  // along u
+    TextureWrap wrap_t = TextureWrap::Repeat;  // along v
+};
+
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+
+// Storage is the bytes as the file gave them (4 bytes a texel, one contiguous block for all levels) rather than
+// linear floats: four times less memory and cache traffic, and a 256-entry table turns a byte into linear float
+// for either encoding at the cost of one load per channel. Mip levels are averaged in linear space.
+class Texture2D {
+public:
+    Texture2D() = default;
+    // An empty image gives an empty texture, which samples as opaque white.
+    explicit Texture2D(const Image<Rgba8>& image, TexelEncoding encoding = TexelEncoding::Linear, bool build_mips = true);
+
+    bool empty() const { return levels_.empty(); }
+    int width(int level = 0) const { return levels_[static_cast<std::size_t>(level)].width; }
+    int height(int level = 0) const { return levels_[static_cast<std::size_t>(level)].height; }
+    int level_count() const { return static_cast<int>(levels_.size()); }
+    TexelEncoding encoding() const { return encoding_; }
+
+    // One texel in storage coordinates (x right, y down from the top row), decoded to linear RGBA. Checked.
+    glm::vec4 texel(int level, int x, int y) const;
+    Rgba8 texel_bytes(int level, int x, int y) const;
+
+    // Level 0 with the sampler's filter (Trilinear reads level 0 here: no derivatives, no minification).
+    glm::vec4 sample(glm::vec2 uv, const Sampler& sampler) const;
+    // Explicit level of detail (0 = full size, fractional blends two levels for Trilinear; ignored otherwise).
+    glm::vec4 sample_lod(glm::vec2 uv, float lod, const Sampler& sampler) const;
+    // Level of detail from the screen-space derivatives of (u, v), as a GPU computes it from a 2x2 quad.
+    glm::vec4 sample_grad(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy, const Sampler& sampler) const;
+    // log2 of the longest texel-space footprint axis (the OpenGL 4.6 §8.14.1 approximation).
+    float lod_from_derivatives(glm::vec2 duv_dx, glm::vec2 duv_dy) const;
+
+private:
+    struct Level {
+        int width = 0, height = 0;
+        std::size_t offset = 0;  // first texel of the level in texels_
+    };
+
+    glm::vec4 decode(Rgba8 t) const;
+    glm::vec4 nearest(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
+    glm::vec4 bilinear(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
+
+    std::vector<Rgba8> texels_;
+    std::vector<Level> levels_;
+    const float* decode_table_ = nullptr;  // 256 entries: byte -> linear colour channel
+    TexelEncoding encoding_ = TexelEncoding::Linear;
+};
+
+}  // namespace raster
