@@ -1,4 +1,5 @@
 # app: scenes, loaders, the render loop shared by viewer and headless mode, the command line, the viewer.
+add_subdirectory(io)
 add_library(app_core
   camera.cpp
   cli.cpp
@@ -14,7 +15,7 @@ add_library(app_core
   trace.cpp
 )
 target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(app_core PUBLIC raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu_warnings)
+target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu_warnings)
 
 add_executable(rendu main.cpp)
 target_link_libraries(rendu PRIVATE app_core rendu_warnings)
