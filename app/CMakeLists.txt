@@ -8,9 +8,13 @@ add_library(app_core
   depth_image.cpp
   headless.cpp
   image_io.cpp
+  mesh_ops.cpp
+  model_loader.cpp
   render_2d.cpp
   render_3d.cpp
+  render_options.cpp
   renderer.cpp
+  scene_3d_json.cpp
   scene_json.cpp
   trace.cpp
 )
@@ -21,3 +25,10 @@ add_executable(rendu main.cpp)
 target_link_libraries(rendu PRIVATE app_core rendu_warnings)
 # backtrace_symbols needs the dynamic symbol table to name our own functions.
 set_target_properties(rendu PROPERTIES ENABLE_EXPORTS ON)
+
+# The viewer's step models build always (their tests run without GL); app_viewer only with RENDU_VIEWER and its packages.
+add_subdirectory(viewer)
+if(TARGET app_viewer)
+  target_link_libraries(rendu PRIVATE app_viewer)
+  target_compile_definitions(rendu PRIVATE RENDU_HAVE_VIEWER)
+endif()

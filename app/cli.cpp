@@ -15,18 +15,19 @@ namespace {
 constexpr const char* kDescription =
     "rendu: a CPU projective renderer, the OpenGL pipeline in plain C++ (lines, triangles, depth, projection,\n"
     "Phong lighting, textures).\n\n"
-    "  rendu [SCENE]                          open the viewer (the built-in scene without SCENE)\n"
+    "  rendu [SCENE]                          open the viewer (the built-in scene without SCENE); with no display,\n"
+    "                                         render it headless to rendu-out.png\n"
     "  rendu --frames 1 --out OUT.png SCENE   render one image without a window\n"
     "  rendu --frames N --out DIR SCENE       render N frames into DIR/frame_0000.png ...\n\n"
     "SCENE is a JSON scene (docs/scene.md). Exit status: 0 ok, 1 bad input or render failure, 2 bad usage.\n";
 
-std::pair<int, int> parse_size(const std::string& text) {
+std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size") {
     static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
     std::smatch m;
-    if (!std::regex_match(text, m, pattern)) throw UsageError("--size: expected WxH, e.g. 640x480, got '" + text + "'");
+    if (!std::regex_match(text, m, pattern)) throw UsageError(option + ": expected WxH, e.g. 640x480, got '" + text + "'");
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-        throw UsageError("--size: " + text + " outside 1x1.." + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
+        throw UsageError(option + ": " + text + " outside 1x1.." + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
     return {w, h};
 }
 
@@ -36,7 +37,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     Options o;
     CLI::App cli(kDescription, "rendu");
     cli.set_version_flag("--version", "rendu 0.1");
-    cli.add_option("scene", o.input, "Scene file (.json); default: the built-in scene")->check(CLI::ExistingFile);
+    cli.add_option("scene", o.input, "Scene (.json) or model file (.obj, .gltf, .glb); default: the built-in scene")->check(CLI::ExistingFile);
     cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
         ->check(CLI::Range(1, 100000));
     cli.add_option("--out", o.out, "Output: a .png or .ppm file when --frames is 1, otherwise a folder (created)");
@@ -53,6 +54,19 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("--ppm", o.ppm, "PPM flavour for .ppm outputs: ascii (P3, as the handout; default) or binary (P6)")
         ->transform(CLI::CheckedTransformer(ppm_kinds, CLI::ignore_case));
     cli.add_flag("-q,--quiet", o.quiet, "No progress or notes on stderr");
+    add_render_options(cli, o.render);
+    cli.add_option("--screenshot", o.screenshot, "Viewer: save the window, panels included, as PNG when it closes");
+    cli.add_option("--quit-after", o.quit_after, "Viewer: close after N frames (with --screenshot: the picture of frame N)")
+        ->check(CLI::Range(1, 10000000));
+    cli.add_option("--replay", o.replay, "Viewer: play the mouse, key and window events of a script (docs/viewer.md)")
+        ->check(CLI::ExistingFile);
+    const std::map<std::string, bool> on_off{{"on", true}, {"off", false}};
+    cli.add_option("--vsync", o.vsync, "Viewer: wait for the display's refresh, on (default) or off")
+        ->transform(CLI::CheckedTransformer(on_off, CLI::ignore_case));
+    cli.add_option("--scale", o.scale, "Viewer: resolution scale, CPU frame = window size times this (0.1 to 2, default 1)")
+        ->check(CLI::Range(0.1f, 2.0f));
+    std::string window;
+    cli.add_option("--window", window, "Viewer: window size WxH (default 1280x720)");
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -67,6 +81,11 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         throw UsageError(message);
     }
     if (!size.empty()) o.size = parse_size(size);
+    if (!window.empty()) o.window = parse_size(window, "--window");
+    const bool viewer_only = o.has_viewer_options() || cli.count("--vsync") > 0 || cli.count("--scale") > 0;
+    if (o.frames > 0 && viewer_only)
+        throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale and --window are for the viewer; drop --frames");
+    if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png or .ppm file");
     if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
     if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png or .ppm file");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "app/image_io.h"
+#include "app/render_options.h"
 
 #include <optional>
 #include <string>
@@ -20,6 +21,16 @@ struct Options {
     PpmEncoding ppm = PpmEncoding::Ascii;
     std::optional<std::pair<int, int>> size;
     bool quiet = false;
+    RenderOverrides render;
+    // The viewer's own options (only without --frames).
+    std::string screenshot;             // save the window (panels included) there when the viewer closes
+    int quit_after = 0;                 // close the viewer after N frames; 0 = when the user closes it
+    std::string replay;                 // input replay script (docs/viewer.md)
+    bool vsync = true;
+    float scale = 1.0f;                 // resolution scale: CPU frame = window framebuffer size times this
+    std::optional<std::pair<int, int>> window;  // window size; default 1280x720
+
+    bool has_viewer_options() const { return !screenshot.empty() || quit_after > 0 || !replay.empty() || window.has_value(); }
 };
 
 // Returns nullopt when --help or --version was printed.

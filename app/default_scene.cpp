@@ -1,31 +1,41 @@
 #include "app/default_scene.h"
 
-#include <cmath>
-#include <numbers>
+#include "app/mesh_ops.h"
+
+#include <glm/trigonometric.hpp>
 
 namespace app {
 
-// The handout's 2D chapters on one canvas: a dial of colour-interpolated lines in all octants, a colour triangle
-// and three depth-tested triangles crossing each other.
+// Procedural meshes only, so that it needs no file: a sphere inside a tilted torus, a cube beside them, on a plane.
 Scene default_scene() {
     Scene s;
-    s.width = 160;
-    s.height = 100;
-    s.background = {1.0f, 1.0f, 1.0f};
-    const glm::ivec2 centre{30, 50};
-    for (int i = 0; i < 16; ++i) {
-        const double a = 2.0 * std::numbers::pi * i / 16.0;
-        const glm::ivec2 tip{centre.x + static_cast<int>(std::lround(26 * std::cos(a))), centre.y + static_cast<int>(std::lround(26 * std::sin(a)))};
-        const float hue = static_cast<float>(i) / 16.0f;
-        s.draws.push_back(LineDraw{centre, tip, {0.0f, 0.0f, 0.0f}, {hue, 1.0f - hue, 0.5f}, {}});
-    }
-    s.draws.push_back(TriangleDraw{{glm::ivec2{95, 20}, {62, 80}, {70, 8}}, {raster::Color{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {}});
-    s.draws.push_back(TriangleDraw{{glm::ivec2{100, 15}, {155, 40}, {110, 90}}, {raster::Color{1, 0.6f, 0}, {1, 0.6f, 0}, {1, 0.6f, 0}},
-                                   std::array<float, 3>{-0.5f, 0.5f, 0.0f}});
-    s.draws.push_back(TriangleDraw{{glm::ivec2{150, 10}, {145, 92}, {98, 60}}, {raster::Color{0.2f, 0.4f, 1}, {0.2f, 0.4f, 1}, {0.2f, 0.4f, 1}},
-                                   std::array<float, 3>{0.6f, -0.4f, 0.1f}});
-    s.draws.push_back(TriangleDraw{{glm::ivec2{104, 85}, {128, 8}, {158, 75}}, {raster::Color{0.2f, 0.8f, 0.3f}, {0.2f, 0.8f, 0.3f}, {0.2f, 0.8f, 0.3f}},
-                                   std::array<float, 3>{0.0f, 0.7f, -0.6f}});
+    s.name = "built-in";
+    s.width = 960;
+    s.height = 540;
+    s.background = {0.08f, 0.09f, 0.11f};
+
+    Mesh sphere = make_uv_sphere(48, 96, 0.55f);
+    fill_color(sphere, {0.85f, 0.25f, 0.2f});
+    Mesh torus = make_torus(0.95f, 0.16f, 96, 32);
+    apply_rotation(torus, {1.0f, 0.0f, 0.0f}, glm::radians(70.0f));
+    apply_rotation(torus, {0.0f, 1.0f, 0.0f}, glm::radians(-25.0f));
+    fill_color(torus, {0.95f, 0.75f, 0.25f});
+    Mesh cube = make_cube(0.6f);
+    apply_rotation(cube, {0.0f, 1.0f, 0.0f}, glm::radians(30.0f));
+    apply_translation(cube, {1.75f, -0.7f, -0.3f});
+    fill_color(cube, {0.25f, 0.55f, 0.9f});
+    Mesh floor = make_plane(6.0f, 8);
+    apply_translation(floor, {0.0f, -1.0f, 0.0f});
+    fill_color(floor, {0.6f, 0.62f, 0.65f});
+    for (Mesh* m : {&sphere, &torus, &cube, &floor}) s.model.meshes.push_back(std::move(*m));
+
+    s.camera.azimuth_deg = 20.0f;
+    s.camera.elevation_deg = 18.0f;
+    s.camera.distance = 4.6f;
+    s.settings.shading = Shading::Phong;
+    s.settings.light.headlight = false;
+    s.settings.light.view_space = false;
+    s.settings.light.position = {3.0f, 4.0f, 5.0f};
     return s;
 }
 

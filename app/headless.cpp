@@ -4,12 +4,15 @@
 #include "app/depth_image.h"
 #include "app/error.h"
 #include "app/image_io.h"
-#include "app/render_2d.h"
+#include "app/mesh_ops.h"
+#include "app/model_loader.h"
+#include "app/renderer.h"
 #include "app/scene_json.h"
 #include "app/trace.h"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,8 +21,18 @@ namespace app {
 namespace fs = std::filesystem;
 
 Scene load_input(const Options& options) {
-    Scene scene = options.input.empty() ? default_scene() : load_scene(options.input);
+    Scene scene;
+    bool fit = false;
+    if (options.input.empty()) scene = default_scene();
+    else if (is_model_file(options.input)) {
+        scene.name = options.input;
+        scene.model = load_model(options.input);
+        fit = true;  // a bare model comes in any size: frame it
+    } else scene = load_scene(options.input);
+    if (options.render.fit) fit = *options.render.fit;
+    if (fit) auto_fit(scene.model);
     if (options.size) std::tie(scene.width, scene.height) = *options.size;
+    apply_overrides(options.render, scene);
     return scene;
 }
 
@@ -34,19 +47,42 @@ std::vector<std::string> run_headless(const Options& options) {
         if (ec || !fs::is_directory(options.out)) throw InputError(options.out + ": cannot create the output folder");
     }
     const bool show_progress = !options.quiet && options.frames > 1 && ::isatty(STDERR_FILENO);
+    for (const std::string& warning : scene.model.warnings)
+        if (!options.quiet) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
     std::vector<std::string> written;
+    std::vector<double> frame_ms;
+    FrameStats last;
+    raster::Framebuffer frame;
     for (int i = 0; i < options.frames; ++i) {
-        const Frame2D frame = render_2d(scene);
+        // N frames orbit the camera through 360 degrees.
+        CameraSettings camera = scene.camera;
+        camera.azimuth_deg += 360.0f * static_cast<float>(i) / static_cast<float>(options.frames);
+        last = render_frame(scene, camera, scene.settings, frame);
+        frame_ms.push_back(last.ms);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", i);
         const fs::path path = single_file ? fs::path(options.out) : fs::path(options.out) / name;
-        write_image(path, frame.color, options.ppm);
+        write_image(path, to_rgb8(frame.color), options.ppm);
         written.push_back(path.string());
-        if (!options.depth_out.empty() && i == 0)
-            write_image(options.depth_out, depth_to_image(frame.depth, options.depth_mapping, 0.1f, 20.0f), options.ppm);
+        if (!options.depth_out.empty() && i == 0) {
+            // The handout's 2D primitives keep NDC z; the 3D pipeline stores window depth, (z + 1) / 2.
+            raster::DepthImage ndc(frame.width(), frame.height());
+            for (std::size_t k = 0; k < ndc.size(); ++k) ndc.data()[k] = 2.0f * frame.depth.data()[k] - 1.0f;
+            write_image(options.depth_out, depth_to_image(ndc, options.depth_mapping, camera.near_plane, camera.far_plane), options.ppm);
+        }
         if (show_progress) std::fprintf(stderr, "\rrendu: frame %d/%d", i + 1, options.frames);
     }
     if (show_progress) std::fprintf(stderr, "\n");
+    if (options.render.stats) {
+        std::vector<double> sorted = frame_ms;
+        std::sort(sorted.begin(), sorted.end());
+        std::printf("{\"frames\": %d, \"width\": %d, \"height\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"triangles_in\": %llu, "
+                    "\"triangles_clipped\": %llu, \"triangles_culled\": %llu, \"triangles_drawn\": %llu, \"fragments_shaded\": %llu}\n",
+                    options.frames, frame.width(), frame.height(), sorted[sorted.size() / 2], sorted.front(),
+                    static_cast<unsigned long long>(last.triangles_in), static_cast<unsigned long long>(last.triangles_clipped),
+                    static_cast<unsigned long long>(last.triangles_culled), static_cast<unsigned long long>(last.triangles_drawn),
+                    static_cast<unsigned long long>(last.fragments_shaded));
+    }
     return written;
 }
 

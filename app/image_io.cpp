@@ -29,6 +29,16 @@ Rgb8Image to_rgb8(const raster::ColorImage& image) {
     return out;
 }
 
+Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image) {
+    Rgb8Image out{image.width(), image.height(), {}};
+    out.rgb.reserve(image.size() * 3);
+    for (std::size_t i = 0; i < image.size(); ++i) {
+        const raster::Rgba8& p = image.data()[i];
+        out.rgb.insert(out.rgb.end(), {p.r, p.g, p.b});
+    }
+    return out;
+}
+
 raster::ColorImage to_color_image(const Rgb8Image& image) {
     raster::ColorImage out(image.width, image.height);
     for (std::size_t i = 0; i < out.size(); ++i)

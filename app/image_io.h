@@ -19,6 +19,7 @@ struct Rgb8Image {
 };
 
 Rgb8Image to_rgb8(const raster::ColorImage& image);
+Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image);
 raster::ColorImage to_color_image(const Rgb8Image& image);
 
 // Format from the extension: .png, .ppm (P3 unless `ppm` says Binary). Throws InputError naming the path.

@@ -4,21 +4,44 @@
 #include "app/error.h"
 #include "app/headless.h"
 #include "raster/error.h"
+#ifdef RENDU_HAVE_VIEWER
+#include "app/viewer/viewer.h"
+#endif
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <string>
 
 namespace {
 
 int run_main_job(app::Options options) {
-    // The viewer arrives with its own issue; until then, and whenever there is no display, the main job renders the
-    // built-in scene headless and says where it went.
+    // The viewer when this build has one and a display answers; otherwise the built-in (or given) scene is rendered
+    // headless, and a note says why, so that `rendu` always produces a picture.
+    std::string no_viewer = "no viewer in this build";
+#ifdef RENDU_HAVE_VIEWER
+    no_viewer = "no display (DISPLAY and WAYLAND_DISPLAY are unset)";
+    if (app::viewer::display_available()) {
+        app::viewer::ViewerHooks hooks;
+        // Files opened from the viewer go through the same loading as the command line's SCENE.
+        hooks.load_scene = [options](const std::string& path) {
+            app::Options with_file = options;
+            with_file.input = path;
+            with_file.size.reset();
+            return app::load_input(with_file);
+        };
+        const auto outcome = app::viewer::run_viewer(options, app::load_input(options), hooks);
+        if (outcome.opened) return 0;
+        no_viewer = outcome.why_not;
+    }
+#endif
+    // A screenshot or a replay was asked of the viewer: a headless picture would silently answer another question.
+    if (options.has_viewer_options()) throw app::InputError("cannot open the viewer: " + no_viewer);
     options.frames = 1;
     options.out = "rendu-out.png";
     const auto written = app::run_headless(options);
     if (!options.quiet)
-        std::fprintf(stderr, "rendu: no viewer in this build; rendered the %s scene headless to %s\n",
+        std::fprintf(stderr, "rendu: %s; rendered the %s scene headless to %s\n", no_viewer.c_str(),
                      options.input.empty() ? "built-in" : options.input.c_str(), written.front().c_str());
     return 0;
 }

@@ -19,7 +19,10 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
         sized.width = frame.width();
         sized.height = frame.height();
         const Frame2D flat = render_2d(sized);
-        for (std::size_t i = 0; i < flat.color.size(); ++i) frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
+        for (std::size_t i = 0; i < flat.color.size(); ++i) {
+            frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
+            frame.depth.data()[i] = flat.depth.data()[i] * 0.5f + 0.5f;  // NDC z to window depth, as the 3D pipeline keeps it
+        }
     }
     if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame);
     stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,8 @@
 #include "app/scene_json.h"
 
 #include "app/error.h"
+#include "app/json_node.h"
+#include "app/scene_3d_json.h"
 #include "raster/bresenham.h"
 
 #include <nlohmann/json.hpp>
@@ -14,68 +16,6 @@ namespace app {
 namespace {
 
 using nlohmann::json;
-
-// A JSON value with the key path that led to it, so that every error says where it is.
-class Node {
-public:
-    Node(const json& value, std::string path, const std::string& file) : value_(value), path_(std::move(path)), file_(file) {}
-
-    [[noreturn]] void fail(const std::string& problem) const {
-        throw InputError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + problem);
-    }
-    const json& value() const { return value_; }
-    bool has(const char* key) const { return value_.contains(key); }
-
-    Node at(const char* key) const {
-        if (!value_.contains(key)) fail(std::string("missing key '") + key + "'");
-        return child(key);
-    }
-    Node child(const char* key) const { return {value_.at(key), path_.empty() ? key : path_ + "." + key, file_}; }
-    Node item(std::size_t i) const { return {value_.at(i), path_ + "[" + std::to_string(i) + "]", file_}; }
-
-    void expect_object(std::initializer_list<const char*> allowed) const {
-        if (!value_.is_object()) fail("expected an object");
-        const std::set<std::string> names(allowed.begin(), allowed.end());
-        for (const auto& [key, ignored] : value_.items())
-            if (!names.count(key)) fail("unknown key '" + key + "'");
-    }
-    std::size_t array_size(std::size_t min, std::size_t max, const char* what) const {
-        if (!value_.is_array() || value_.size() < min || value_.size() > max) fail(std::string("expected ") + what);
-        return value_.size();
-    }
-    float number() const {
-        if (!value_.is_number()) fail("expected a number");
-        const double v = value_.get<double>();
-        if (!std::isfinite(v) || std::abs(v) > 3.0e38) fail("number out of range");
-        return static_cast<float>(v);
-    }
-    int integer(long lo, long hi) const {
-        if (!value_.is_number()) fail("expected an integer");
-        const double v = value_.get<double>();
-        if (v != std::floor(v)) fail("expected an integer, got " + value_.dump());
-        if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-            fail(value_.dump() + " outside " + std::to_string(lo) + ".." + std::to_string(hi));
-        return static_cast<int>(v);
-    }
-    raster::Color color() const {
-        array_size(3, 3, "a colour [r, g, b]");
-        return {item(0).number(), item(1).number(), item(2).number()};
-    }
-    glm::ivec2 pixel() const {
-        array_size(2, 2, "a point [x, y] in pixels");
-        constexpr long m = raster::kMaxClassicCoordinate;
-        return {item(0).integer(-m, m), item(1).integer(-m, m)};
-    }
-    std::array<glm::ivec2, 3> three_pixels() const {
-        array_size(3, 3, "3 points [[x, y], [x, y], [x, y]]");
-        return {item(0).pixel(), item(1).pixel(), item(2).pixel()};
-    }
-
-private:
-    const json& value_;
-    std::string path_;
-    const std::string& file_;
-};
 
 PointDraw parse_point(const Node& n) {
     n.expect_object({"p", "c", "z"});
@@ -142,7 +82,8 @@ Scene parse_scene(std::string_view text, const std::string& name) {
         throw InputError(name + ": " + message);
     }
     const Node root(document, "", name);
-    root.expect_object({"size", "background", "draw"});
+    root.expect_object({"size", "background", "draw", "meshes", "camera", "projection", "light", "material", "shading", "view",
+                        "rasterizer", "cull", "threads", "terms", "perspective_correct", "depth_view", "fit", "wireframe_color"});
     Scene scene;
     scene.name = name;
     if (root.has("size")) {
@@ -157,6 +98,7 @@ Scene parse_scene(std::string_view text, const std::string& name) {
         if (!draws.value().is_array()) draws.fail("expected a list of primitives");
         for (std::size_t i = 0; i < draws.value().size(); ++i) scene.draws.push_back(parse_draw(draws.item(i)));
     }
+    parse_scene_3d(root, std::filesystem::path(name).parent_path(), scene);
     return scene;
 }
 

@@ -51,7 +51,7 @@ ClipVertex<N> clip_intersection(const ClipVertex<N>& inside, double d_inside, co
     const double t = d_inside / (d_inside - d_outside);
     ClipVertex<N> r;
     for (int c = 0; c < 4; ++c)
-        r.pos[c] = static_cast<float>(static_cast<double>(inside.pos[c]) + t * (static_cast<double>(outside.pos[c]) - inside.pos[c]));
+        r.pos[c] = static_cast<float>(double{inside.pos[c]} + t * (double{outside.pos[c]} - double{inside.pos[c]}));
     const float tf = static_cast<float>(t);
     for (int i = 0; i < N; ++i) r.v[i] = inside.v[i] + tf * (outside.v[i] - inside.v[i]);
     return r;

@@ -141,9 +141,11 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
             const glm::vec4& p = poly[i].pos;
             if (!(p.w > 0.0f)) { usable = false; break; }
             const double inv_w = 1.0 / static_cast<double>(p.w);
-            win[i] = {(p.x * inv_w + 1.0) * 0.5 * width, (1.0 - p.y * inv_w) * 0.5 * height,
-                      static_cast<float>(p.z * inv_w * 0.5 + 0.5), static_cast<float>(inv_w)};
-            for (int k = 0; k < N; ++k) vary[i][k] = kPerspective ? static_cast<float>(poly[i].v[k] * inv_w) : poly[i].v[k];
+            const double x = p.x, y = p.y, z = p.z;
+            win[i] = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
+                      static_cast<float>(inv_w)};
+            for (int k = 0; k < N; ++k)
+                vary[i][k] = kPerspective ? static_cast<float>(static_cast<double>(poly[i].v[k]) * inv_w) : poly[i].v[k];
         }
         if (!usable) continue;
 
@@ -164,10 +166,11 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
                 area = (w3[1].x - w3[0].x) * (w3[2].y - w3[0].y) - (w3[1].y - w3[0].y) * (w3[2].x - w3[0].x);
             }
             if (area == 0.0 || std::isnan(area)) continue;
-            const bool front = area > 0.0;
+            // Counter-clockwise in OpenGL's y-up window is counter-clockwise on screen too: a negative area in y-down.
+            const bool front = area < 0.0;
             if (!front && state.cull == Cull::Back) { any_culled = true; continue; }
             unsigned mask = edge_mask;
-            if (!front) {  // make it clockwise on screen: (v0, v2, v1) swaps edges 0 and 2
+            if (front) {  // the rasterizer wants positive area: (v0, v2, v1), which swaps edges 0 and 2
                 std::swap(id[1], id[2]);
                 std::swap(w3[1], w3[2]);
                 std::swap(classic_p[1], classic_p[2]);

@@ -53,10 +53,11 @@ struct TriangleSetup {
     unsigned edge_mask = 7;                              // edges of the original polygon (wireframe draws these)
 };
 
-inline std::int64_t snap(double window_coordinate) { return std::llround(window_coordinate * kSubpixelScale); }
+// Round to nearest, ties to even (llrint in the default rounding mode), as llvmpipe snaps.
+inline std::int64_t snap(double window_coordinate) { return std::llrint(window_coordinate * kSubpixelScale); }
 
-// 2 x the signed area of the snapped triangle; > 0 when it runs clockwise on screen, i.e. counter-clockwise in OpenGL's
-// y-up window space: the front face.
+// 2 x the signed area of the snapped triangle in y-down window space: > 0 when it runs clockwise on screen. A front
+// face (counter-clockwise, as OpenGL sees it) is negative and is reordered before setup.
 inline std::int64_t doubled_area(const std::array<std::int64_t, 3>& X, const std::array<std::int64_t, 3>& Y) {
     return (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
 }
@@ -68,7 +69,7 @@ inline Plane make_plane(const std::array<double, 3>& x, const std::array<double,
     return {static_cast<float>(f[0] - a * x[0] - b * y[0]), static_cast<float>(a), static_cast<float>(b)};
 }
 
-// Builds the setup of a triangle whose vertices run clockwise on screen (positive doubled area) or returns false when
+// Builds the setup of a triangle whose vertices run clockwise on screen (positive doubled area), or returns false when
 // it covers no pixel centre of `viewport`. `vary` holds the three vertices' interpolated values (v/w when perspective).
 template <int N>
 bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::array<float, N>, 3>& vary,

@@ -1,2 +1,22 @@
+# rendu's test suite: one GoogleTest executable per folder (one .cpp per topic), the golden images of the asset
+# scenes, and the command-line end-to-end script. Everything runs through ctest.
 include(GoogleTest)
+
+# The handout's seed data lives beside the clone (../shared, the same layout in CI). Only the tests that compare
+# with its reference images read it; they skip, saying why, when it is missing, and nothing else needs it.
+set(RENDU_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
+if(NOT EXISTS "${RENDU_SHARED_DIR}/seed_data")
+  message(STATUS "tests: ${RENDU_SHARED_DIR}/seed_data not found; tests that compare with the handout's images will skip")
+  set(RENDU_SHARED_DIR "")
+endif()
+
+add_subdirectory(raster)
+add_subdirectory(app)
+
+add_test(NAME cli_end_to_end
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_end_to_end.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
+add_subdirectory(glref)
+add_subdirectory(pipeline)
 add_subdirectory(io)
+add_subdirectory(viewer)

@@ -57,7 +57,9 @@ TEST(Clipping, OneVertexBehindTheCameraIsCutAtTheNearPlane) {
     // Every drawn fragment is in front of the near plane: interpolated view depth >= near.
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x)
-            if (fb.depth(x, y) < 1.0f) EXPECT_GE(fb.color(x, y).r, static_cast<int>(std::floor(255 * 0.5f / 64)));
+            if (fb.depth(x, y) < 1.0f) {
+                EXPECT_GE(fb.color(x, y).r, static_cast<int>(std::floor(255 * 0.5f / 64)));
+            }
     // The cut preserves the part in front: the bottom rows below the visible vertices are covered.
     EXPECT_LT(fb.depth(32, 60), 1.0f);
 }

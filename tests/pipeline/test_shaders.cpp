@@ -1,4 +1,5 @@
 // Shaders called directly on known inputs, against the handout's formula written out by hand.
+#include "raster/draw.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
@@ -75,4 +76,31 @@ TEST(Shaders, VaryingCountsArePaidOnlyForWhatIsUsed) {
     EXPECT_EQ(raster::kFloatCount<shaders::GouraudShader<shaders::Albedo::Uniform>::Varyings>, 3);
     EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings>), 6);
     EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Blinn>::Varyings>), 9);
+}
+
+TEST(Culling, CounterClockwiseInOpenGLIsTheFrontFace) {
+    struct Tri {
+        struct Varyings {};
+        std::vector<glm::vec4> clip;
+        raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
+        glm::vec3 fragment(const Varyings&, const raster::FragmentInput& f) const { return glm::vec3(f.front_facing ? 1.0f : 0.5f); }
+    } s{{{-0.5f, -0.5f, 0, 1}, {0.5f, -0.5f, 0, 1}, {0.0f, 0.5f, 0, 1}}};  // counter-clockwise with y up
+    for (const bool reversed : {false, true}) {
+        raster::Framebuffer fb(16, 16);
+        fb.clear(glm::vec3(0.0f));
+        const std::vector<glm::uvec3> tris = {reversed ? glm::uvec3(0, 2, 1) : glm::uvec3(0, 1, 2)};
+        raster::DrawState state;  // culls back faces
+        for (const auto r : {raster::Rasterizer::Halfspace, raster::Rasterizer::Scanline}) {
+            state.rasterizer = r;
+            fb.clear(glm::vec3(0.0f));
+            const raster::DrawStats st = raster::draw(s, 3, tris, state, fb);
+            EXPECT_EQ(st.triangles_drawn, reversed ? 0u : 1u);
+            EXPECT_EQ(st.triangles_culled, reversed ? 1u : 0u);
+            EXPECT_EQ(fb.color(8, 8).r, reversed ? 0 : 255);
+        }
+        state.cull = raster::Cull::None;
+        fb.clear(glm::vec3(0.0f));
+        raster::draw(s, 3, tris, state, fb);
+        EXPECT_EQ(fb.color(8, 8).r, reversed ? 128 : 255);
+    }
 }

@@ -1,0 +1,32 @@
+#include "app/model_loader.h"
+
+#include "app/error.h"
+#include "app/io/obj_loader.h"
+#include "app/mesh_ops.h"
+
+#include <algorithm>
+
+namespace app {
+
+static std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+bool is_model_file(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".obj" || ext == ".gltf" || ext == ".glb";
+}
+
+Model load_model(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    Model model;
+    if (ext == ".obj") model = load_obj(path);
+    else throw InputError(path.string() + ": unsupported model format '" + ext + "' (use .obj; glTF support is being added)");
+    for (Mesh& mesh : model.meshes)
+        if (mesh.normals.size() != mesh.positions.size() && !mesh.triangles.empty()) compute_normals(mesh);
+    return model;
+}
+
+}  // namespace app

@@ -1,0 +1,88 @@
+#include "app/render_options.h"
+
+#include "app/error.h"
+#include "app/scene.h"
+#include "app/scene_3d_json.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace app {
+namespace {
+
+template <class E>
+std::map<std::string, E> names_of(const std::map<std::string, E>& m) { return m; }
+
+glm::vec3 parse_triple(const std::string& text, const char* option) {
+    std::istringstream in(text);
+    glm::vec3 v;
+    char c1 = 0, c2 = 0;
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || !in.eof() || !std::isfinite(v.x) || !std::isfinite(v.y) ||
+        !std::isfinite(v.z))
+        throw UsageError(std::string(option) + ": expected three numbers X,Y,Z, got '" + text + "'");
+    return v;
+}
+
+}  // namespace
+
+void add_render_options(CLI::App& cli, RenderOverrides& o) {
+    const char* group = "Rendering (each also a scene key; the command line wins)";
+    cli.add_option("--shading", o.shading, "unlit, flat, gouraud (Phong per vertex), phong (per fragment) or blinn")
+        ->transform(CLI::CheckedTransformer(names_of(shading_names()), CLI::ignore_case))->group(group);
+    cli.add_option("--view", o.view, "shaded, wireframe, shaded+wireframe, depth, normals or overdraw")
+        ->transform(CLI::CheckedTransformer(names_of(view_names()), CLI::ignore_case))->group(group);
+    cli.add_option("--raster", o.rasterizer, "halfspace (default: OpenGL's rules) or scanline (the handout's algorithm)")
+        ->transform(CLI::CheckedTransformer(names_of(rasterizer_names()), CLI::ignore_case))->group(group);
+    cli.add_option("--cull", o.cull_back, "back (default) or none")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"back", true}, {"none", false}}, CLI::ignore_case))->group(group);
+    cli.add_option("--threads", o.threads, "Rasterizer threads; 0 = one per core (default)")->check(CLI::Range(0, 256))->group(group);
+    cli.add_option("--camera", o.camera, "Orbit camera AZ,EL,DIST: azimuth and elevation in degrees, distance")->group(group);
+    cli.add_option("--fov", o.fov, "Vertical field of view in degrees (default 60)")->check(CLI::Range(0.01f, 179.0f))->group(group);
+    cli.add_option("--near", o.near_plane, "Near plane distance (default 0.1)")->check(CLI::Range(1e-6f, 1e9f))->group(group);
+    cli.add_option("--far", o.far_plane, "Far plane distance (default 100)")->check(CLI::Range(1e-6f, 1e30f))->group(group);
+    cli.add_option("--light", o.light, "Point light X,Y,Z in view space (default: a headlight at the eye)")->group(group);
+    cli.add_option("--ka", o.ka, "Ambient coefficient (default 0.2)")->check(CLI::Range(0.0f, 1e3f))->group(group);
+    cli.add_option("--kd", o.kd, "Diffuse coefficient (default 0.8)")->check(CLI::Range(0.0f, 1e3f))->group(group);
+    cli.add_option("--ks", o.ks, "Specular coefficient (default 0.6)")->check(CLI::Range(0.0f, 1e3f))->group(group);
+    cli.add_option("--shininess", o.shininess, "Specular exponent (default 128)")->check(CLI::Range(0.0f, 1e4f))->group(group);
+    cli.add_option("--fit", o.fit, "Centre the model and scale it to radius 1 (default: on for a bare model file)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}, CLI::ignore_case))
+        ->expected(0, 1)->default_str("on")->group(group);
+    cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
+        ->group(group);
+}
+
+void apply_overrides(const RenderOverrides& o, Scene& scene) {
+    RenderSettings& s = scene.settings;
+    CameraSettings& c = scene.camera;
+    if (o.shading) s.shading = *o.shading;
+    if (o.view) s.view = *o.view;
+    if (o.rasterizer) s.rasterizer = *o.rasterizer;
+    if (o.cull_back) s.cull_back = *o.cull_back;
+    if (o.threads) s.threads = *o.threads;
+    if (!o.camera.empty()) {
+        const glm::vec3 v = parse_triple(o.camera, "--camera");
+        if (v.y < -90.0f || v.y > 90.0f || !(v.z > 0.0f)) throw UsageError("--camera: elevation must be in -90..90 and distance > 0");
+        c.look_at_eye.reset();
+        c.azimuth_deg = v.x;
+        c.elevation_deg = v.y;
+        c.distance = v.z;
+    }
+    if (o.fov) c.fov_deg = *o.fov;
+    if (o.near_plane) c.near_plane = *o.near_plane;
+    if (o.far_plane) c.far_plane = *o.far_plane;
+    if (!(c.far_plane > c.near_plane)) throw UsageError("--far must be greater than --near");
+    if (!o.light.empty()) {
+        s.light.headlight = false;
+        s.light.view_space = true;
+        s.light.position = parse_triple(o.light, "--light");
+    }
+    if (o.ka) s.phong.ka = *o.ka;
+    if (o.kd) s.phong.kd = *o.kd;
+    if (o.ks) s.phong.ks = *o.ks;
+    if (o.shininess) s.phong.shininess = *o.shininess;
+}
+
+}  // namespace app

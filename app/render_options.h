@@ -1,0 +1,34 @@
+// The command-line options that set render settings. Each is also a scene key (docs/scene.md); given on the command
+// line, it wins over the scene.
+#pragma once
+
+#include "app/render_settings.h"
+
+#include <optional>
+#include <string>
+
+namespace CLI { class App; }
+
+namespace app {
+
+struct Scene;
+
+struct RenderOverrides {
+    std::optional<Shading> shading;
+    std::optional<ViewMode> view;
+    std::optional<RasterizerKind> rasterizer;
+    std::optional<bool> cull_back;
+    std::optional<int> threads;
+    std::string camera;  // "AZ,EL,DIST"
+    std::optional<float> fov, near_plane, far_plane;
+    std::string light;   // "X,Y,Z" in view space
+    std::optional<float> ka, kd, ks, shininess;
+    std::optional<bool> fit;
+    bool stats = false;
+};
+
+void add_render_options(CLI::App& cli, RenderOverrides& o);
+// Throws UsageError for a malformed value (e.g. --camera 1,2).
+void apply_overrides(const RenderOverrides& o, Scene& scene);
+
+}  // namespace app

@@ -1,0 +1,152 @@
+#include "app/scene_3d_json.h"
+
+#include "app/mesh_ops.h"
+#include "app/model_loader.h"
+
+#include <glm/trigonometric.hpp>
+
+namespace app {
+
+const std::map<std::string, Shading>& shading_names() {
+    static const std::map<std::string, Shading> names{
+        {"unlit", Shading::Unlit}, {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}, {"blinn", Shading::Blinn}};
+    return names;
+}
+const std::map<std::string, ViewMode>& view_names() {
+    static const std::map<std::string, ViewMode> names{{"shaded", ViewMode::Shaded},       {"wireframe", ViewMode::Wireframe},
+                                                       {"shaded+wireframe", ViewMode::ShadedWireframe},
+                                                       {"depth", ViewMode::Depth},         {"normals", ViewMode::Normals},
+                                                       {"overdraw", ViewMode::Overdraw}};
+    return names;
+}
+const std::map<std::string, RasterizerKind>& rasterizer_names() {
+    static const std::map<std::string, RasterizerKind> names{{"halfspace", RasterizerKind::Halfspace}, {"scanline", RasterizerKind::Scanline}};
+    return names;
+}
+
+namespace {
+
+Model builtin_mesh(const Node& n) {
+    static const std::map<std::string, int> kinds{{"sphere", 0}, {"cube", 1}, {"plane", 2}, {"torus", 3}};
+    Model model;
+    model.source = "built-in";
+    switch (n.choice(kinds)) {
+        case 0: model.meshes.push_back(make_uv_sphere(32, 64)); break;
+        case 1: model.meshes.push_back(make_cube()); break;
+        case 2: model.meshes.push_back(make_plane()); break;
+        default: model.meshes.push_back(make_torus()); break;
+    }
+    return model;
+}
+
+// One entry of "meshes": a built-in or a file, then the handout's mesh operations in the order they are written
+// here: fit, scale, rotate, translate; then the colour.
+void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& scene) {
+    n.expect_object({"builtin", "file", "fit", "scale", "rotate", "translate", "color"});
+    if (n.has("builtin") == n.has("file")) n.fail("give exactly one of 'builtin' or 'file'");
+    Model model;
+    if (n.has("builtin")) model = builtin_mesh(n.at("builtin"));
+    else {
+        const Node file = n.at("file");
+        if (!file.value().is_string()) file.fail("expected a file path");
+        std::filesystem::path path = file.value().get<std::string>();
+        if (path.is_relative()) path = base_dir / path;
+        model = load_model(path);
+    }
+    Mesh mesh = flatten(model);
+    if (n.has("fit") && n.at("fit").boolean()) auto_fit(mesh);
+    if (n.has("scale")) {
+        const Node s = n.at("scale");
+        if (s.value().is_number()) apply_scale(mesh, s.number());
+        else apply_scale(mesh, s.vec3());
+    }
+    if (n.has("rotate")) {
+        const Node r = n.at("rotate");
+        r.expect_object({"axis", "degrees"});
+        apply_rotation(mesh, r.at("axis").vec3(), glm::radians(r.at("degrees").number()));
+    }
+    if (n.has("translate")) apply_translation(mesh, n.at("translate").vec3());
+    if (n.has("color")) fill_color(mesh, n.at("color").color());
+    int material = -1;
+    if (mesh.material >= 0 && mesh.material < static_cast<int>(model.materials.size())) {
+        scene.model.materials.push_back(model.materials[static_cast<std::size_t>(mesh.material)]);
+        material = static_cast<int>(scene.model.materials.size()) - 1;
+    }
+    mesh.material = material;
+    for (std::string& w : model.warnings) scene.model.warnings.push_back(std::move(w));
+    scene.model.meshes.push_back(std::move(mesh));
+}
+
+void parse_camera(const Node& n, CameraSettings& camera) {
+    n.expect_object({"orbit", "eye", "target", "up"});
+    if (n.has("orbit") && n.has("eye")) n.fail("give either 'orbit' or 'eye', not both");
+    if (n.has("orbit")) {
+        const Node o = n.at("orbit");
+        o.array_size(3, 3, "[azimuth degrees, elevation degrees, distance]");
+        camera.azimuth_deg = o.item(0).number();
+        camera.elevation_deg = o.item(1).number_in(-90.0f, 90.0f);
+        camera.distance = o.item(2).number_in(1e-6f, 1e9f);
+    }
+    if (n.has("eye")) camera.look_at_eye = n.at("eye").vec3();
+    if (n.has("target")) camera.target = n.at("target").vec3();
+    if (n.has("up")) camera.up = n.at("up").vec3();
+}
+
+void parse_projection(const Node& n, CameraSettings& camera) {
+    n.expect_object({"fov", "near", "far", "orthographic", "height"});
+    if (n.has("fov")) camera.fov_deg = n.at("fov").number_in(0.01f, 179.0f);
+    if (n.has("near")) camera.near_plane = n.at("near").number_in(1e-6f, 1e9f);
+    if (n.has("far")) camera.far_plane = n.at("far").number_in(1e-6f, 1e30f);
+    if (n.has("orthographic")) camera.perspective = !n.at("orthographic").boolean();
+    if (n.has("height")) camera.ortho_height = n.at("height").number_in(1e-6f, 1e9f);
+    if (!(camera.far_plane > camera.near_plane)) n.fail("far must be greater than near");
+}
+
+}  // namespace
+
+void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Scene& scene) {
+    RenderSettings& s = scene.settings;
+    if (root.has("meshes")) {
+        const Node meshes = root.at("meshes");
+        if (!meshes.value().is_array()) meshes.fail("expected a list of meshes");
+        for (std::size_t i = 0; i < meshes.value().size(); ++i) parse_mesh(meshes.item(i), base_dir, scene);
+    }
+    if (root.has("camera")) parse_camera(root.at("camera"), scene.camera);
+    if (root.has("projection")) parse_projection(root.at("projection"), scene.camera);
+    if (root.has("light")) {
+        const Node l = root.at("light");
+        l.expect_object({"position", "space", "color"});
+        if (l.has("position")) {
+            s.light.headlight = false;
+            s.light.position = l.at("position").vec3();
+        }
+        if (l.has("space")) s.light.view_space = l.at("space").choice(std::map<std::string, bool>{{"view", true}, {"world", false}});
+        if (l.has("color")) s.light.color = l.at("color").color();
+    }
+    if (root.has("material")) {
+        const Node m = root.at("material");
+        m.expect_object({"ka", "kd", "ks", "shininess"});
+        if (m.has("ka")) s.phong.ka = m.at("ka").number_in(0.0f, 1e3f);
+        if (m.has("kd")) s.phong.kd = m.at("kd").number_in(0.0f, 1e3f);
+        if (m.has("ks")) s.phong.ks = m.at("ks").number_in(0.0f, 1e3f);
+        if (m.has("shininess")) s.phong.shininess = m.at("shininess").number_in(0.0f, 1e4f);
+    }
+    if (root.has("terms")) {
+        const Node t = root.at("terms");
+        t.expect_object({"ambient", "diffuse", "specular"});
+        if (t.has("ambient")) s.terms.ambient = t.at("ambient").boolean();
+        if (t.has("diffuse")) s.terms.diffuse = t.at("diffuse").boolean();
+        if (t.has("specular")) s.terms.specular = t.at("specular").boolean();
+    }
+    if (root.has("shading")) s.shading = root.at("shading").choice(shading_names());
+    if (root.has("view")) s.view = root.at("view").choice(view_names());
+    if (root.has("rasterizer")) s.rasterizer = root.at("rasterizer").choice(rasterizer_names());
+    if (root.has("cull")) s.cull_back = root.at("cull").choice(std::map<std::string, bool>{{"back", true}, {"none", false}});
+    if (root.has("threads")) s.threads = root.at("threads").integer(0, 256);
+    if (root.has("perspective_correct")) s.perspective_correct = root.at("perspective_correct").boolean();
+    if (root.has("depth_view"))
+        s.depth_view = root.at("depth_view").choice(std::map<std::string, DepthView>{{"linear", DepthView::Linear}, {"handout", DepthView::Handout}});
+    if (root.has("wireframe_color")) s.wireframe_color = root.at("wireframe_color").color();
+}
+
+}  // namespace app

@@ -1,0 +1,117 @@
+#include "app/viewer/overlays.h"
+
+#include "app/viewer/camera_control.h"
+#include "app/viewer/scanline_steps.h"
+#include "raster/triangle_scanline.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace app::viewer {
+namespace {
+
+ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
+
+}  // namespace
+
+void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
+                 const glm::ivec2& pixel) {
+    if (!frame.color.contains(pixel.x, pixel.y) || !frame.depth.contains(pixel.x, pixel.y)) return;
+    (void)placement;
+    const raster::Rgba8 c = frame.color(pixel.x, pixel.y);
+    const float d = frame.depth(pixel.x, pixel.y);
+    ImGui::BeginTooltip();
+    ImGui::Text("pixel (%d, %d)  rgb %u %u %u", pixel.x, pixel.y, unsigned{c.r}, unsigned{c.g}, unsigned{c.b});
+    if (d >= 1.0f) {
+        ImGui::Text("depth 1 (cleared: nothing drawn here)");
+    } else {
+        ImGui::Text("depth %.6f  NDC z %.6f", static_cast<double>(d), static_cast<double>(ndc_z_from_depth(d)));
+        ImGui::Text("view distance %.4f  (near %.3g, far %.3g)", static_cast<double>(view_distance_from_depth(d, camera)),
+                    static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
+    }
+    ImGui::EndTooltip();
+}
+
+void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& placement, const glm::ivec2& pixel) {
+    const auto& p = triangle.p;
+    const raster::TriangleScanline<raster::Color> table(p[0], p[1], p[2], triangle.c[0], triangle.c[1], triangle.c[2], 0,
+                                                        placement.frame.y - 1);
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const float cell = placement.pixel_size();
+    const ColorRow* hovered = nullptr;
+    for (const ColorRow& row : table) {
+        const glm::vec2 a = placement.to_window({static_cast<float>(row.left.coordinate.x), static_cast<float>(row.y)});
+        const glm::vec2 b = placement.to_window({static_cast<float>(row.right.coordinate.x) + 1.0f, static_cast<float>(row.y) + 1.0f});
+        const bool is_hovered = row.y == pixel.y;
+        if (is_hovered) hovered = &row;
+        // Every other row a little darker, so that neighbouring spans stay apart when pixels are small.
+        const ImU32 bar = is_hovered ? IM_COL32(255, 255, 0, 150) : (row.y % 2 ? IM_COL32(0, 0, 0, 70) : IM_COL32(255, 255, 255, 70));
+        draw->AddRectFilled(im(a), im(b), bar);
+        if (cell >= 3.0f) {
+            draw->AddRect(im(a), im(a + glm::vec2(cell)), IM_COL32(255, 0, 255, 255));
+            draw->AddRect(im(b - glm::vec2(cell)), im(b), IM_COL32(0, 255, 255, 255));
+        }
+    }
+    for (int e = 0; e < 3; ++e) {
+        const glm::vec2 a = placement.to_window(glm::vec2(p[e]) + 0.5f), b = placement.to_window(glm::vec2(p[(e + 1) % 3]) + 0.5f);
+        draw->AddLine(im(a), im(b), IM_COL32(255, 255, 255, 200), 1.0f);
+    }
+    ImGui::BeginTooltip();
+    ImGui::Text("%s: (%d, %d) (%d, %d) (%d, %d), %zu rows", triangle.label.c_str(), p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y,
+                table.size());
+    if (hovered) {
+        const raster::Color& l = hovered->left.parameter;
+        const raster::Color& r = hovered->right.parameter;
+        ImGui::Text("row y = %d: left x = %d, right x = %d (%d pixels)", hovered->y, hovered->left.coordinate.x,
+                    hovered->right.coordinate.x, hovered->right.coordinate.x - hovered->left.coordinate.x + 1);
+        ImGui::ColorButton("##left", ImVec4(l.r, l.g, l.b, 1.0f));
+        ImGui::SameLine();
+        ImGui::Text("left (%.3f, %.3f, %.3f)", static_cast<double>(l.r), static_cast<double>(l.g), static_cast<double>(l.b));
+        ImGui::ColorButton("##right", ImVec4(r.r, r.g, r.b, 1.0f));
+        ImGui::SameLine();
+        ImGui::Text("right (%.3f, %.3f, %.3f)", static_cast<double>(r.r), static_cast<double>(r.g), static_cast<double>(r.b));
+    }
+    ImGui::TextDisabled("T: open it in the scanline step view");
+    ImGui::EndTooltip();
+}
+
+void axes_overlay(const CameraSettings& camera, const glm::vec2& centre, float length) {
+    // The view's right and up vectors; a world axis shows as its components along them (screen y points down).
+    glm::vec3 to_eye, right, up;
+    if (camera.look_at_eye && glm::length(*camera.look_at_eye - camera.target) > 0.0f) {
+        to_eye = glm::normalize(*camera.look_at_eye - camera.target);
+        right = glm::cross(camera.up, to_eye);
+        right = glm::length(right) > 0.0f ? glm::normalize(right) : glm::vec3(1.0f, 0.0f, 0.0f);
+        up = glm::cross(to_eye, right);
+    } else {
+        const float az = glm::radians(camera.azimuth_deg), el = glm::radians(camera.elevation_deg);
+        to_eye = {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+        right = {std::cos(az), 0.0f, -std::sin(az)};
+        up = glm::cross(to_eye, right);
+    }
+    struct Axis {
+        glm::vec3 direction;
+        ImU32 color;
+        const char* name;
+    };
+    std::array<Axis, 3> axes = {{{{1, 0, 0}, IM_COL32(230, 60, 60, 255), "X"},
+                                 {{0, 1, 0}, IM_COL32(60, 200, 60, 255), "Y"},
+                                 {{0, 0, 1}, IM_COL32(70, 110, 255, 255), "Z"}}};
+    // Farthest first, so that the axis pointing at the viewer is drawn on top.
+    std::sort(axes.begin(), axes.end(),
+              [&](const Axis& a, const Axis& b) { return glm::dot(a.direction, to_eye) < glm::dot(b.direction, to_eye); });
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    draw->AddCircleFilled(im(centre), length * 1.25f, IM_COL32(0, 0, 0, 90));
+    for (const Axis& axis : axes) {
+        const glm::vec2 tip = centre + length * glm::vec2(glm::dot(axis.direction, right), -glm::dot(axis.direction, up));
+        draw->AddLine(im(centre), im(tip), axis.color, 2.0f);
+        draw->AddText(im(tip + glm::vec2(-3.0f, -7.0f)), axis.color, axis.name);
+    }
+}
+
+}  // namespace app::viewer

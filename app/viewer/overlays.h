@@ -1,0 +1,23 @@
+// Overlays drawn with ImGui over the CPU frame: the depth probe (depth under the cursor, raw and linearised), the
+// scanline overlay (the spans of the triangle under the cursor) and the world axes seen from the camera.
+#pragma once
+
+#include "app/render_settings.h"
+#include "app/viewer/frame_placement.h"
+#include "app/viewer/triangle_pick.h"
+#include "raster/framebuffer.h"
+
+#include <glm/vec2.hpp>
+
+namespace app::viewer {
+
+// A tooltip at the cursor with the pixel, its colour and its depth.
+void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
+                 const glm::ivec2& pixel);
+// Draws the triangle's scanline table over the frame: one bar per row from its left to its right end, the ends
+// marked, the row under the cursor highlighted and described in a tooltip.
+void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& placement, const glm::ivec2& pixel);
+// X (red), Y (green), Z (blue) as the camera sees them, centred at `centre` (window coordinates).
+void axes_overlay(const CameraSettings& camera, const glm::vec2& centre, float length);
+
+}  // namespace app::viewer

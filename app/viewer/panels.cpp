@@ -1,0 +1,290 @@
+// [SECTION] helpers, camera, lighting, shading, view, pipeline, stats, file, warnings
+#include "app/viewer/panels.h"
+
+#include "app/viewer/camera_control.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <thread>
+
+namespace app::viewer {
+namespace {
+
+// [SECTION] helpers
+
+// One radio button per enumerator; returns true when this click changed `value`.
+template <class E>
+bool enum_radio(const char* label, E& value, E option) {
+    const bool picked = ImGui::RadioButton(label, value == option);
+    if (picked && value != option) {
+        value = option;
+        return true;
+    }
+    return false;
+}
+
+void hint(const char* text) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+}  // namespace
+
+const char* shading_name(Shading shading) {
+    switch (shading) {
+        case Shading::Unlit: return "Unlit";
+        case Shading::Flat: return "Flat";
+        case Shading::Gouraud: return "Gouraud";
+        case Shading::Phong: return "Phong";
+        case Shading::Blinn: return "Blinn-Phong";
+    }
+    return "?";
+}
+
+// [SECTION] camera
+
+bool camera_panel(CameraSettings& camera, const CameraSettings& home) {
+    bool changed = false;
+    if (camera.look_at_eye) {
+        const glm::vec3& eye = *camera.look_at_eye;
+        ImGui::Text("Look-at camera from (%.2f, %.2f, %.2f)", static_cast<double>(eye.x), static_cast<double>(eye.y),
+                    static_cast<double>(eye.z));
+        if (ImGui::Button("Turn into an orbit camera")) {
+            to_orbit(camera);
+            changed = true;
+        }
+    }
+    ImGui::BeginDisabled(camera.look_at_eye.has_value());
+    changed |= ImGui::SliderFloat("azimuth", &camera.azimuth_deg, -180.0f, 180.0f, "%.1f deg", ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::SliderFloat("elevation", &camera.elevation_deg, -kMaxElevationDeg, kMaxElevationDeg, "%.1f deg",
+                                  ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::SliderFloat("distance", &camera.distance, 0.01f, 1000.0f, "%.3f",
+                                  ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    ImGui::EndDisabled();
+    changed |= ImGui::DragFloat3("target", &camera.target.x, 0.01f);
+    changed |= ImGui::Checkbox("perspective", &camera.perspective);
+    if (camera.perspective)
+        changed |= ImGui::SliderFloat("fov y", &camera.fov_deg, 1.0f, 170.0f, "%.1f deg", ImGuiSliderFlags_AlwaysClamp);
+    else
+        changed |= ImGui::SliderFloat("view height", &camera.ortho_height, 0.001f, 1000.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+    changed |= ImGui::DragFloatRange2("near / far", &camera.near_plane, &camera.far_plane, 0.01f, 1e-4f, 1e6f, "near %.4f",
+                                      "far %.2f", ImGuiSliderFlags_Logarithmic);
+    // The projection needs 0 < near < far.
+    camera.near_plane = std::clamp(camera.near_plane, 1e-4f, 1e6f);
+    camera.far_plane = std::max(camera.far_plane, camera.near_plane * 1.001f);
+    if (ImGui::Button("Reset (R)")) {
+        camera = home;
+        changed = true;
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("F frames the model");
+    hint("Left drag: orbit. Right or middle drag: pan. Wheel: zoom.\nR: reset the camera. F: frame the model.");
+    return changed;
+}
+
+// [SECTION] lighting
+
+bool lighting_panel(RenderSettings& settings) {
+    bool changed = false;
+    PhongParams& phong = settings.phong;
+    changed |= ImGui::SliderFloat("Ka ambient", &phong.ka, 0.0f, 1.0f);
+    changed |= ImGui::SliderFloat("Kd diffuse", &phong.kd, 0.0f, 1.0f);
+    changed |= ImGui::SliderFloat("Ks specular", &phong.ks, 0.0f, 1.0f);
+    changed |= ImGui::SliderFloat("shininess", &phong.shininess, 1.0f, 1024.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    ImGui::TextUnformatted("terms");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("ambient", &settings.terms.ambient);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("diffuse", &settings.terms.diffuse);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("specular", &settings.terms.specular);
+    LightSettings& light = settings.light;
+    changed |= ImGui::Checkbox("headlight (a point light at the eye)", &light.headlight);
+    ImGui::BeginDisabled(light.headlight);
+    changed |= ImGui::DragFloat3("light position", &light.position.x, 0.01f);
+    changed |= ImGui::Checkbox("position in view space (else world)", &light.view_space);
+    ImGui::EndDisabled();
+    changed |= ImGui::ColorEdit3("light colour", &light.color.r);
+    if (ImGui::Button("Handout defaults")) {
+        phong = PhongParams{};
+        settings.terms = LightingTerms{};
+        light = LightSettings{};
+        changed = true;
+    }
+    hint("Ka 0.2, Kd 0.8, Ks 0.6, shininess 128, white headlight (CONVENTIONS.md)");
+    return changed;
+}
+
+// [SECTION] shading
+
+bool shading_panel(RenderSettings& settings) {
+    bool changed = false;
+    constexpr Shading kAll[] = {Shading::Unlit, Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Blinn};
+    for (std::size_t i = 0; i < std::size(kAll); ++i) {
+        if (i > 0) ImGui::SameLine();
+        changed |= enum_radio(shading_name(kAll[i]), settings.shading, kAll[i]);
+    }
+    hint("Keys 1 to 5 pick these too.");
+    ImGui::TextUnformatted("texture filter");
+    ImGui::SameLine();
+    changed |= enum_radio("nearest", settings.filter, Filter::Nearest);
+    ImGui::SameLine();
+    changed |= enum_radio("bilinear", settings.filter, Filter::Bilinear);
+    ImGui::SameLine();
+    changed |= enum_radio("trilinear", settings.filter, Filter::Trilinear);
+    changed |= ImGui::Checkbox("sRGB output", &settings.srgb);
+    return changed;
+}
+
+// [SECTION] view
+
+bool view_panel(RenderSettings& settings, DisplaySettings& display) {
+    bool changed = false;
+    changed |= enum_radio("shaded", settings.view, ViewMode::Shaded);
+    ImGui::SameLine();
+    changed |= enum_radio("wireframe", settings.view, ViewMode::Wireframe);
+    ImGui::SameLine();
+    changed |= enum_radio("wireframe over shading", settings.view, ViewMode::ShadedWireframe);
+    changed |= enum_radio("depth", settings.view, ViewMode::Depth);
+    ImGui::SameLine();
+    changed |= enum_radio("normals", settings.view, ViewMode::Normals);
+    ImGui::SameLine();
+    changed |= enum_radio("overdraw", settings.view, ViewMode::Overdraw);
+    if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe)
+        changed |= ImGui::ColorEdit3("wire colour", &settings.wireframe_color.r);
+    if (settings.view == ViewMode::Depth) {
+        ImGui::TextUnformatted("depth as");
+        ImGui::SameLine();
+        changed |= enum_radio("linear distance", settings.depth_view, DepthView::Linear);
+        ImGui::SameLine();
+        changed |= enum_radio("handout 255 (z+1)/2", settings.depth_view, DepthView::Handout);
+    }
+    ImGui::Separator();
+    changed |= ImGui::Checkbox("fit a 2D scene to the window", &display.fit_2d_canvas);
+    hint("A scene with only 2D primitives renders at its own size (its pixel coordinates),\n"
+         "shown zoomed so that its pixels are visible. Off: it renders at the window's size.");
+    ImGui::Checkbox("depth probe", &display.depth_probe);
+    hint("Depth under the cursor: the stored window depth, NDC z and the view distance.");
+    ImGui::SameLine();
+    ImGui::Checkbox("scanline overlay", &display.scanline_overlay);
+    hint("The spans of the triangle under the cursor, as the scanline fill walks them.");
+    ImGui::SameLine();
+    ImGui::Checkbox("axes", &display.axes);
+    ImGui::Checkbox("Bresenham steps", &display.show_bresenham_steps);
+    ImGui::SameLine();
+    ImGui::Checkbox("scanline steps", &display.show_scanline_steps);
+    return changed;
+}
+
+// [SECTION] pipeline
+
+bool pipeline_panel(RenderSettings& settings, DisplaySettings& display) {
+    bool changed = false;
+    ImGui::TextUnformatted("rasterizer");
+    ImGui::SameLine();
+    changed |= enum_radio("half-space", settings.rasterizer, RasterizerKind::Halfspace);
+    ImGui::SameLine();
+    changed |= enum_radio("scanline (handout)", settings.rasterizer, RasterizerKind::Scanline);
+    changed |= ImGui::Checkbox("cull back faces", &settings.cull_back);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("perspective-correct", &settings.perspective_correct);
+    hint("Off: varyings are interpolated in screen space (affine), as the handout does.");
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    changed |= ImGui::SliderInt("threads", &settings.threads, 0, 2 * cores, settings.threads == 0 ? "one per core" : "%d",
+                                ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::SliderFloat("resolution scale", &display.resolution_scale, 0.1f, 2.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    hint("The CPU frame is the window's size times this; below 1 its pixels show as blocks.");
+    ImGui::Checkbox("vsync", &display.vsync);
+    return changed;
+}
+
+// [SECTION] stats
+
+std::vector<float> FrameTimeHistory::ordered() const {
+    std::vector<float> out;
+    out.reserve(static_cast<std::size_t>(count_));
+    const int first = count_ < kSize ? 0 : next_;
+    for (int i = 0; i < count_; ++i) out.push_back(values_[static_cast<std::size_t>((first + i) % kSize)]);
+    return out;
+}
+
+float FrameTimeHistory::average() const {
+    if (count_ == 0) return 0.0f;
+    float sum = 0.0f;
+    for (int i = 0; i < count_; ++i) sum += values_[static_cast<std::size_t>(i)];
+    return sum / static_cast<float>(count_);
+}
+
+float FrameTimeHistory::maximum() const {
+    float m = 0.0f;
+    for (int i = 0; i < count_; ++i) m = std::max(m, values_[static_cast<std::size_t>(i)]);
+    return m;
+}
+
+void stats_panel(const FrameReport& report, const FrameTimeHistory& history) {
+    const FrameStats& s = report.stats;
+    ImGui::Text("%.1f fps, %.2f ms per frame, CPU frame %d x %d", static_cast<double>(report.fps), report.frame_ms, report.frame_width,
+                report.frame_height);
+    ImGui::Text("render %.2f  upload %.2f  UI %.2f  present %.2f ms", s.ms, report.upload_ms, report.ui_ms, report.present_ms);
+    const std::vector<float> times = history.ordered();
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "avg %.2f ms, max %.2f ms", static_cast<double>(history.average()),
+                  static_cast<double>(history.maximum()));
+    ImGui::PlotLines("##frame times", times.data(), static_cast<int>(times.size()), 0, overlay, 0.0f,
+                     std::max(1.0f, 1.25f * history.maximum()), ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
+    if (ImGui::BeginTable("##triangles", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
+        for (const char* name : {"in", "clipped", "culled", "drawn", "fragments"}) ImGui::TableSetupColumn(name);
+        ImGui::TableHeadersRow();
+        ImGui::TableNextRow();
+        for (const std::uint64_t v : {s.triangles_in, s.triangles_clipped, s.triangles_culled, s.triangles_drawn, s.fragments_shaded}) {
+            ImGui::TableNextColumn();
+            ImGui::Text("%llu", static_cast<unsigned long long>(v));
+        }
+        ImGui::EndTable();
+    }
+}
+
+// [SECTION] file
+
+FileRequest file_panel(FilePanelState& state, const Scene& scene) {
+    FileRequest request;
+    ImGui::TextWrapped("Scene: %s (%d x %d, %zu 2D primitives, %zu meshes)", scene.name.c_str(), scene.width, scene.height,
+                       scene.draws.size(), scene.model.meshes.size());
+    const bool entered = ImGui::InputText("##open", &state.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open") || entered) && !state.open_path.empty()) request = {FileRequest::Kind::Open, state.open_path};
+    ImGui::TextDisabled("or drop a file on the window");
+    ImGui::InputText("##frame", &state.frame_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Save frame")) request = {FileRequest::Kind::SaveFrame, state.frame_path};
+    hint("The CPU frame alone, at its own resolution (PNG or PPM).");
+    ImGui::InputText("##window", &state.window_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Save window")) request = {FileRequest::Kind::SaveWindow, state.window_path};
+    hint("The whole window, panels included, as it is on screen.");
+    if (!state.message.empty()) {
+        if (state.message_is_error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", state.message.c_str());
+        if (state.message_is_error) ImGui::PopStyleColor();
+    }
+    return request;
+}
+
+// [SECTION] warnings
+
+void warnings_panel(const std::vector<std::string>& warnings) {
+    if (warnings.empty()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+    ImGui::Text("%zu loader warning%s", warnings.size(), warnings.size() == 1 ? "" : "s");
+    ImGui::PopStyleColor();
+    const float height = std::min(8.0f, static_cast<float>(warnings.size())) * ImGui::GetTextLineHeightWithSpacing();
+    if (ImGui::BeginChild("##warnings", ImVec2(0.0f, height + 8.0f), true)) {
+        for (const std::string& w : warnings) ImGui::TextWrapped("%s", w.c_str());
+    }
+    ImGui::EndChild();
+}
+
+}  // namespace app::viewer

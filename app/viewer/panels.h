@@ -1,0 +1,81 @@
+// The viewer's settings panels: free functions over the plain settings structs, each drawing its widgets into the
+// current ImGui window and returning true when it changed something (the caller then renders a new frame).
+// They hold no state of their own; whatever must outlive a frame lives in the structs passed in.
+#pragma once
+
+#include "app/render_settings.h"
+#include "app/scene.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace app::viewer {
+
+// Viewer-only display switches: how the CPU frame is shown and which overlays are drawn over it.
+struct DisplaySettings {
+    float resolution_scale = 1.0f;   // CPU frame size = window framebuffer size times this (3D scenes)
+    bool fit_2d_canvas = true;       // a 2D-only scene renders at its own size, zoomed to fit the window
+    bool vsync = true;
+    bool depth_probe = false;        // depth under the cursor, raw and linearised
+    bool scanline_overlay = false;   // spans of the triangle under the cursor
+    bool axes = true;                // world axes seen from the camera, bottom-right
+    bool show_bresenham_steps = false;
+    bool show_scanline_steps = false;
+};
+
+// The last frame times, for the stats graph.
+class FrameTimeHistory {
+public:
+    static constexpr int kSize = 240;
+    void push(float ms) {
+        values_[static_cast<std::size_t>(next_)] = ms;
+        next_ = (next_ + 1) % kSize;
+        count_ = count_ < kSize ? count_ + 1 : kSize;
+    }
+    // Oldest first.
+    std::vector<float> ordered() const;
+    float average() const;
+    float maximum() const;
+
+private:
+    std::array<float, kSize> values_{};
+    int next_ = 0, count_ = 0;
+};
+
+struct FrameReport {
+    FrameStats stats;
+    int frame_width = 0, frame_height = 0;
+    double frame_ms = 0.0;           // the whole loop iteration: render, upload, UI, swap
+    double upload_ms = 0.0;          // glTexSubImage2D, CPU side
+    double ui_ms = 0.0;              // building the ImGui panels and overlays
+    double present_ms = 0.0;         // drawing the frame and the panels with GL, then swapping buffers
+    float fps = 0.0f;
+};
+
+struct FilePanelState {
+    std::string open_path;
+    std::string frame_path = "rendu-frame.png";
+    std::string window_path = "rendu-window.png";
+    std::string message;             // the last action's outcome
+    bool message_is_error = false;
+};
+
+struct FileRequest {
+    enum class Kind { None, Open, SaveFrame, SaveWindow } kind = Kind::None;
+    std::string path;
+};
+
+bool camera_panel(CameraSettings& camera, const CameraSettings& home);
+bool lighting_panel(RenderSettings& settings);
+bool shading_panel(RenderSettings& settings);
+bool view_panel(RenderSettings& settings, DisplaySettings& display);
+bool pipeline_panel(RenderSettings& settings, DisplaySettings& display);
+void stats_panel(const FrameReport& report, const FrameTimeHistory& history);
+FileRequest file_panel(FilePanelState& state, const Scene& scene);
+// Loader warnings and the scene summary; nothing when there are no warnings.
+void warnings_panel(const std::vector<std::string>& warnings);
+
+const char* shading_name(Shading shading);
+
+}  // namespace app::viewer

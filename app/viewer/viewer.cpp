@@ -1,0 +1,506 @@
+// The viewer's window, main loop and input. Implemented: GL 3.3 core window (GLFW, no loader library), one CPU frame
+// per loop iteration through render_frame, upload into one RGBA8 texture, ImGui panels and overlays, mouse camera
+// (skipped when ImGui wants the mouse), drag and drop, screenshots, input replay, minimising (nothing is rendered).
+// [SECTION] set-up and teardown, input, replay, the frame, the UI
+#include "app/viewer/viewer.h"
+
+#include "app/error.h"
+#include "app/image_io.h"
+#include "app/renderer.h"
+#include "app/viewer/camera_control.h"
+#include "app/viewer/frame_placement.h"
+#include "app/viewer/gl_present.h"
+#include "app/viewer/overlays.h"
+#include "app/viewer/panels.h"
+#include "app/viewer/replay_script.h"
+#include "app/viewer/step_windows.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <memory>
+
+namespace app::viewer {
+namespace {
+
+constexpr int kDefaultWindowWidth = 1280, kDefaultWindowHeight = 720;
+constexpr float kSettingsWidth = 440.0f;  // the widest panel row, the shading models, fits
+constexpr float kStatsWidth = 400.0f;
+const raster::Color kMarginColor{0.11f, 0.11f, 0.12f};
+
+// [SECTION] set-up and teardown
+
+std::string g_glfw_error;  // GLFW reports errors through a C callback with no user pointer
+
+void record_glfw_error(int code, const char* description) {
+    g_glfw_error = description ? description : ("GLFW error " + std::to_string(code));
+}
+
+struct GlfwLibrary {
+    bool ok = false;
+    GlfwLibrary() {
+        glfwSetErrorCallback(record_glfw_error);
+        ok = glfwInit() == GLFW_TRUE;
+    }
+    ~GlfwLibrary() {
+        if (ok) glfwTerminate();
+    }
+};
+
+struct WindowDeleter {
+    void operator()(GLFWwindow* window) const { glfwDestroyWindow(window); }
+};
+using WindowPtr = std::unique_ptr<GLFWwindow, WindowDeleter>;
+
+struct ImGuiSession {
+    bool platform = false, renderer = false;
+    explicit ImGuiSession(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;  // every run starts from the same layout: screenshots stay comparable
+        ImGui::StyleColorsDark();
+        // Chains to the callbacks the viewer installed before, so that both see every event.
+        platform = ImGui_ImplGlfw_InitForOpenGL(window, true);
+        renderer = platform && ImGui_ImplOpenGL3_Init("#version 330");
+    }
+    ~ImGuiSession() {
+        if (renderer) ImGui_ImplOpenGL3_Shutdown();
+        if (platform) ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+};
+
+int glfw_key(const std::string& name) {
+    if (name.size() == 1) {
+        const char ch = name[0];
+        if (ch >= 'A' && ch <= 'Z') return GLFW_KEY_A + (ch - 'A');
+        if (ch >= '0' && ch <= '9') return GLFW_KEY_0 + (ch - '0');
+    }
+    if (name == "ESCAPE") return GLFW_KEY_ESCAPE;
+    if (name == "SPACE") return GLFW_KEY_SPACE;
+    if (name == "TAB") return GLFW_KEY_TAB;
+    if (name == "ENTER") return GLFW_KEY_ENTER;
+    return GLFW_KEY_UNKNOWN;
+}
+
+class Viewer {
+public:
+    Viewer(GLFWwindow* window, const Options& options, Scene scene, const ViewerHooks& hooks)
+        : window_(window), options_(options), hooks_(hooks), scene_(std::move(scene)) {
+        home_camera_ = scene_.camera;
+        camera_ = home_camera_;
+        settings_ = scene_.settings;
+        display_.vsync = options.vsync;
+        display_.resolution_scale = options.scale;
+        if (!options.replay.empty()) {
+            const auto events = load_replay(options.replay);
+            replay_.assign(events.begin(), events.end());
+        }
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+            self(w).on_mouse_button(button, action == GLFW_PRESS);
+        });
+        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+            self(w).on_cursor({static_cast<float>(x), static_cast<float>(y)});
+        });
+        glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { self(w).on_scroll(static_cast<float>(dy)); });
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+            if (action == GLFW_PRESS) self(w).on_key(key);
+        });
+        glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+            for (int i = 0; i < count; ++i) self(w).dropped_.emplace_back(paths[i]);
+        });
+    }
+
+    bool start(std::string& error) { return presenter_.init(error); }
+    void run();
+    void print_summary() const;
+
+private:
+    static Viewer& self(GLFWwindow* window) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
+
+    // [SECTION] input
+
+    // ImGui's capture flags come from the last frame, the state the user saw when they pressed.
+    void on_mouse_button(int button, bool pressed) {
+        if (button > GLFW_MOUSE_BUTTON_MIDDLE) return;
+        if (pressed) {
+            if (drag_button_ >= 0 || ImGui::GetIO().WantCaptureMouse) return;
+            drag_button_ = button;
+            drag_last_ = cursor_;
+        } else if (button == drag_button_) {
+            drag_button_ = -1;
+        }
+    }
+    void on_cursor(const glm::vec2& position) {
+        cursor_ = position;
+        if (drag_button_ < 0) return;
+        const glm::vec2 delta = position - drag_last_;
+        drag_last_ = position;
+        int width = 0, height = 0;
+        glfwGetWindowSize(window_, &width, &height);
+        if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) orbit(camera_, delta.x, delta.y);
+        else pan(camera_, delta.x, delta.y, static_cast<float>(height));
+    }
+    void on_scroll(float steps) {
+        if (ImGui::GetIO().WantCaptureMouse) return;
+        zoom(camera_, steps);
+    }
+    void on_key(int key) {
+        if (ImGui::GetIO().WantCaptureKeyboard) return;
+        switch (key) {
+            case GLFW_KEY_R: camera_ = home_camera_; break;
+            case GLFW_KEY_F: frame_model(camera_, scene_); break;
+            case GLFW_KEY_1: settings_.shading = Shading::Unlit; break;
+            case GLFW_KEY_2: settings_.shading = Shading::Flat; break;
+            case GLFW_KEY_3: settings_.shading = Shading::Gouraud; break;
+            case GLFW_KEY_4: settings_.shading = Shading::Phong; break;
+            case GLFW_KEY_5: settings_.shading = Shading::Blinn; break;
+            case GLFW_KEY_T:
+                if (hovered_triangle_) {
+                    load_triangle(scanline_view_, *hovered_triangle_);
+                    display_.show_scanline_steps = true;
+                }
+                break;
+            case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+            default: break;
+        }
+    }
+
+    void apply_replay_events(int frame);
+    void open_file(const std::string& path);
+    void save_frame(const std::string& path);
+    void save_window(const std::string& path, int width, int height);
+    void draw_frame(bool final_frame);
+    void draw_ui(float seconds);
+
+    GLFWwindow* window_;
+    const Options& options_;
+    const ViewerHooks& hooks_;
+    Scene scene_;
+    CameraSettings home_camera_, camera_;
+    RenderSettings settings_;
+    DisplaySettings display_;
+    FilePanelState file_state_;
+    BresenhamStepView bresenham_view_;
+    ScanlineStepView scanline_view_;
+    FramePresenter presenter_;
+    raster::Framebuffer frame_;
+    FramePlacement placement_;
+    FrameReport report_;
+    FrameTimeHistory history_;
+    std::optional<PickedTriangle> hovered_triangle_;
+
+    glm::vec2 cursor_{0.0f}, drag_last_{0.0f};
+    int drag_button_ = -1;
+    std::vector<std::string> dropped_;
+    std::vector<std::string> window_shots_;   // saved at the end of this frame
+    std::deque<ReplayEvent> replay_;
+    std::optional<glm::vec2> replay_mouse_;   // once a replay moves the mouse, ImGui sees the replayed mouse
+    std::array<bool, 3> replay_down_{};
+    float replay_wheel_ = 0.0f;
+    bool applied_vsync_ = false, vsync_known_ = false;
+    int frames_ = 0, drawn_frames_ = 0;
+    double started_ = 0.0, last_time_ = 0.0;
+    double render_ms_total_ = 0.0, frame_ms_total_ = 0.0;
+};
+
+// [SECTION] replay
+
+void Viewer::apply_replay_events(int frame) {
+    using Kind = ReplayEvent::Kind;
+    while (!replay_.empty() && replay_.front().frame <= frame) {
+        const ReplayEvent e = replay_.front();
+        replay_.pop_front();
+        switch (e.kind) {
+            case Kind::Move:
+                replay_mouse_ = e.position;
+                glfwSetCursorPos(window_, e.position.x, e.position.y);  // so that the real pointer agrees
+                on_cursor(e.position);
+                break;
+            case Kind::Press:
+            case Kind::Release:
+                replay_down_[static_cast<std::size_t>(e.button)] = e.kind == Kind::Press;
+                on_mouse_button(static_cast<int>(e.button), e.kind == Kind::Press);
+                break;
+            case Kind::Scroll:
+                replay_wheel_ += e.scroll;
+                on_scroll(e.scroll);
+                break;
+            case Kind::Key: on_key(glfw_key(e.key)); break;
+            case Kind::Resize: glfwSetWindowSize(window_, e.size.x, e.size.y); break;
+            case Kind::Iconify: glfwIconifyWindow(window_); break;
+            case Kind::Restore: glfwRestoreWindow(window_); break;
+            case Kind::Screenshot: window_shots_.push_back(e.path); break;
+            case Kind::Quit: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+        }
+    }
+}
+
+// [SECTION] the frame
+
+void Viewer::open_file(const std::string& path) {
+    if (!hooks_.load_scene) {
+        file_state_.message = "opening files is not available in this build";
+        file_state_.message_is_error = true;
+        return;
+    }
+    try {
+        scene_ = hooks_.load_scene(path);
+        home_camera_ = scene_.camera;
+        camera_ = home_camera_;
+        settings_ = scene_.settings;
+        file_state_.open_path = path;
+        file_state_.message = "opened " + path;
+        file_state_.message_is_error = false;
+        glfwSetWindowTitle(window_, ("rendu - " + scene_.name).c_str());
+    } catch (const InputError& e) {
+        file_state_.message = e.what();
+        file_state_.message_is_error = true;
+    }
+}
+
+void Viewer::save_frame(const std::string& path) {
+    try {
+        Rgb8Image image;
+        image.width = frame_.width();
+        image.height = frame_.height();
+        image.rgb.reserve(frame_.color.size() * 3);
+        for (std::size_t i = 0; i < frame_.color.size(); ++i) {
+            const raster::Rgba8 p = frame_.color.data()[i];
+            image.rgb.insert(image.rgb.end(), {p.r, p.g, p.b});
+        }
+        write_image(path, image);
+        file_state_.message = "saved the frame to " + path;
+        file_state_.message_is_error = false;
+    } catch (const InputError& e) {
+        file_state_.message = e.what();
+        file_state_.message_is_error = true;
+    }
+}
+
+void Viewer::save_window(const std::string& path, int width, int height) {
+    write_image(path, read_back_buffer(width, height));
+    if (!options_.quiet) std::fprintf(stderr, "rendu: saved the window (%d x %d) to %s\n", width, height, path.c_str());
+}
+
+void Viewer::run() {
+    glfwSetWindowTitle(window_, ("rendu - " + scene_.name).c_str());
+    started_ = last_time_ = glfwGetTime();
+    bool final_frame_drawn = false;
+    for (;;) {
+        const bool closing = glfwWindowShouldClose(window_) || (options_.quit_after > 0 && frames_ >= options_.quit_after);
+        if (closing) {
+            // --screenshot without --quit-after: the window as it was, drawn once more and saved.
+            if (options_.screenshot.empty() || final_frame_drawn || options_.quit_after > 0) break;
+            final_frame_drawn = true;
+            draw_frame(true);
+            break;
+        }
+        glfwPollEvents();
+        ++frames_;
+        apply_replay_events(frames_);
+        if (glfwWindowShouldClose(window_)) continue;
+        draw_frame(options_.quit_after > 0 && frames_ == options_.quit_after);
+    }
+}
+
+void Viewer::draw_frame(bool final_frame) {
+    const double now = glfwGetTime();
+    const float seconds = static_cast<float>(now - last_time_);
+    report_.frame_ms = 1000.0 * (now - last_time_);
+    last_time_ = now;
+
+    int fb_width = 0, fb_height = 0, width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &fb_width, &fb_height);
+    glfwGetWindowSize(window_, &width, &height);
+    if (fb_width <= 0 || fb_height <= 0 || width <= 0 || height <= 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED)) {
+        // Minimised: nothing to draw into. Wait for events instead of spinning.
+        if (!window_shots_.empty() && !options_.quiet) std::fprintf(stderr, "rendu: window minimised, screenshot skipped\n");
+        window_shots_.clear();
+        glfwWaitEventsTimeout(0.05);
+        return;
+    }
+    if (!vsync_known_ || applied_vsync_ != display_.vsync) {
+        glfwSwapInterval(display_.vsync ? 1 : 0);
+        applied_vsync_ = display_.vsync;
+        vsync_known_ = true;
+    }
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    if (replay_mouse_) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(replay_mouse_->x, replay_mouse_->y);
+        for (std::size_t b = 0; b < replay_down_.size(); ++b) io.MouseDown[b] = io.MouseDown[b] || replay_down_[b];
+        io.MouseWheel += replay_wheel_;
+    }
+    replay_wheel_ = 0.0f;
+    ImGui::NewFrame();
+    const double ui_start = glfwGetTime();
+
+    if (!dropped_.empty()) {
+        const std::string path = dropped_.front();
+        dropped_.clear();
+        open_file(path);
+    }
+    draw_ui(seconds);
+    double ui_seconds = glfwGetTime() - ui_start;
+
+    // The CPU frame: a 2D-only scene at its own size (its primitives are in its pixels), else the window's size.
+    const glm::vec2 window_size(static_cast<float>(width), static_cast<float>(height));
+    const bool canvas = !scene_.has_3d() && display_.fit_2d_canvas;
+    if (!canvas) {
+        const int w = std::max(1, static_cast<int>(std::lround(static_cast<float>(fb_width) * display_.resolution_scale)));
+        const int h = std::max(1, static_cast<int>(std::lround(static_cast<float>(fb_height) * display_.resolution_scale)));
+        frame_.resize(w, h);
+    }
+    report_.stats = render_frame(scene_, camera_, settings_, frame_, !canvas);
+    presenter_.upload(frame_.color);
+    placement_ = canvas ? fit_frame({frame_.width(), frame_.height()}, window_size)
+                        : fill_window({frame_.width(), frame_.height()}, window_size);
+    report_.frame_width = frame_.width();
+    report_.frame_height = frame_.height();
+    report_.upload_ms = presenter_.upload_ms();
+    report_.fps = ImGui::GetIO().Framerate;
+    history_.push(static_cast<float>(report_.frame_ms));
+    ++drawn_frames_;
+    if (drawn_frames_ > 1) {  // the first iteration's time includes start-up
+        render_ms_total_ += report_.stats.ms;
+        frame_ms_total_ += report_.frame_ms;
+    }
+
+    // Overlays read the frame just rendered.
+    const double overlays_start = glfwGetTime();
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+    const auto pixel = io.WantCaptureMouse || drag_button_ >= 0 ? std::nullopt : placement_.pixel_at(mouse);
+    hovered_triangle_.reset();
+    if (display_.axes) axes_overlay(camera_, window_size - glm::vec2(60.0f, 60.0f), 36.0f);
+    if (pixel && display_.scanline_overlay) {
+        hovered_triangle_ = hooks_.pick_triangle
+                                ? hooks_.pick_triangle(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *pixel)
+                                : pick_2d_triangle(scene_, *pixel);
+        if (hovered_triangle_) scanline_overlay(*hovered_triangle_, placement_, *pixel);
+    }
+    if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, *pixel);
+    ImGui::Render();
+    const double present_start = glfwGetTime();
+    ui_seconds += present_start - overlays_start;
+    report_.ui_ms = 1000.0 * ui_seconds;
+
+    // Window coordinates to framebuffer pixels (they differ on high-DPI screens).
+    const glm::vec2 to_pixels(static_cast<float>(fb_width) / window_size.x, static_cast<float>(fb_height) / window_size.y);
+    const glm::vec2 corner = placement_.origin * to_pixels, extent = placement_.size * to_pixels;
+    presenter_.draw({static_cast<int>(std::lround(corner.x)), static_cast<int>(std::lround(corner.y)),
+                     static_cast<int>(std::lround(extent.x)), static_cast<int>(std::lround(extent.y))},
+                    fb_width, fb_height, kMarginColor);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    if (final_frame && !options_.screenshot.empty()) window_shots_.push_back(options_.screenshot);
+    for (const std::string& path : window_shots_) save_window(path, fb_width, fb_height);
+    window_shots_.clear();
+    glfwSwapBuffers(window_);
+    report_.present_ms = 1000.0 * (glfwGetTime() - present_start);
+}
+
+// [SECTION] the UI
+
+void Viewer::draw_ui(float seconds) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(kSettingsWidth, std::max(200.0f, viewport->Size.y - 16.0f)), ImGuiCond_Once);
+    if (drawn_frames_ == 0) ImGui::SetNextWindowFocus();
+    if (ImGui::Begin("rendu")) {
+        ImGui::PushItemWidth(-150.0f);  // room for the labels right of the sliders
+        warnings_panel(scene_.model.warnings);
+        if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
+            const FileRequest request = file_panel(file_state_, scene_);
+            switch (request.kind) {
+                case FileRequest::Kind::Open: open_file(request.path); break;
+                case FileRequest::Kind::SaveFrame: save_frame(request.path); break;
+                case FileRequest::Kind::SaveWindow:
+                    window_shots_.push_back(request.path);
+                    file_state_.message = "saved the window to " + request.path;
+                    file_state_.message_is_error = false;
+                    break;
+                case FileRequest::Kind::None: break;
+            }
+        }
+        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_panel(camera_, home_camera_);
+        if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) shading_panel(settings_);
+        if (ImGui::CollapsingHeader("Lighting")) lighting_panel(settings_);
+        if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_panel(settings_, display_);
+        if (ImGui::CollapsingHeader("Pipeline")) pipeline_panel(settings_, display_);
+        ImGui::PopItemWidth();
+    }
+    ImGui::End();
+    // Stats in a window of their own, top right, so that the frame rate stays in sight whatever the panel shows.
+    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - kStatsWidth - 8.0f, 8.0f), ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(kStatsWidth, 0.0f), ImGuiCond_Once);
+    if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing)) stats_panel(report_, history_);
+    ImGui::End();
+    bresenham_step_window(display_.show_bresenham_steps, bresenham_view_, seconds);
+    scanline_step_window(display_.show_scanline_steps, scanline_view_, seconds);
+}
+
+void Viewer::print_summary() const {
+    if (options_.quiet) return;
+    const int timed = std::max(1, drawn_frames_ - 1);
+    const double wall = glfwGetTime() - started_;
+    std::fprintf(stderr, "rendu: viewer drew %d frames in %.2f s (%.1f fps), %.2f ms per frame of which render_frame %.2f ms; "
+                         "CPU frame %d x %d; %s\n",
+                 drawn_frames_, wall, drawn_frames_ > 1 ? 1000.0 * timed / frame_ms_total_ : 0.0, frame_ms_total_ / timed,
+                 render_ms_total_ / timed, frame_.width(), frame_.height(), gl_description().c_str());
+    const glm::vec3 eye = eye_position(camera_);
+    std::fprintf(stderr, "rendu: camera azimuth %.2f elevation %.2f distance %.4f target (%.4f, %.4f, %.4f) eye (%.4f, %.4f, %.4f)\n",
+                 static_cast<double>(camera_.azimuth_deg), static_cast<double>(camera_.elevation_deg),
+                 static_cast<double>(camera_.distance), static_cast<double>(camera_.target.x), static_cast<double>(camera_.target.y),
+                 static_cast<double>(camera_.target.z), static_cast<double>(eye.x), static_cast<double>(eye.y),
+                 static_cast<double>(eye.z));
+}
+
+}  // namespace
+
+bool display_available() {
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"}) {
+        const char* value = std::getenv(name);
+        if (value && *value) return true;
+    }
+    return false;
+}
+
+ViewerOutcome run_viewer(const Options& options, Scene scene, const ViewerHooks& hooks) {
+    g_glfw_error.clear();
+    GlfwLibrary glfw;
+    if (!glfw.ok) return {false, "GLFW could not start: " + g_glfw_error};
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    const auto [width, height] = options.window.value_or(std::pair{kDefaultWindowWidth, kDefaultWindowHeight});
+    WindowPtr window(glfwCreateWindow(width, height, "rendu", nullptr, nullptr));
+    if (!window) return {false, "no OpenGL 3.3 core window: " + g_glfw_error};
+    glfwMakeContextCurrent(window.get());
+
+    // The viewer installs its callbacks first; ImGui's backend then chains to them.
+    Viewer viewer(window.get(), options, std::move(scene), hooks);
+    ImGuiSession imgui(window.get());
+    if (!imgui.renderer) return {false, "Dear ImGui could not start its OpenGL 3 backend"};
+    std::string error;
+    if (!viewer.start(error)) return {false, error};
+    viewer.run();
+    viewer.print_summary();
+    return {true, {}};
+}
+
+}  // namespace app::viewer

@@ -1,0 +1,13 @@
+# test_app: scene JSON, image files, and the asset scenes against their golden images and properties.
+add_executable(test_app
+  test_scene_json.cpp
+  test_image_io.cpp
+  test_asset_scenes.cpp
+)
+target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
+target_compile_definitions(test_app PRIVATE
+  RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  RENDU_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  RENDU_SHARED_DIR="${RENDU_SHARED_DIR}"
+  RENDU_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")
+gtest_discover_tests(test_app DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,194 @@
+// Image files (app/image_io.h): PPM P3/P6 and PNG round trips, the PPM reader's errors, and writes that either
+// produce the whole file or leave nothing behind.
+#include "app/error.h"
+#include "app/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <unistd.h>
+
+namespace {
+namespace fs = std::filesystem;
+
+app::Rgb8Image random_image(int width, int height, unsigned seed) {
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int> byte(0, 255);
+    app::Rgb8Image image{width, height, {}};
+    for (int i = 0; i < width * height * 3; ++i) image.rgb.push_back(static_cast<std::uint8_t>(byte(random)));
+    return image;
+}
+
+bool same_image(const app::Rgb8Image& a, const app::Rgb8Image& b) { return a.width == b.width && a.height == b.height && a.rgb == b.rgb; }
+
+std::string as_text(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
+
+std::string error_of(std::string_view bytes) {
+    try {
+        app::decode_ppm(bytes, "in.ppm");
+    } catch (const app::InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+// A fresh folder per test, removed afterwards.
+class ImageFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        folder_ = fs::temp_directory_path() /
+                  ("rendu_image_io_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(folder_);
+        fs::create_directories(folder_);
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::permissions(folder_ / "read_only", fs::perms::owner_all, ignored);
+        fs::remove_all(folder_, ignored);
+    }
+    std::vector<fs::path> files_in(const fs::path& folder) const {
+        std::vector<fs::path> files;
+        for (const auto& entry : fs::recursive_directory_iterator(folder)) files.push_back(entry.path());
+        return files;
+    }
+    fs::path folder_;
+};
+
+TEST(Ppm, AsciiAndBinaryRoundTrips) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {40, 25}, {7, 3}, {3, 7}}) {
+        const app::Rgb8Image image = random_image(w, h, static_cast<unsigned>(w * 100 + h));
+        for (const app::PpmEncoding encoding : {app::PpmEncoding::Ascii, app::PpmEncoding::Binary}) {
+            const std::string bytes = as_text(app::encode_ppm(image, encoding));
+            EXPECT_EQ(bytes.substr(0, 2), encoding == app::PpmEncoding::Ascii ? "P3" : "P6");
+            EXPECT_TRUE(same_image(app::decode_ppm(bytes, "round.ppm"), image)) << w << "x" << h;
+        }
+    }
+}
+
+TEST(Ppm, AsciiLayoutIsTheHandoutsOnePixelPerLine) {
+    const app::Rgb8Image image{2, 1, {255, 0, 10, 1, 2, 3}};
+    EXPECT_EQ(as_text(app::encode_ppm(image, app::PpmEncoding::Ascii)), "P3\n2 1\n255\n255 0 10\n1 2 3\n");
+}
+
+TEST(Ppm, ReaderAcceptsCommentsAndOtherMaxvals) {
+    const app::Rgb8Image p3 = app::decode_ppm("P3\n# made by hand\n2 1 # size\n15\n15 0 7\n1 2 3\n", "comments.ppm");
+    ASSERT_EQ(p3.width, 2);
+    ASSERT_EQ(p3.height, 1);
+    // Rescaled to 0..255 with rounding: 7 of 15 is 119, 1 of 15 is 17.
+    EXPECT_EQ(p3.rgb, (std::vector<std::uint8_t>{255, 0, 119, 17, 34, 51}));
+    const std::string p6_16bit = std::string("P6 1 1 65535\n") + std::string("\xff\xff\x00\x00\x80\x00", 6);
+    EXPECT_EQ(app::decode_ppm(p6_16bit, "wide.ppm").rgb, (std::vector<std::uint8_t>{255, 0, 128}));
+}
+
+TEST(Ppm, ReaderErrorsNameTheFile) {
+    const std::string good_p6 = as_text(app::encode_ppm(random_image(4, 3, 1), app::PpmEncoding::Binary));
+    const std::string good_p3 = as_text(app::encode_ppm(random_image(4, 3, 1), app::PpmEncoding::Ascii));
+    const std::vector<std::pair<const char*, std::string>> bad{
+        {"truncated P6 data", good_p6.substr(0, good_p6.size() - 1)},
+        {"truncated P3 data", good_p3.substr(0, good_p3.size() - 6)},
+        {"truncated header", "P6\n4 3\n"},
+        {"empty", ""},
+        {"bad magic P5", "P5\n1 1\n255\n\x01"},
+        {"bad magic", "Q3\n1 1\n255\n1 2 3\n"},
+        {"maxval 0", "P3\n1 1\n0\n0 0 0\n"},
+        {"maxval too large", "P3\n1 1\n70000\n0 0 0\n"},
+        {"sample above maxval", "P3\n1 1\n15\n16 0 0\n"},
+        {"zero width", "P3\n0 1\n255\n"},
+        {"not a number", "P3\nfour 1\n255\n"},
+    };
+    for (const auto& [what, bytes] : bad) {
+        const std::string message = error_of(bytes);
+        EXPECT_EQ(message.rfind("in.ppm: ", 0), 0u) << what << ": " << message;
+    }
+    EXPECT_NE(error_of("P3\n1 1\n0\n0 0 0\n").find("maxval"), std::string::npos);
+    EXPECT_NE(error_of(good_p6.substr(0, good_p6.size() - 1)).find("truncated"), std::string::npos);
+}
+
+TEST_F(ImageFiles, PngRoundTrip) {
+    const app::Rgb8Image image = random_image(40, 25, 2);
+    const std::vector<std::uint8_t> png = app::encode_png(image);
+    ASSERT_GE(png.size(), 8u);
+    EXPECT_EQ(as_text(png).substr(0, 8), "\x89PNG\r\n\x1a\n");
+    const fs::path path = folder_ / "round.png";
+    app::write_image(path, image);
+    EXPECT_TRUE(same_image(app::read_image(path), image));
+}
+
+TEST_F(ImageFiles, PpmFilesRoundTripThroughTheDisk) {
+    const app::Rgb8Image image = random_image(9, 5, 3);
+    app::write_image(folder_ / "ascii.ppm", image, app::PpmEncoding::Ascii);
+    app::write_image(folder_ / "binary.PPM", image, app::PpmEncoding::Binary);
+    EXPECT_TRUE(same_image(app::read_image(folder_ / "ascii.ppm"), image));
+    EXPECT_TRUE(same_image(app::read_image(folder_ / "binary.PPM"), image));
+}
+
+TEST_F(ImageFiles, ColourImagesAreQuantisedByRounding) {
+    raster::ColorImage image(3, 1);
+    image(0, 0) = {0.05f, 0.5f, 1.5f};  // 12.75 -> 13, 127.5 -> 128, clamped -> 255
+    image(1, 0) = {-1.0f, 0.998f, 0.002f};
+    image(2, 0) = {1.0f, 0.0f, 0.2f};
+    app::write_image(folder_ / "q.png", image);
+    EXPECT_EQ(app::read_image(folder_ / "q.png").rgb, (std::vector<std::uint8_t>{13, 128, 255, 0, 254, 1, 255, 0, 51}));
+}
+
+TEST_F(ImageFiles, WriteToAnUnwritableFolderThrowsAndLeavesNoFile) {
+    const app::Rgb8Image image = random_image(4, 4, 4);
+    // A folder that does not exist, and a "folder" that is a file: the second is unwritable even for root.
+    std::ofstream(folder_ / "plain_file") << "x";
+    const std::vector<fs::path> targets{folder_ / "no_such_folder" / "out.png", folder_ / "plain_file" / "out.png",
+                                        folder_ / "no_such_folder" / "out.ppm"};
+    for (const fs::path& target : targets) {
+        EXPECT_THROW(app::write_image(target, image), app::InputError) << target;
+        try {
+            app::write_image(target, image);
+        } catch (const app::InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(target.string() + ": ", 0), 0u) << e.what();
+        }
+    }
+    EXPECT_EQ(files_in(folder_), std::vector<fs::path>{folder_ / "plain_file"});
+
+    if (::geteuid() != 0) {  // permissions do not stop root
+        const fs::path read_only = folder_ / "read_only";
+        fs::create_directories(read_only);
+        fs::permissions(read_only, fs::perms::owner_read | fs::perms::owner_exec);
+        EXPECT_THROW(app::write_image(read_only / "out.png", image), app::InputError);
+        fs::permissions(read_only, fs::perms::owner_all);
+        EXPECT_TRUE(fs::is_empty(read_only));
+    }
+}
+
+TEST_F(ImageFiles, UnknownExtensionIsRefusedBeforeWriting) {
+    EXPECT_THROW(app::write_image(folder_ / "out.bmp", random_image(2, 2, 5)), app::InputError);
+    EXPECT_TRUE(fs::is_empty(folder_));
+    EXPECT_TRUE(app::is_supported_output("a.PNG"));
+    EXPECT_TRUE(app::is_supported_output("dir/a.ppm"));
+    EXPECT_FALSE(app::is_supported_output("a.jpg"));
+    EXPECT_FALSE(app::is_supported_output("frames"));
+}
+
+TEST_F(ImageFiles, RewritingReplacesTheWholeFile) {
+    const fs::path path = folder_ / "again.ppm";
+    app::write_image(path, random_image(30, 30, 6), app::PpmEncoding::Ascii);
+    const app::Rgb8Image small = random_image(2, 2, 7);
+    app::write_image(path, small, app::PpmEncoding::Ascii);
+    EXPECT_TRUE(same_image(app::read_image(path), small));
+    EXPECT_EQ(files_in(folder_), std::vector<fs::path>{path});  // no temporary left
+}
+
+TEST_F(ImageFiles, ReadingAMissingOrCorruptFileNamesIt) {
+    const fs::path missing = folder_ / "missing.png", corrupt = folder_ / "corrupt.png";
+    std::ofstream(corrupt) << "not a png";
+    for (const fs::path& path : {missing, corrupt}) {
+        try {
+            app::read_image(path);
+            ADD_FAILURE() << path << ": no error";
+        } catch (const app::InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << e.what();
+        }
+    }
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+// raster::Image (raster/image.h) and the colour bytes (raster/color.h): row-major storage, checked access whose error
+// names the pixel and the size (the handout's question 7), and the single rounding rule round(255 * clamp(c, 0, 1)).
+#include "raster/color.h"
+#include "raster/error.h"
+#include "raster/image.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace {
+
+std::string access_error(const raster::ColorImage& image, int x, int y) {
+    try {
+        (void)image(x, y);
+    } catch (const raster::ContractError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(Image, CheckedAccessNamesThePixelAndTheSize) {
+    raster::ColorImage image(40, 25);
+    EXPECT_EQ(access_error(image, 91, 10), "pixel (91, 10) outside image 40 x 25");
+    EXPECT_THROW((image(91, 10) = raster::Color{1, 0, 0}), raster::ContractError);
+    EXPECT_EQ(access_error(image, -1, 0), "pixel (-1, 0) outside image 40 x 25");
+    EXPECT_EQ(access_error(image, 0, -1), "pixel (0, -1) outside image 40 x 25");
+    EXPECT_EQ(access_error(image, 40, 0), "pixel (40, 0) outside image 40 x 25");
+    EXPECT_EQ(access_error(image, 0, 25), "pixel (0, 25) outside image 40 x 25");
+    EXPECT_EQ(access_error(image, 39, 24), "no error");
+    EXPECT_EQ(access_error(image, 0, 0), "no error");
+}
+
+TEST(Image, ContractErrorCarriesAStackTrace) {
+    const raster::ColorImage image(4, 4);
+    try {
+        (void)image(4, 0);
+        FAIL() << "no error";
+    } catch (const raster::ContractError& e) {
+        EXPECT_GT(e.frame_count(), 0);
+        EXPECT_NE(e.frames()[0], nullptr);
+    }
+}
+
+TEST(Image, StorageIsRowMajorFromTheTopLeft) {
+    raster::Image<int> image(5, 3, -1);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) image(x, y) = 10 * y + x;
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) {
+            EXPECT_EQ(image.data()[x + 5 * y], 10 * y + x);
+            EXPECT_EQ(image.row(y)[static_cast<std::size_t>(x)], 10 * y + x);
+        }
+    EXPECT_EQ(image.size(), 15u);
+    EXPECT_EQ(image.width(), 5);
+    EXPECT_EQ(image.height(), 3);
+}
+
+TEST(Image, FillResizeAndNegativeSizes) {
+    raster::Image<float> image(2, 2, 1.0f);
+    EXPECT_EQ(image(1, 1), 1.0f);
+    image.fill(0.5f);
+    EXPECT_EQ(image(0, 1), 0.5f);
+    image.resize(3, 1, 2.0f);
+    EXPECT_EQ(image.width(), 3);
+    EXPECT_EQ(image(2, 0), 2.0f);
+    EXPECT_THROW(image.resize(-1, 4), raster::ContractError);
+    EXPECT_THROW(raster::ColorImage(3, -2), raster::ContractError);
+    EXPECT_FALSE(image.contains(3, 0));
+    EXPECT_TRUE(image.contains(2, 0));
+}
+
+TEST(Color, BytesRoundAfterClamping) {
+    EXPECT_EQ(raster::to_byte(0.0f), 0);
+    EXPECT_EQ(raster::to_byte(1.0f), 255);
+    EXPECT_EQ(raster::to_byte(-0.5f), 0);
+    EXPECT_EQ(raster::to_byte(7.0f), 255);
+    EXPECT_EQ(raster::to_byte(std::numeric_limits<float>::quiet_NaN()), 0);
+    EXPECT_EQ(raster::to_byte(std::numeric_limits<float>::infinity()), 255);
+    // Rounds, where the handout's writer truncates: 0.05 * 255 = 12.75 becomes 13, not 12.
+    EXPECT_EQ(raster::to_byte(0.05f), 13);
+    EXPECT_EQ(raster::to_byte(0.5f), 128);  // 127.5 rounds away from zero
+    for (int b = 0; b < 256; ++b) EXPECT_EQ(raster::to_byte(raster::from_byte(static_cast<std::uint8_t>(b))), b);
+    EXPECT_EQ(raster::to_rgba8({1.0f, 0.5f, 0.0f}), (raster::Rgba8{255, 128, 0, 255}));
+}
+
+}  // namespace

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# End-to-end checks of the rendu command line (run by ctest as `cli_end_to_end.sh RENDU_BINARY`): help, usage and
+# input errors with their exit codes and one-line messages, headless PNG output (one file or numbered frames), --trace.
+set -u
+
+rendu=${1:?usage: cli_end_to_end.sh PATH_TO_RENDU}
+[ -x "$rendu" ] || { echo "FAIL: $rendu is not an executable" >&2; exit 1; }
+rendu=$(cd "$(dirname "$rendu")" && pwd)/$(basename "$rendu")  # the checks run in a scratch folder
+work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_cli.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+lines() { if [ -s "$1" ]; then wc -l <"$1" | tr -d ' '; else echo 0; fi; }
+
+# Width and height from a PNG's IHDR chunk, after checking the 8-byte signature: "W H", or nothing if not a PNG.
+png_size() {
+  [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = "89504e470d0a1a0a" ] || return 1
+  local w h
+  w=$(od -An -tu4 --endian=big -j16 -N4 "$1" | tr -d ' ')
+  h=$(od -An -tu4 --endian=big -j20 -N4 "$1" | tr -d ' ')
+  echo "$w $h"
+}
+
+# The issue's minimal scene.
+cat >scene.json <<'EOF'
+{"size": [40, 25], "background": [1, 1, 1], "draw": [
+  {"point": {"p": [20, 10], "c": [1, 1, 0]}},
+  {"line": {"p0": [5, 5], "p1": [12, 9], "c0": [1, 0, 0], "c1": [0, 0, 1]}},
+  {"wireframe": {"p": [[15, 12], [2, 17], [6, 3]], "c": [0, 0, 0]}},
+  {"triangle": {"p": [[15, 12], [2, 17], [6, 3]], "c": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}},
+  {"triangle": {"p": [[2, 2], [30, 5], [10, 20]], "c": [0, 0, 1], "z": [0.2, 0.7, -0.5]}}]}
+EOF
+printf '{"size": [40, 25], "draw": [{"point": {"p": [20.5, 10], "c": [1, 1, 0]}}]}\n' >bad_key.json
+printf '{"size": [40, 25],\n' >bad_syntax.json
+
+# --help: exit 0, documents --frames.
+"$rendu" --help >help.out 2>help.err
+rc=$?
+[ $rc -eq 0 ] || fail "--help exited $rc"
+grep -q -- '--frames' help.out || fail "--help does not mention --frames"
+
+# Unknown option: usage error, exit 2, exactly one line on stderr, nothing written.
+"$rendu" --no-such-option >unknown.out 2>unknown.err
+rc=$?
+[ $rc -eq 2 ] || fail "unknown option exited $rc, expected 2"
+[ "$(lines unknown.err)" = 1 ] || fail "unknown option printed $(lines unknown.err) lines on stderr, expected 1: $(cat unknown.err)"
+grep -q -- '--no-such-option' unknown.err || fail "the usage error does not name the option: $(cat unknown.err)"
+
+# --frames without --out is a usage error too.
+"$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
+rc=$?
+[ $rc -eq 2 ] || fail "--frames without --out exited $rc, expected 2"
+[ "$(lines frames_no_out.err)" = 1 ] || fail "--frames without --out printed $(lines frames_no_out.err) lines on stderr"
+
+# Bad scenes: exit 1, one line naming the file (and the key path), and no output file.
+for bad in bad_key.json bad_syntax.json; do
+  "$rendu" --frames 1 --out "out_$bad.png" "$bad" >/dev/null 2>"$bad.err"
+  rc=$?
+  [ $rc -eq 1 ] || fail "$bad exited $rc, expected 1"
+  [ "$(lines "$bad.err")" = 1 ] || fail "$bad printed $(lines "$bad.err") lines on stderr, expected 1: $(cat "$bad.err")"
+  grep -q "$bad" "$bad.err" || fail "the error for $bad does not name the file: $(cat "$bad.err")"
+  [ ! -e "out_$bad.png" ] || fail "$bad left an output file"
+done
+grep -q 'draw\[0\]\.point\.p\[0\]' bad_key.json.err || fail "the error does not name the key path: $(cat bad_key.json.err)"
+"$rendu" --frames 3 --out bad_frames bad_key.json >/dev/null 2>&1
+[ ! -e bad_frames ] || fail "a bad scene created the output folder"
+ls ./*.tmp* >/dev/null 2>&1 && fail "a temporary file was left behind"
+
+# One frame to one PNG file, of the scene's size.
+"$rendu" --frames 1 --out one.png scene.json >one.out 2>one.err
+rc=$?
+[ $rc -eq 0 ] || fail "--frames 1 --out one.png exited $rc: $(cat one.err)"
+[ "$(png_size one.png)" = "40 25" ] || fail "one.png is not a 40 x 25 PNG"
+
+# --size overrides the scene's size; --ppm binary writes P6.
+"$rendu" --frames 1 --size 64x48 --out sized.png scene.json 2>/dev/null || fail "--size 64x48 failed"
+[ "$(png_size sized.png)" = "64 48" ] || fail "sized.png is not 64 x 48"
+"$rendu" --frames 1 --ppm binary --out binary.ppm scene.json 2>/dev/null || fail "--ppm binary failed"
+[ "$(head -c 2 binary.ppm)" = "P6" ] || fail "--ppm binary did not write P6"
+"$rendu" --frames 1 --out ascii.ppm scene.json 2>/dev/null || fail ".ppm output failed"
+[ "$(head -c 2 ascii.ppm)" = "P3" ] || fail "the default PPM is not P3"
+
+# Three frames into a folder: frame_0000..0002.png and nothing else.
+"$rendu" --frames 3 --out frames scene.json >frames.out 2>frames.err
+rc=$?
+[ $rc -eq 0 ] || fail "--frames 3 exited $rc: $(cat frames.err)"
+for i in 0000 0001 0002; do
+  [ "$(png_size "frames/frame_$i.png")" = "40 25" ] || fail "frames/frame_$i.png is missing or not a 40 x 25 PNG"
+done
+[ "$(ls frames | wc -l | tr -d ' ')" = 3 ] || fail "frames/ holds $(ls frames | tr '\n' ' ')"
+
+# --depth-out writes the z-buffer image.
+"$rendu" --frames 1 --out d.png --depth-out depth.png --depth-map handout scene.json 2>/dev/null || fail "--depth-out failed"
+[ "$(png_size depth.png)" = "40 25" ] || fail "depth.png is not a 40 x 25 PNG"
+
+# --trace prints the scanline table of the handout triangle: rows y=3..17 in order.
+"$rendu" --frames 1 --trace --out traced.png scene.json >trace.out 2>trace.err || fail "--trace failed: $(cat trace.err)"
+rows=$(awk '/^draw\[3\] triangle/ {on = 1; next} /^draw\[/ {on = 0} on && /^  y=/ {sub(/^  y=/, ""); print $1}' trace.out | tr '\n' ' ')
+[ "$rows" = "3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 " ] || fail "--trace scanline rows of the handout triangle are '$rows'"
+grep -q '^  y=12 .*right (15,12)' trace.out || fail "--trace row 12 does not end at the vertex (15,12)"
+grep -q '^draw\[1\] line (5,5) -> (12,9)' trace.out || fail "--trace does not list the line"
+grep -q '(12,9) alpha=1$' trace.out || fail "--trace does not give the last pixel of the line with alpha=1"
+
+if [ $failures -ne 0 ]; then
+  echo "$failures check(s) failed" >&2
+  exit 1
+fi
+echo "cli_end_to_end: all checks passed"

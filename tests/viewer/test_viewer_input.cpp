@@ -1,0 +1,213 @@
+// The viewer's pieces that need no window: mouse camera control, depth linearisation, input replay scripts, the map
+// from window positions to frame pixels, and the 2D triangle picker.
+#include "app/error.h"
+#include "app/viewer/camera_control.h"
+#include "app/viewer/frame_placement.h"
+#include "app/viewer/replay_script.h"
+#include "app/viewer/triangle_pick.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace app::viewer;
+
+TEST(CameraControl, EyeFollowsTheOrbitConvention) {
+    app::CameraSettings camera;  // az = el = 0: the eye on +Z
+    camera.distance = 2.0f;
+    const glm::vec3 eye = eye_position(camera);
+    EXPECT_NEAR(eye.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(eye.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(eye.z, 2.0f, 1e-6f);
+}
+
+TEST(CameraControl, ElevationStopsShortOfThePoles) {
+    app::CameraSettings camera;
+    orbit(camera, 0.0f, 10000.0f);
+    EXPECT_FLOAT_EQ(camera.elevation_deg, kMaxElevationDeg);
+    // Still on the near side of the pole: the view direction never becomes parallel to +Y, so the image never flips.
+    EXPECT_LT(eye_position(camera).y, camera.distance);
+    EXPECT_GT(std::cos(glm::radians(camera.elevation_deg)), 0.0f);
+    orbit(camera, 0.0f, -20000.0f);
+    EXPECT_FLOAT_EQ(camera.elevation_deg, -kMaxElevationDeg);
+}
+
+TEST(CameraControl, DraggingRightTurnsTheEyeLeftAndAzimuthWraps) {
+    app::CameraSettings camera;
+    orbit(camera, 10.0f, 0.0f);
+    EXPECT_FLOAT_EQ(camera.azimuth_deg, -10.0f * kOrbitDegPerPixel);
+    EXPECT_LT(eye_position(camera).x, 0.0f);
+    orbit(camera, -3000.0f, 0.0f);
+    EXPECT_GT(camera.azimuth_deg, -180.0f);
+    EXPECT_LE(camera.azimuth_deg, 180.0f);
+}
+
+TEST(CameraControl, LookAtCameraBecomesTheSameOrbit) {
+    app::CameraSettings camera;
+    camera.target = {1.0f, 0.0f, 0.0f};
+    camera.look_at_eye = glm::vec3(1.0f, 2.0f, 2.0f);
+    to_orbit(camera);
+    EXPECT_FALSE(camera.look_at_eye.has_value());
+    const glm::vec3 eye = eye_position(camera);
+    EXPECT_NEAR(eye.x, 1.0f, 1e-5f);
+    EXPECT_NEAR(eye.y, 2.0f, 1e-5f);
+    EXPECT_NEAR(eye.z, 2.0f, 1e-5f);
+}
+
+TEST(CameraControl, PanMovesTheTargetInTheViewPlane) {
+    app::CameraSettings camera;
+    camera.distance = 3.0f;
+    pan(camera, 100.0f, 0.0f, 720.0f);
+    // Dragging right moves the scene right: the target goes to the camera's left (-X seen from +Z).
+    EXPECT_LT(camera.target.x, 0.0f);
+    EXPECT_NEAR(camera.target.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(camera.target.z, 0.0f, 1e-6f);
+    // A point at the target's depth follows the cursor: 100 px of a 720 px view 2 d tan(30 deg) high.
+    EXPECT_NEAR(-camera.target.x, 100.0f / 720.0f * 2.0f * 3.0f * std::tan(glm::radians(30.0f)), 1e-5f);
+    const glm::vec3 before = camera.target;
+    pan(camera, 0.0f, 50.0f, 720.0f);  // dragging down: the target goes up
+    EXPECT_GT(camera.target.y, before.y);
+}
+
+TEST(CameraControl, ZoomScalesTheDistanceAndStaysPositive) {
+    app::CameraSettings camera;
+    camera.distance = 3.0f;
+    zoom(camera, 1.0f);
+    EXPECT_FLOAT_EQ(camera.distance, 3.0f * kZoomPerWheelStep);
+    zoom(camera, 100000.0f);
+    EXPECT_GE(camera.distance, kMinDistance);
+}
+
+TEST(CameraControl, FrameModelAimsAtTheBoundingBox) {
+    app::Scene scene;
+    app::Mesh mesh;
+    mesh.positions = {{1, 1, 1}, {3, 1, 1}, {1, 3, 1}, {3, 3, 3}};
+    scene.model.meshes.push_back(mesh);
+    app::CameraSettings camera;
+    ASSERT_TRUE(frame_model(camera, scene));
+    EXPECT_NEAR(camera.target.x, 2.0f, 1e-6f);
+    EXPECT_NEAR(camera.target.y, 2.0f, 1e-6f);
+    EXPECT_NEAR(camera.target.z, 2.0f, 1e-6f);
+    const float radius = std::sqrt(3.0f);
+    EXPECT_GT(camera.distance * std::sin(glm::radians(camera.fov_deg / 2.0f)), radius);
+    app::CameraSettings untouched;
+    EXPECT_FALSE(frame_model(untouched, app::Scene{}));
+}
+
+TEST(CameraControl, DepthLinearisationInvertsTheProjection) {
+    app::CameraSettings camera;
+    camera.near_plane = 0.1f;
+    camera.far_plane = 20.0f;
+    EXPECT_NEAR(view_distance_from_depth(0.0f, camera), 0.1f, 1e-5f);
+    EXPECT_NEAR(view_distance_from_depth(1.0f, camera), 20.0f, 1e-3f);
+    const glm::mat4 clip_from_view = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 20.0f);
+    for (const float distance : {0.5f, 1.5f, 7.0f}) {
+        const glm::vec4 clip = clip_from_view * glm::vec4(0.0f, 0.0f, -distance, 1.0f);
+        const float depth = 0.5f * clip.z / clip.w + 0.5f;
+        EXPECT_NEAR(view_distance_from_depth(depth, camera), distance, 1e-3f * distance);
+        EXPECT_NEAR(ndc_z_from_depth(depth), clip.z / clip.w, 1e-6f);
+    }
+}
+
+TEST(ReplayScript, ParsesEveryCommandAndExpandsDrags) {
+    const auto events = parse_replay("# a comment\n"
+                                     "3 drag left 10 20 30 40 4\n"
+                                     "1 move 5 6   # trailing comment\n"
+                                     "2 key r\n"
+                                     "2 scroll -1.5\n"
+                                     "9 screenshot out.png\n"
+                                     "9 resize 640 360\n"
+                                     "10 iconify\n"
+                                     "11 restore\n"
+                                     "12 quit\n",
+                                     "script");
+    using Kind = ReplayEvent::Kind;
+    ASSERT_EQ(events.size(), 8u + 7u);  // eight one-line events, and the drag's move, press, 4 moves and release
+    EXPECT_EQ(events[0].kind, Kind::Move);
+    EXPECT_EQ(events[0].frame, 1);
+    EXPECT_EQ(events[1].kind, Kind::Key);
+    EXPECT_EQ(events[1].key, "R");
+    EXPECT_EQ(events[2].kind, Kind::Scroll);
+    EXPECT_FLOAT_EQ(events[2].scroll, -1.5f);
+    // drag at frame 3: move to the start, press one frame later, 4 moves, release.
+    EXPECT_EQ(events[3].kind, Kind::Move);
+    EXPECT_EQ(events[3].frame, 3);
+    EXPECT_EQ(events[3].position, glm::vec2(10, 20));
+    EXPECT_EQ(events[4].kind, Kind::Press);
+    EXPECT_EQ(events[4].frame, 4);
+    EXPECT_EQ(events[8].kind, Kind::Move);
+    EXPECT_EQ(events[8].position, glm::vec2(30, 40));
+    EXPECT_EQ(events[9].kind, Kind::Release);
+    EXPECT_EQ(events[9].frame, 9);
+    EXPECT_EQ(events[9].button, MouseButton::Left);
+    EXPECT_EQ(events[10].kind, Kind::Screenshot);
+    EXPECT_EQ(events[10].path, "out.png");
+    EXPECT_EQ(events[11].kind, Kind::Resize);
+    EXPECT_EQ(events[11].size, glm::ivec2(640, 360));
+    EXPECT_EQ(events.back().kind, Kind::Quit);
+    for (std::size_t i = 1; i < events.size(); ++i) EXPECT_LE(events[i - 1].frame, events[i].frame);
+}
+
+TEST(ReplayScript, ErrorsNameTheFileAndLine) {
+    auto message = [](const char* text) {
+        try {
+            parse_replay(text, "s.replay");
+        } catch (const app::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message("1 move 1 2\n2 jump\n").rfind("s.replay:2: unknown command 'jump'", 0), 0u) << message("1 move 1 2\n2 jump\n");
+    EXPECT_NE(message("0 quit").find("s.replay:1: a frame number must be"), std::string::npos);
+    EXPECT_NE(message("1 press thumb").find("unknown mouse button 'thumb'"), std::string::npos);
+    EXPECT_NE(message("1 move 1").find("expected y"), std::string::npos);
+    EXPECT_NE(message("1 quit now").find("unexpected 'now'"), std::string::npos);
+    EXPECT_NE(message("1 key F13").find("unknown key 'F13'"), std::string::npos);
+}
+
+TEST(FramePlacement, TwoDCanvasFitsAtAWholeZoom) {
+    const FramePlacement p = fit_frame({160, 100}, {1280.0f, 720.0f});
+    EXPECT_EQ(p.size, glm::vec2(1120.0f, 700.0f));  // zoom 7
+    EXPECT_EQ(p.origin, glm::vec2(80.0f, 10.0f));
+    EXPECT_EQ(p.pixel_at({80.0f, 10.0f}), glm::ivec2(0, 0));
+    EXPECT_EQ(p.pixel_at({80.0f + 7.0f * 159.5f, 10.0f + 7.0f * 99.5f}), glm::ivec2(159, 99));
+    EXPECT_FALSE(p.pixel_at({79.0f, 300.0f}).has_value());
+    EXPECT_FALSE(p.pixel_at({1201.0f, 300.0f}).has_value());
+    EXPECT_EQ(p.to_window({1.0f, 1.0f}), glm::vec2(87.0f, 17.0f));
+    // Larger than the window: shrunk to fit.
+    const FramePlacement big = fit_frame({2560, 1440}, {1280.0f, 720.0f});
+    EXPECT_EQ(big.size, glm::vec2(1280.0f, 720.0f));
+    EXPECT_EQ(big.pixel_at({1279.9f, 719.9f}), glm::ivec2(2559, 1439));
+    // A minimised window: nothing is under the cursor.
+    EXPECT_FALSE(fit_frame({160, 100}, {0.0f, 0.0f}).pixel_at({0.0f, 0.0f}).has_value());
+}
+
+TEST(FramePlacement, ScaledFrameFillsTheWindow) {
+    const FramePlacement p = fill_window({640, 360}, {1280.0f, 720.0f});
+    EXPECT_EQ(p.pixel_at({1279.0f, 719.0f}), glm::ivec2(639, 359));
+    EXPECT_EQ(p.pixel_at({2.5f, 3.5f}), glm::ivec2(1, 1));
+}
+
+TEST(TrianglePick, FindsTheLastDrawnTriangleUnderThePixel) {
+    app::Scene scene;
+    const std::array<raster::Color, 3> red{raster::Color{1, 0, 0}, raster::Color{1, 0, 0}, raster::Color{1, 0, 0}};
+    const std::array<raster::Color, 3> blue{raster::Color{0, 0, 1}, raster::Color{0, 0, 1}, raster::Color{0, 0, 1}};
+    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{0, 0}, {20, 0}, {0, 20}}, red, {}});
+    scene.draws.push_back(app::LineDraw{{0, 0}, {5, 5}, {}, {}, {}});
+    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{5, 5}, {15, 5}, {5, 15}}, blue, {}});
+    const auto on_top = pick_2d_triangle(scene, {6, 6});
+    ASSERT_TRUE(on_top.has_value());
+    EXPECT_EQ(on_top->label, "draw[2] triangle");
+    EXPECT_EQ(on_top->c[0], raster::Color(0, 0, 1));
+    const auto below = pick_2d_triangle(scene, {1, 1});
+    ASSERT_TRUE(below.has_value());
+    EXPECT_EQ(below->label, "draw[0] triangle");
+    EXPECT_FALSE(pick_2d_triangle(scene, {19, 19}).has_value());
+    EXPECT_FALSE(pick_2d_triangle(scene, {-1, 3}).has_value());
+}
+
+}  // namespace

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# The viewer end to end (run by ctest as `viewer_smoke.sh MODE RENDU CHECK_SCREENSHOT`):
+#   screenshot  under Xvfb: the default scene and the panels show; a replayed drag, wheel and R key move the camera;
+#               resizing and minimising do not crash
+#   xdotool     under Xvfb: a real X pointer drag (xdotool) orbits the camera, Escape closes the window
+#   headless    without a display: --frames never needs one, `rendu` alone falls back to a headless render
+# Exit 77 (ctest: skipped) when a tool the mode needs is not installed (scripts/install-deps.sh --test installs them).
+set -u
+
+mode=${1:?usage: viewer_smoke.sh screenshot|xdotool|headless RENDU CHECK_SCREENSHOT}
+rendu=${2:?missing RENDU}
+check=${3:?missing CHECK_SCREENSHOT}
+rendu=$(cd "$(dirname "$rendu")" && pwd)/$(basename "$rendu")
+check=$(cd "$(dirname "$check")" && pwd)/$(basename "$check")
+work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_viewer.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+need() { command -v "$1" >/dev/null || { echo "SKIP: $1 is not installed (scripts/install-deps.sh --test)"; exit 77; }; }
+# One X server per run, 1280x720 like the default window.
+xvfb() { timeout 90 xvfb-run -a -s '-screen 0 1280x720x24' "$@"; }
+# The "camera azimuth A elevation E distance D ..." line the viewer prints when it closes: field N of it.
+camera_field() { grep -o "camera azimuth .*" "$1" | awk -v n="$2" '{print $n}'; }
+close_to() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(d < 0.01 && d > -0.01) }'; }
+plus() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", a + b }'; }
+times() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", a * b }'; }
+
+case "$mode" in
+screenshot)
+  need xvfb-run
+  # The default scene at frame 20: its pixels right of the settings panel, and the panel's title bar.
+  xvfb "$rendu" --quit-after 20 --vsync off --screenshot default.png 2>default.err ||
+    fail "the viewer did not run: $(cat default.err)"
+  cat default.err
+  "$check" size default.png 1280 720 || fail "default.png is not 1280 x 720"
+  "$check" shows-scene default.png || fail "default.png does not show the scene and the panels"
+
+  # The scene's own camera, which the replays below start from.
+  azimuth=$(camera_field default.err 3) elevation=$(camera_field default.err 5) distance=$(camera_field default.err 7)
+  [ -n "$azimuth" ] || fail "the viewer printed no camera line"
+
+  # A left drag in the frame orbits the camera: 120 px right and 60 px down at 0.4 degree per pixel.
+  cat >drag.replay <<'REPLAY'
+5 screenshot before.png
+6 drag left 700 400 820 460 10
+25 screenshot after.png
+REPLAY
+  xvfb "$rendu" --quit-after 26 --vsync off --replay drag.replay 2>drag.err ||
+    fail "the drag replay did not run: $(cat drag.err)"
+  "$check" differ before.png after.png 460 240 1280 720 50 || fail "the drag did not change the view"
+  close_to "$(camera_field drag.err 3)" "$(plus "$azimuth" -48)" ||
+    fail "azimuth after the drag: $(camera_field drag.err 3), expected $azimuth - 48"
+  close_to "$(camera_field drag.err 5)" "$(plus "$elevation" 24)" ||
+    fail "elevation after the drag: $(camera_field drag.err 5), expected $elevation + 24"
+
+  # A drag that starts on the panel belongs to ImGui: the camera does not move.
+  echo "5 drag left 200 690 200 640 10" >panel.replay
+  xvfb "$rendu" --quit-after 20 --vsync off --replay panel.replay 2>panel.err ||
+    fail "the panel drag replay did not run: $(cat panel.err)"
+  close_to "$(camera_field panel.err 3)" "$azimuth" && close_to "$(camera_field panel.err 5)" "$elevation" ||
+    fail "a drag on the panel moved the camera: $(grep camera panel.err)"
+
+  # Wheel zoom, then R resets; a right drag pans.
+  printf '%s\n' "3 move 800 400" "5 scroll 2" "8 key r" "10 drag right 800 400 850 400 5" >zoom.replay
+  xvfb "$rendu" --quit-after 20 --vsync off --replay zoom.replay 2>zoom.err ||
+    fail "the zoom replay did not run: $(cat zoom.err)"
+  close_to "$(camera_field zoom.err 7)" "$distance" ||
+    fail "distance after zoom and reset: $(camera_field zoom.err 7), expected $distance"
+  case "$(camera_field zoom.err 9)" in
+    "(-"*) ;;
+    *) fail "the right drag did not move the target left: $(grep camera zoom.err)" ;;
+  esac
+  printf '%s\n' "3 scroll 2" >wheel.replay
+  xvfb "$rendu" --quit-after 8 --vsync off --replay wheel.replay 2>wheel.err ||
+    fail "the wheel replay did not run: $(cat wheel.err)"
+  close_to "$(camera_field wheel.err 7)" "$(times "$distance" 0.81)" ||
+    fail "distance after two wheel notches: $(camera_field wheel.err 7), expected $distance * 0.81"
+
+  # Resizing and minimising: the frame follows the window, a minimised window draws nothing and does not crash.
+  printf '%s\n' "3 resize 640 360" "8 screenshot small.png" "10 iconify" "14 restore" "18 screenshot restored.png" >window.replay
+  xvfb "$rendu" --quit-after 20 --vsync off --scale 0.5 --replay window.replay 2>window.err ||
+    fail "the resize/minimise replay failed: $(cat window.err)"
+  "$check" size small.png 640 360 || fail "small.png is not 640 x 360"
+  ;;
+xdotool)
+  need xvfb-run
+  need xdotool
+  need xwd
+  need convert
+  cat >drag.sh <<'SCRIPT'
+"$1" --vsync off 2>viewer.err &
+viewer=$!
+timeout 20 xdotool search --sync --name '^rendu' >/dev/null || { echo "no rendu window" >&2; kill "$viewer"; exit 1; }
+sleep 1
+xwd -root -silent | convert xwd:- before.png
+xdotool mousemove 700 400 sleep 0.2 mousedown 1 sleep 0.2 mousemove 760 430 sleep 0.2 mousemove 820 460 sleep 0.2 mouseup 1
+sleep 0.5
+xwd -root -silent | convert xwd:- after.png
+xdotool mousemove 800 300 sleep 0.2 key Escape
+for _ in $(seq 50); do kill -0 "$viewer" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$viewer" 2>/dev/null; then echo "Escape did not close the viewer" >&2; kill "$viewer"; exit 1; fi
+wait "$viewer"
+SCRIPT
+  xvfb bash drag.sh "$rendu" || fail "the xdotool session failed"
+  cat viewer.err
+  "$check" differ before.png after.png 460 240 1280 720 50 || fail "the X pointer drag did not change the view"
+  # The X server's pointer motion is not replayed exactly, so only the direction is checked: dragging right lowers
+  # the azimuth. The scene's own azimuth comes from a run without input.
+  xvfb "$rendu" --quit-after 2 --vsync off 2>still.err || fail "the viewer did not run: $(cat still.err)"
+  awk -v a="$(camera_field viewer.err 3)" -v b="$(camera_field still.err 3)" 'BEGIN { exit !(a < b - 1) }' ||
+    fail "the X pointer drag did not orbit: $(grep camera viewer.err) vs $(grep camera still.err)"
+  ;;
+headless)
+  env -u DISPLAY -u WAYLAND_DISPLAY "$rendu" --frames 2 --out frames 2>frames.err || fail "--frames without a display: $(cat frames.err)"
+  [ -s frames/frame_0001.png ] || fail "--frames 2 wrote no frame_0001.png"
+  env -u DISPLAY -u WAYLAND_DISPLAY "$rendu" 2>main.err || fail "rendu without a display failed: $(cat main.err)"
+  [ -s rendu-out.png ] || fail "rendu without a display wrote no rendu-out.png"
+  [ "$(wc -l <main.err)" -eq 1 ] && grep -q "rendered the built-in scene headless to rendu-out.png" main.err ||
+    fail "expected one note line, got: $(cat main.err)"
+  rm -f rendu-out.png
+  # A display that does not answer: the same fallback, saying why.
+  DISPLAY=:54321 "$rendu" 2>gone.err || fail "rendu with an unreachable display failed: $(cat gone.err)"
+  [ -s rendu-out.png ] || fail "rendu with an unreachable display wrote no rendu-out.png"
+  # The viewer's own options ask for a window: without one they fail (1), with --frames they are a usage error (2).
+  env -u DISPLAY -u WAYLAND_DISPLAY "$rendu" --quit-after 2 --screenshot x.png 2>noview.err
+  [ $? -eq 1 ] && grep -q "cannot open the viewer" noview.err || fail "--screenshot without a display: $(cat noview.err)"
+  "$rendu" --frames 1 --out y.png --screenshot x.png 2>mixed.err
+  [ $? -eq 2 ] || fail "--frames with --screenshot should be a usage error: $(cat mixed.err)"
+  "$rendu" --scale 5 2>scale.err
+  [ $? -eq 2 ] || fail "--scale 5 should be a usage error: $(cat scale.err)"
+  ;;
+*) echo "unknown mode $mode" >&2; exit 2 ;;
+esac
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures viewer check(s) failed" >&2
+  exit 1
+fi
+echo "viewer $mode checks passed"
