@@ -91,9 +91,15 @@ for i in 0000 0001 0002; do
 done
 [ "$(ls frames | wc -l | tr -d ' ')" = 3 ] || fail "frames/ holds $(ls frames | tr '\n' ' ')"
 
-# --depth-out writes the z-buffer image.
+# --depth-out writes the z-buffer image; with the handout's mapping gray = 255 (z + 1) / 2, so the vertices of the
+# depth-tested triangle (z 0.2, 0.7, -0.5) are 153, 217 and 64, and an empty pixel (z = +1) is white.
 "$rendu" --frames 1 --out d.png --depth-out depth.png --depth-map handout scene.json 2>/dev/null || fail "--depth-out failed"
 [ "$(png_size depth.png)" = "40 25" ] || fail "depth.png is not a 40 x 25 PNG"
+"$rendu" --frames 1 --out d.png --depth-out depth.ppm --depth-map handout scene.json 2>/dev/null || fail "--depth-out .ppm failed"
+# Red sample of pixel (x, y) in a P3 file with one header token per field (as rendu writes it).
+p3_red() { tr -s ' \n' '\n\n' <"$1" | awk -v i=$((4 + 3 * ($2 + 40 * $3))) 'NR == i + 1 { print; exit }'; }
+depths="$(p3_red depth.ppm 2 2) $(p3_red depth.ppm 30 5) $(p3_red depth.ppm 10 20) $(p3_red depth.ppm 39 24)"
+[ "$depths" = "153 217 64 255" ] || fail "--depth-map handout gives '$depths' at the triangle's vertices and a corner"
 
 # --trace prints the scanline table of the handout triangle: rows y=3..17 in order.
 "$rendu" --frames 1 --trace --out traced.png scene.json >trace.out 2>trace.err || fail "--trace failed: $(cat trace.err)"
