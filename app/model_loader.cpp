@@ -1,6 +1,7 @@
 #include "app/model_loader.h"
 
 #include "app/error.h"
+#include "app/io/gltf_loader.h"
 #include "app/io/obj_loader.h"
 #include "app/mesh_ops.h"
 
@@ -23,7 +24,8 @@ Model load_model(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);
     Model model;
     if (ext == ".obj") model = load_obj(path);
-    else throw InputError(path.string() + ": unsupported model format '" + ext + "' (use .obj; glTF support is being added)");
+    else if (ext == ".gltf" || ext == ".glb") model = load_gltf(path);
+    else throw InputError(path.string() + ": unsupported model format '" + ext + "' (use .obj, .gltf or .glb)");
     for (Mesh& mesh : model.meshes)
         if (mesh.normals.size() != mesh.positions.size() && !mesh.triangles.empty()) compute_normals(mesh);
     return model;
