@@ -94,6 +94,30 @@ std::size_t changed_pixel_count(const raster::ColorImage& image, const raster::C
     return static_cast<std::size_t>(std::count_if(image.data(), image.data() + image.size(), [&](const raster::Color& c) { return c != background; }));
 }
 
+// The uniform-colour scenes use channels whose 255 c is not a rounding tie, so their goldens do not depend on the
+// last float bit of a blend of c with itself: every pixel is the background or one of the scene's colours, in bytes.
+TEST(AssetScenes, UniformColoursComeOutAsTheirBytes) {
+    for (const char* name : {"wireframe", "triangle_uniform", "depth_triangles"}) {
+        const app::Scene scene = app::load_scene(scene_path(name));
+        std::set<std::array<int, 3>> allowed;
+        auto bytes_of = [](const raster::Color& c) {
+            return std::array<int, 3>{raster::to_byte(c.r), raster::to_byte(c.g), raster::to_byte(c.b)};
+        };
+        allowed.insert(bytes_of(scene.background));
+        for (const app::Draw2D& draw : scene.draws) {
+            if (const auto* wire = std::get_if<app::WireframeDraw>(&draw)) allowed.insert(bytes_of(wire->c));
+            if (const auto* triangle = std::get_if<app::TriangleDraw>(&draw)) {
+                ASSERT_TRUE(triangle->c[0] == triangle->c[1] && triangle->c[1] == triangle->c[2]) << name << ": not uniform";
+                allowed.insert(bytes_of(triangle->c[0]));
+            }
+        }
+        const app::Rgb8Image image = app::to_rgb8(app::render_2d(scene).color);
+        std::set<std::array<int, 3>> seen;
+        for (std::size_t i = 0; i < image.rgb.size(); i += 3) seen.insert({image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]});
+        EXPECT_EQ(seen, allowed) << name;
+    }
+}
+
 TEST(AssetScenes, GradientColumnIsExact) {
     // An 18-pixel column from black to white: alpha_k = k / 17, so pixel k is exactly 15 k in 8 bits.
     const app::Rgb8Image image = app::to_rgb8(render_asset("gradient_column").color);
