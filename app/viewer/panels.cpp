@@ -280,7 +280,8 @@ void warnings_panel(const std::vector<std::string>& warnings) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
     ImGui::Text("%zu loader warning%s", warnings.size(), warnings.size() == 1 ? "" : "s");
     ImGui::PopStyleColor();
-    const float height = std::min(8.0f, static_cast<float>(warnings.size())) * ImGui::GetTextLineHeightWithSpacing();
+    // Room for two wrapped lines per warning, up to eight lines; more scroll.
+    const float height = std::min(8.0f, 2.0f * static_cast<float>(warnings.size())) * ImGui::GetTextLineHeightWithSpacing();
     if (ImGui::BeginChild("##warnings", ImVec2(0.0f, height + 8.0f), true)) {
         for (const std::string& w : warnings) ImGui::TextWrapped("%s", w.c_str());
     }

@@ -102,8 +102,8 @@ std::vector<ReplayEvent> parse_replay(std::string_view text, const std::string& 
             e.size.y = r.integer("a height", 1, 16384);
         } else if (command == "iconify" || command == "restore" || command == "quit") {
             e.kind = command == "iconify" ? Kind::Iconify : command == "restore" ? Kind::Restore : Kind::Quit;
-        } else if (command == "screenshot") {
-            e.kind = Kind::Screenshot;
+        } else if (command == "screenshot" || command == "drop") {
+            e.kind = command == "screenshot" ? Kind::Screenshot : Kind::Drop;
             e.path = r.word("a file name");
         } else if (command == "drag") {
             const MouseButton button = r.button();
@@ -133,7 +133,7 @@ std::vector<ReplayEvent> parse_replay(std::string_view text, const std::string& 
             continue;
         } else {
             r.fail("unknown command '" + command +
-                   "' (expected move, press, release, drag, scroll, key, resize, iconify, restore, screenshot or quit)");
+                   "' (expected move, press, release, drag, scroll, key, resize, iconify, restore, screenshot, drop or quit)");
         }
         r.finish();
         events.push_back(std::move(e));

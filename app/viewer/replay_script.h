@@ -15,7 +15,7 @@ namespace app::viewer {
 enum class MouseButton { Left = 0, Right = 1, Middle = 2 };
 
 struct ReplayEvent {
-    enum class Kind { Move, Press, Release, Scroll, Key, Resize, Iconify, Restore, Screenshot, Quit };
+    enum class Kind { Move, Press, Release, Scroll, Key, Resize, Iconify, Restore, Screenshot, Drop, Quit };
     int frame = 1;                 // applied before frame `frame` is drawn (frames count from 1)
     Kind kind = Kind::Move;
     glm::vec2 position{0.0f};      // Move: window coordinates, y down
@@ -23,7 +23,7 @@ struct ReplayEvent {
     float scroll = 0.0f;           // Scroll: wheel notches, > 0 away from the user (zoom in)
     std::string key;               // Key: "A".."Z", "0".."9", or ESCAPE, SPACE, TAB, ENTER
     glm::ivec2 size{0};            // Resize: window size
-    std::string path;              // Screenshot: PNG file
+    std::string path;              // Screenshot: PNG file; Drop: the file dropped on the window
 };
 
 // Events in the order they happen (by frame, then by line). `drag` lines expand into move, press, moves, release.

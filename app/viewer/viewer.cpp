@@ -241,6 +241,7 @@ void Viewer::apply_replay_events(int frame) {
             case Kind::Iconify: glfwIconifyWindow(window_); break;
             case Kind::Restore: glfwRestoreWindow(window_); break;
             case Kind::Screenshot: window_shots_.push_back(e.path); break;
+            case Kind::Drop: dropped_.push_back(e.path); break;
             case Kind::Quit: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
         }
     }
@@ -263,9 +264,15 @@ void Viewer::open_file(const std::string& path) {
         file_state_.message = "opened " + path;
         file_state_.message_is_error = false;
         glfwSetWindowTitle(window_, ("rendu - " + scene_.name).c_str());
+        // The same lines as headless mode prints, so that a scripted session can be checked from its log.
+        if (!options_.quiet) {
+            std::fprintf(stderr, "rendu: opened %s\n", path.c_str());
+            for (const std::string& warning : scene_.model.warnings) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
+        }
     } catch (const InputError& e) {
         file_state_.message = e.what();
         file_state_.message_is_error = true;
+        if (!options_.quiet) std::fprintf(stderr, "rendu: %s\n", e.what());
     }
 }
 
@@ -295,6 +302,8 @@ void Viewer::save_window(const std::string& path, int width, int height) {
 
 void Viewer::run() {
     glfwSetWindowTitle(window_, ("rendu - " + scene_.name).c_str());
+    if (!options_.quiet)
+        for (const std::string& warning : scene_.model.warnings) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
     started_ = last_time_ = glfwGetTime();
     bool final_frame_drawn = false;
     for (;;) {

@@ -152,6 +152,14 @@ TEST(ReplayScript, ParsesEveryCommandAndExpandsDrags) {
     for (std::size_t i = 1; i < events.size(); ++i) EXPECT_LE(events[i - 1].frame, events[i].frame);
 }
 
+TEST(ReplayScript, DropNamesAFile) {
+    const auto events = parse_replay("7 drop models/cube.obj\n", "script");
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].kind, ReplayEvent::Kind::Drop);
+    EXPECT_EQ(events[0].frame, 7);
+    EXPECT_EQ(events[0].path, "models/cube.obj");
+}
+
 TEST(ReplayScript, ErrorsNameTheFileAndLine) {
     auto message = [](const char* text) {
         try {

@@ -78,6 +78,18 @@ REPLAY
   close_to "$(camera_field wheel.err 7)" "$(times "$distance" 0.81)" ||
     fail "distance after two wheel notches: $(camera_field wheel.err 7), expected $distance * 0.81"
 
+  # Files dropped on the window go through the app's loader; its warnings are shown (and logged), a bad file is
+  # reported and the viewer carries on.
+  printf '%s\n' "mtllib missing.mtl" "v -1 -1 0" "v 1 -1 0" "v 0 1 0" "v 0 0 1" "f 1 2 3" "f 1 2 4" "f 2 3 4" "f 3 1 4" >model.obj
+  echo '{"size": [' >broken.json
+  printf '%s\n' "4 screenshot scene.png" "5 drop model.obj" "10 screenshot model.png" "11 drop broken.json" "14 drop nowhere.obj" >drop.replay
+  xvfb "$rendu" --quit-after 16 --vsync off --replay drop.replay 2>drop.err || fail "the drop replay failed: $(cat drop.err)"
+  grep -q "^rendu: opened model.obj" drop.err || fail "model.obj was not opened: $(cat drop.err)"
+  grep -q "^rendu: warning: .*missing.mtl" drop.err || fail "the loader's warning about missing.mtl was not shown: $(cat drop.err)"
+  grep -q "^rendu: broken.json" drop.err || fail "the broken scene was not reported: $(cat drop.err)"
+  grep -q "^rendu: nowhere.obj" drop.err || fail "the missing file was not reported: $(cat drop.err)"
+  "$check" differ scene.png model.png 460 240 1280 720 1000 || fail "the dropped model did not replace the scene"
+
   # Resizing and minimising: the frame follows the window, a minimised window draws nothing and does not crash.
   printf '%s\n' "3 resize 640 360" "8 screenshot small.png" "10 iconify" "14 restore" "18 screenshot restored.png" >window.replay
   xvfb "$rendu" --quit-after 20 --vsync off --scale 0.5 --replay window.replay 2>window.err ||
