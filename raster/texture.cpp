@@ -112,32 +112,28 @@ Texture2D::Texture2D(const Image<Rgba8>& image, TexelEncoding encoding, bool bui
     std::copy(image.data(), image.data() + image.size(), texels_.begin());
     if (levels_.size() == 1) return;
 
-    // Each level is filtered from the previous one kept in float, so rounding to bytes does not accumulate.
-    std::vector<glm::vec4> source(image.size());
-    for (std::size_t i = 0; i < image.size(); ++i) source[i] = decode(image.data()[i]);
-    std::vector<glm::vec4> filtered, rows;
+    // Level 1 is filtered straight from the bytes; each later level from the previous one kept in float, so
+    // rounding to bytes does not accumulate. Nothing of level 0's size is allocated (page faults dominate
+    // otherwise: a 2048^2 float copy is 64 MiB).
+    std::vector<glm::vec4> source, filtered;
     for (std::size_t l = 1; l < levels_.size(); ++l) {
         const Level& from = levels_[l - 1];
         const Level& to = levels_[l];
         const auto taps_x = box_taps(from.width, to.width);
         const auto taps_y = box_taps(from.height, to.height);
-        // Separable: shrink the rows first, then the columns.
-        rows.assign(static_cast<std::size_t>(to.width) * static_cast<std::size_t>(from.height), glm::vec4(0.0f));
-        for (int y = 0; y < from.height; ++y)
-            for (int x = 0; x < to.width; ++x) {
-                glm::vec4 sum(0.0f);
-                for (const Tap& t : taps_x[static_cast<std::size_t>(x)])
-                    sum += t.weight * source[static_cast<std::size_t>(y) * from.width + t.index];
-                rows[static_cast<std::size_t>(y) * to.width + x] = sum;
-            }
-        filtered.assign(static_cast<std::size_t>(to.width) * static_cast<std::size_t>(to.height), glm::vec4(0.0f));
-        for (int y = 0; y < to.height; ++y)
-            for (int x = 0; x < to.width; ++x) {
-                glm::vec4 sum(0.0f);
-                for (const Tap& t : taps_y[static_cast<std::size_t>(y)])
-                    sum += t.weight * rows[static_cast<std::size_t>(t.index) * to.width + x];
-                filtered[static_cast<std::size_t>(y) * to.width + x] = sum;
-            }
+        filtered.resize(static_cast<std::size_t>(to.width) * static_cast<std::size_t>(to.height));
+        const auto shrink = [&](auto&& fetch) {
+            for (int y = 0; y < to.height; ++y)
+                for (int x = 0; x < to.width; ++x) {
+                    glm::vec4 sum(0.0f);
+                    for (const Tap& ty : taps_y[static_cast<std::size_t>(y)])
+                        for (const Tap& tx : taps_x[static_cast<std::size_t>(x)])
+                            sum += (ty.weight * tx.weight) * fetch(static_cast<std::size_t>(ty.index) * from.width + static_cast<std::size_t>(tx.index));
+                    filtered[static_cast<std::size_t>(y) * to.width + x] = sum;
+                }
+        };
+        if (l == 1) shrink([&](std::size_t i) { return decode(texels_[i]); });
+        else shrink([&](std::size_t i) { return source[i]; });
         for (std::size_t i = 0; i < filtered.size(); ++i) {
             const glm::vec4& c = filtered[i];
             texels_[to.offset + i] = {encode_channel(c.r, encoding), encode_channel(c.g, encoding),
