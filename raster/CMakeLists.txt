@@ -4,6 +4,8 @@ add_library(raster
   bresenham.cpp
   drawer.cpp
   texture.cpp
+  thread_pool.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(raster PUBLIC rendu::glm PRIVATE rendu_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE rendu_warnings)

@@ -15,6 +15,7 @@
 #include "raster/pipeline_state.h"
 #include "raster/scanline_raster.h"
 #include "raster/shader_contract.h"
+#include "raster/thread_pool.h"
 #include "raster/triangle_setup.h"
 
 #include <glm/vec2.hpp>
@@ -22,7 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
-#include <thread>
+#include <functional>
 #include <vector>
 
 namespace raster {
@@ -38,11 +39,33 @@ struct DrawState : PipelineState {
 
 namespace detail {
 
-template <int N, class Face, Rasterizer R>
+struct NoPlanes {};
+
+// The scanline rasterizer has no attribute planes of its own; a shader that wants derivatives gets them from these.
+template <int N>
+struct DerivativePlanes {
+    Plane inv_w;
+    std::array<Plane, N> v;
+};
+
+template <int N, class Face, Rasterizer R, bool kDerivatives>
 struct Prepared {
     std::conditional_t<R == Rasterizer::Halfspace, TriangleSetup<N>, ScanlineTriangle<N>> tri;
     Face face;
+    [[no_unique_address]] std::conditional_t<R == Rasterizer::Scanline && kDerivatives, DerivativePlanes<N>, NoPlanes> planes;
 };
+
+// d(P / Q) = (dP - (P / Q) dQ) / Q for a perspective-correct varying P / Q, P = v / w and Q = 1 / w both planar.
+template <class V, int N>
+Derivatives<V> varying_derivatives(const std::array<Plane, N>& v_planes, const Plane& inv_w, const FloatArray<V>& value, float w,
+                                   bool perspective) {
+    FloatArray<V> dx, dy;
+    for (int k = 0; k < N; ++k) {
+        dx[k] = perspective ? (v_planes[k].dx - value[k] * inv_w.dx) * w : v_planes[k].dx;
+        dy[k] = perspective ? (v_planes[k].dy - value[k] * inv_w.dy) * w : v_planes[k].dy;
+    }
+    return {from_floats<V>(dx), from_floats<V>(dy)};
+}
 
 inline PixelRect band_of(int band, int band_count, int width, int height) {
     const int y0 = static_cast<int>(std::int64_t{height} * band / band_count);
@@ -54,7 +77,7 @@ inline bool all_finite(const glm::vec4& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
 }
 
-// Runs body(i) for i in [0, count) on up to `threads` threads, in contiguous chunks.
+// Runs body(i) for i in [0, count) on up to `threads` threads of the shared pool.
 template <class Body>
 void parallel_for(int count, int threads, Body&& body) {
     threads = std::max(1, std::min(threads, count));
@@ -62,12 +85,7 @@ void parallel_for(int count, int threads, Body&& body) {
         for (int i = 0; i < count; ++i) body(i);
         return;
     }
-    std::vector<std::jthread> workers;
-    for (int t = 1; t < threads; ++t)
-        workers.emplace_back([&, t] {
-            for (int i = count * t / threads; i < count * (t + 1) / threads; ++i) body(i);
-        });
-    for (int i = 0; i < count / threads; ++i) body(i);
+    ThreadPool::shared(threads).run(count, threads, std::function<void(int)>(std::ref(body)));
 }
 
 // A wireframe edge: Bresenham between the pixels holding the two vertices, depth interpolated by the line weights.
@@ -91,6 +109,8 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     using Face = typename FaceOf<S>::type;
     constexpr int N = kFloatCount<V>;
     constexpr ColorWrite kWrite = color_write_of<S>();
+    constexpr bool kDerivatives = WantsDerivatives<S>;
+    using Item = Prepared<N, Face, R, kDerivatives>;
     const int width = fb.width(), height = fb.height();
     DrawStats stats;
     stats.triangles_in = triangles.size();
@@ -108,7 +128,7 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     // Assembly, clipping, divide, viewport, culling and setup, in submission order.
     const GuardBand guard{kGuardBandPixels / std::max(1, width), kGuardBandPixels / std::max(1, height)};
     const PixelRect viewport{0, 0, width, height};
-    std::vector<Prepared<N, Face, R>> prepared;
+    std::vector<Item> prepared;
     prepared.reserve(triangles.size());
     for (const glm::uvec3& t : triangles) {
         if (t.x >= vertex_count || t.y >= vertex_count || t.z >= vertex_count) continue;
@@ -176,12 +196,19 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
                 std::swap(classic_p[1], classic_p[2]);
                 mask = (edge_mask & 2u) | ((edge_mask & 1u) << 2) | ((edge_mask & 4u) >> 2);
             }
-            Prepared<N, Face, R> item{{}, face};
+            Item item{{}, face, {}};
             if constexpr (R == Rasterizer::Halfspace) {
                 const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
                 if (!setup_triangle<N>(w3, v3, viewport, item.tri)) continue;
             } else {
                 item.tri.p = classic_p;
+                if constexpr (kDerivatives) {
+                    const std::array<double, 3> px = {w3[0].x - w3[0].x, w3[1].x - w3[0].x, w3[2].x - w3[0].x};
+                    const std::array<double, 3> py = {0.0, w3[1].y - w3[0].y, w3[2].y - w3[0].y};
+                    const double det = px[1] * py[2] - py[1] * px[2];
+                    item.planes.inv_w = make_plane(px, py, {w3[0].inv_w, w3[1].inv_w, w3[2].inv_w}, det);
+                    for (int c = 0; c < N; ++c) item.planes.v[c] = make_plane(px, py, {vary[id[0]][c], vary[id[1]][c], vary[id[2]][c]}, det);
+                }
                 for (int i = 0; i < 3; ++i) {
                     item.tri.values[i].v[0] = w3[i].z;
                     item.tri.values[i].v[1] = w3[i].inv_w;
@@ -201,17 +228,20 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     const bool fill = state.polygon_mode != PolygonMode::Line;
     const bool lines = state.polygon_mode != PolygonMode::Fill;
     const Rgba8 line_rgba = to_rgba8(state.line_color);
-    const int bands = std::max(1, std::min(state.threads, height));
+    // Several bands per thread, handed out as threads free up: a band full of floor costs more than one of sky.
+    constexpr int kBandRows = 16;
+    const int threads = std::max(1, state.threads);
+    const int bands = threads == 1 ? 1 : std::max(1, std::min(threads * 8, height / kBandRows));
     std::vector<unsigned long long> fragments(static_cast<std::size_t>(bands), 0);
-    parallel_for(bands, bands, [&](int band) {
+    parallel_for(bands, threads, [&](int band) {
         const PixelRect rect = band_of(band, bands, width, height);
         unsigned long long shaded = 0;
-        auto shade_and_write = [&](int x, int y, float z, const V& v, bool front, const Face& face) {
+        auto shade_and_write = [&](int x, int y, float z, const V& v, bool front, const Face& face, const Derivatives<V>* d) {
             float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
             if constexpr (kDepth) {
                 if (!(z < stored)) return;
             }
-            const glm::vec3 c = shade_fragment(shader, v, FragmentInput{x, y, z, front}, face);
+            const glm::vec3 c = shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d);
             Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
             if constexpr (kWrite == ColorWrite::CountInRed) {
                 if (dst.r < 255) ++dst.r;
@@ -227,20 +257,31 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
                 if constexpr (R == Rasterizer::Halfspace) {
                     rasterize_halfspace(tri, rect, [&](int x, int y, float ox, float oy) {
                         FloatArray<V> f;
+                        float w = 1.0f;
                         if constexpr (kPerspective && N > 0) {
-                            const float w = 1.0f / tri.inv_w.at(ox, oy);
+                            w = 1.0f / tri.inv_w.at(ox, oy);
                             for (int k = 0; k < N; ++k) f[k] = tri.v[k].at(ox, oy) * w;
                         } else {
                             for (int k = 0; k < N; ++k) f[k] = tri.v[k].at(ox, oy);
                         }
-                        shade_and_write(x, y, tri.z.at(ox, oy), from_floats<V>(f), tri.front_facing, item.face);
+                        if constexpr (kDerivatives) {
+                            const Derivatives<V> d = varying_derivatives<V, N>(tri.v, tri.inv_w, f, w, kPerspective);
+                            shade_and_write(x, y, tri.z.at(ox, oy), from_floats<V>(f), tri.front_facing, item.face, &d);
+                        } else {
+                            shade_and_write(x, y, tri.z.at(ox, oy), from_floats<V>(f), tri.front_facing, item.face, nullptr);
+                        }
                     });
                 } else {
                     rasterize_scanline(tri, rect, [&](int x, int y, const ScanlineValues<N>& values) {
                         FloatArray<V> f;
                         const float w = kPerspective ? 1.0f / values.v[1] : 1.0f;
                         for (int k = 0; k < N; ++k) f[k] = values.v[k + 2] * w;
-                        shade_and_write(x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face);
+                        if constexpr (kDerivatives) {
+                            const Derivatives<V> d = varying_derivatives<V, N>(item.planes.v, item.planes.inv_w, f, w, kPerspective);
+                            shade_and_write(x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, &d);
+                        } else {
+                            shade_and_write(x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, nullptr);
+                        }
                     });
                 }
             }

@@ -2,7 +2,7 @@
 //   using Varyings = ...;                        interpolated per fragment (kFloatCount<Varyings> floats)
 //   using Face = ...;                            optional: computed once per triangle (flat shading), never interpolated
 //   VertexOut<Varyings> vertex(uint32_t i) const;  clip-space position + varyings of vertex i
-//   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face&]) const;
+//   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face& | const Derivatives<Varyings>&]) const;
 // The pipeline is a template over the shader: no virtual call and no mode switch per pixel.
 #pragma once
 
@@ -53,10 +53,23 @@ constexpr ColorWrite color_write_of() {
     else return ColorWrite::Replace;
 }
 
-// Calls the fragment stage with or without the per-triangle Face, whichever the shader declares.
+// Screen-space derivatives of the varyings at a fragment (per pixel step in x and y), for texture level of detail.
+template <class V>
+struct Derivatives {
+    V ddx, ddy;
+};
+
+// A shader that declares `static constexpr bool kNeedsDerivatives = true` gets them as a third fragment argument;
+// the others pay nothing for them.
 template <class S>
-glm::vec3 shade_fragment(const S& s, const typename S::Varyings& v, const FragmentInput& f, const typename FaceOf<S>::type& face) {
+concept WantsDerivatives = requires { requires S::kNeedsDerivatives; };
+
+// Calls the fragment stage with what the shader declares: the per-triangle Face, or the derivatives, or neither.
+template <class S>
+glm::vec3 shade_fragment(const S& s, const typename S::Varyings& v, const FragmentInput& f, const typename FaceOf<S>::type& face,
+                         const Derivatives<typename S::Varyings>* derivatives = nullptr) {
     if constexpr (HasFace<S>) return s.fragment(v, f, face);
+    else if constexpr (WantsDerivatives<S>) return s.fragment(v, f, *derivatives);
     else return s.fragment(v, f);
 }
 
