@@ -8,14 +8,15 @@ add_library(app_core
   depth_image.cpp
   headless.cpp
   image_io.cpp
-  mesh_ops.cpp
   model_loader.cpp
   render_2d.cpp
   render_3d.cpp
+  render_textured.cpp
   render_options.cpp
   renderer.cpp
   scene_3d_json.cpp
   scene_json.cpp
+  texture_cache.cpp
   trace.cpp
 )
 target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})

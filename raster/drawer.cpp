@@ -49,7 +49,11 @@ void draw_point(ColorImage& image, const glm::ivec2& p, const Color& c) {
     if (image.contains(p.x, p.y)) image(p.x, p.y) = c;
 }
 
-void draw_line(ColorImage& image, const glm::ivec2& p0, const glm::ivec2& p1, const Color& c) { draw_line(image, p0, p1, c, c); }
+// A uniform colour is written as given, as the handout's uniform fill does: blending c with itself, (1 - a) c + a c,
+// can move it by one float step, and that step changes the byte where 255 c is a rounding tie.
+void draw_line(ColorImage& image, const glm::ivec2& p0, const glm::ivec2& p1, const Color& c) {
+    for_each_line_pixel(image.width(), image.height(), p0, p1, 0.0f, 0.0f, [&](const glm::ivec2& p, float) { image(p.x, p.y) = c; });
+}
 
 void draw_line(ColorImage& image, const glm::ivec2& p0, const glm::ivec2& p1, const Color& c0, const Color& c1) {
     for_each_line_pixel(image.width(), image.height(), p0, p1, c0, c1, [&](const glm::ivec2& p, const Color& c) { image(p.x, p.y) = c; });
@@ -62,7 +66,8 @@ void draw_triangle_wireframe(ColorImage& image, const glm::ivec2& p0, const glm:
 }
 
 void draw_triangle(ColorImage& image, const glm::ivec2& p0, const glm::ivec2& p1, const glm::ivec2& p2, const Color& c) {
-    draw_triangle(image, p0, p1, p2, c, c, c);
+    fill_scanline(image.width(), visible_scanline(image, p0, p1, p2, 0.0f, 0.0f, 0.0f),
+                  [&](const glm::ivec2& p, float) { image(p.x, p.y) = c; });
 }
 
 void draw_triangle(ColorImage& image, const glm::ivec2& p0, const glm::ivec2& p1, const glm::ivec2& p2, const Color& c0,

@@ -73,16 +73,28 @@ raster::ColorImage paint_reference(const app::Scene& scene) {
     auto plot = [&](const glm::ivec2& p, const raster::Color& c) {
         if (image.contains(p.x, p.y)) image(p.x, p.y) = c;
     };
+    // A uniform colour is written as given (the handout's uniform fill), not blended with itself.
+    auto plot_as = [&](const raster::Color& uniform) {
+        return [&image, uniform](const glm::ivec2& p, const raster::Color&) {
+            if (image.contains(p.x, p.y)) image(p.x, p.y) = uniform;
+        };
+    };
     for (const app::Draw2D& draw : scene.draws) {
         if (const auto* line = std::get_if<app::LineDraw>(&draw)) {
             EXPECT_FALSE(line->z.has_value());
-            reference::for_each_line_pixel(line->p0, line->p1, line->c0, line->c1, plot);
+            if (line->c0 == line->c1) reference::for_each_line_pixel(line->p0, line->p1, line->c0, line->c1, plot_as(line->c0));
+            else reference::for_each_line_pixel(line->p0, line->p1, line->c0, line->c1, plot);
         } else if (const auto* wire = std::get_if<app::WireframeDraw>(&draw)) {
-            for (int e = 0; e < 3; ++e) reference::for_each_line_pixel(wire->p[e], wire->p[(e + 1) % 3], wire->c, wire->c, plot);
+            for (int e = 0; e < 3; ++e) reference::for_each_line_pixel(wire->p[e], wire->p[(e + 1) % 3], wire->c, wire->c, plot_as(wire->c));
         } else if (const auto* triangle = std::get_if<app::TriangleDraw>(&draw)) {
             EXPECT_FALSE(triangle->z.has_value());
-            reference::for_each_triangle_pixel(triangle->p[0], triangle->p[1], triangle->p[2], triangle->c[0], triangle->c[1],
-                                               triangle->c[2], plot);
+            const bool uniform = triangle->c[0] == triangle->c[1] && triangle->c[1] == triangle->c[2];
+            if (uniform)
+                reference::for_each_triangle_pixel(triangle->p[0], triangle->p[1], triangle->p[2], triangle->c[0], triangle->c[1],
+                                                   triangle->c[2], plot_as(triangle->c[0]));
+            else
+                reference::for_each_triangle_pixel(triangle->p[0], triangle->p[1], triangle->p[2], triangle->c[0], triangle->c[1],
+                                                   triangle->c[2], plot);
         } else {
             ADD_FAILURE() << "paint_reference handles lines, wireframes and triangles without depth only";
         }

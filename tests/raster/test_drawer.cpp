@@ -222,10 +222,9 @@ std::set<std::pair<int, int>> pixels_not(const ColorImage& image, const Color& e
 }
 
 TEST(DrawLine, UniformColourIsExactlyThatColour) {
-    // Fails today: raster::draw_line(image, p0, p1, c) delegates to draw_line(..., c, c), and (1 - a) c + a c is off
+    // Pins a fixed bug: delegating to draw_line(..., c, c) made (1 - a) c + a c off
     // by an ulp at some pixels: on (3,4) -> (57,31), 3 of 55 pixels, the first (11, 8) with blue 0.699999928 instead
     // of 0.699999988, written 178 instead of 179.
-    GTEST_SKIP() << "raster/drawer.cpp: uniform draw_line interpolates c with itself; to be fixed there first";
     const Color background{0, 0, 0};
     ColorImage image(60, 60, background);
     raster::draw_line(image, {3, 4}, {57, 31}, kTieColour);
@@ -235,11 +234,10 @@ TEST(DrawLine, UniformColourIsExactlyThatColour) {
 }
 
 TEST(DrawTriangle, UniformColourIsExactlyThatColour) {
-    // Fails today: raster::draw_triangle(image, p0, p1, p2, c) delegates to the three-colour version, whose blends
+    // Pins a fixed bug: delegating to the three-colour version, whose blends
     // of c with itself are off by an ulp at some pixels: for (3,4) (57,20) (15,55), 154 of 1359 pixels, the first
     // (6, 5) with blue 0.699999928, written 178 instead of 179 (or green 76 instead of 77). The handout's uniform
     // fill (question 24) writes c itself.
-    GTEST_SKIP() << "raster/drawer.cpp: uniform draw_triangle interpolates c with itself; to be fixed there first";
     const Color background{0, 0, 0};
     ColorImage image(60, 60, background);
     raster::draw_triangle(image, {3, 4}, {57, 20}, {15, 55}, kTieColour);
