@@ -3,7 +3,11 @@
 #include "app/mesh_ops.h"
 #include "app/model_loader.h"
 
+#include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+
+#include <cmath>
+#include <string>
 
 namespace app {
 
@@ -39,13 +43,64 @@ Model builtin_mesh(const Node& n) {
     return model;
 }
 
-// One entry of "meshes": a built-in or a file, then the handout's mesh operations in the order they are written
-// here: fit, scale, rotate, translate; then the colour.
+// Raw triangles, the handout's §6 render(p0, p1, p2, c0, c1, c2, n0, n1, n2): positions, optional per-vertex colours
+// and normals (renormalised; missing ones are computed from the faces), optional indices (default: consecutive triples).
+Model triangles_mesh(const Node& n) {
+    n.expect_object({"positions", "colors", "normals", "indices"});
+    const Node positions = n.at("positions");
+    if (!positions.value().is_array() || positions.value().size() < 3) positions.fail("expected a list of at least 3 points [x, y, z]");
+    Mesh mesh;
+    mesh.name = "triangles";
+    for (std::size_t i = 0; i < positions.value().size(); ++i) mesh.positions.push_back(positions.item(i).vec3());
+    const std::size_t count = mesh.positions.size();
+    const std::string per_vertex = std::to_string(count) + " entries, one per position";
+    if (n.has("colors")) {
+        const Node colors = n.at("colors");
+        colors.array_size(count, count, per_vertex.c_str());
+        for (std::size_t i = 0; i < count; ++i) mesh.colors.push_back(colors.item(i).color());
+    }
+    if (n.has("indices")) {
+        const Node indices = n.at("indices");
+        if (!indices.value().is_array() || indices.value().empty()) indices.fail("expected a list of triangles [i, j, k]");
+        const long last = static_cast<long>(count) - 1;
+        for (std::size_t t = 0; t < indices.value().size(); ++t) {
+            const Node tri = indices.item(t);
+            tri.array_size(3, 3, "3 vertex indices [i, j, k]");
+            mesh.triangles.push_back({static_cast<unsigned>(tri.item(0).integer(0, last)), static_cast<unsigned>(tri.item(1).integer(0, last)),
+                                      static_cast<unsigned>(tri.item(2).integer(0, last))});
+        }
+    } else {
+        if (count % 3 != 0) positions.fail("expected a multiple of 3 points without 'indices', got " + std::to_string(count));
+        for (std::size_t i = 0; i < count; i += 3)
+            mesh.triangles.push_back({static_cast<unsigned>(i), static_cast<unsigned>(i + 1), static_cast<unsigned>(i + 2)});
+    }
+    if (n.has("normals")) {
+        const Node normals = n.at("normals");
+        normals.array_size(count, count, per_vertex.c_str());
+        for (std::size_t i = 0; i < count; ++i) {
+            const glm::vec3 v = normals.item(i).vec3();
+            const float length = glm::length(v);
+            if (!(length > 0.0f) || !std::isfinite(length)) normals.item(i).fail("expected a non-zero normal");
+            mesh.normals.push_back(v / length);
+        }
+    } else {
+        compute_normals(mesh);
+    }
+    Model model;
+    model.source = "triangles";
+    model.meshes.push_back(std::move(mesh));
+    return model;
+}
+
+// One entry of "meshes": a built-in, a file or raw triangles, then the handout's mesh operations in the order they
+// are written here: fit, scale, rotate, translate; then the colour.
 void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& scene) {
-    n.expect_object({"builtin", "file", "fit", "scale", "rotate", "translate", "color"});
-    if (n.has("builtin") == n.has("file")) n.fail("give exactly one of 'builtin' or 'file'");
+    n.expect_object({"builtin", "file", "triangles", "fit", "scale", "rotate", "translate", "color"});
+    if (int{n.has("builtin")} + int{n.has("file")} + int{n.has("triangles")} != 1)
+        n.fail("give exactly one of 'builtin', 'file' or 'triangles'");
     Model model;
     if (n.has("builtin")) model = builtin_mesh(n.at("builtin"));
+    else if (n.has("triangles")) model = triangles_mesh(n.at("triangles"));
     else {
         const Node file = n.at("file");
         if (!file.value().is_string()) file.fail("expected a file path");
