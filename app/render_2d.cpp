@@ -28,8 +28,10 @@ struct Draw2DVisitor {
 
 }  // namespace
 
-Frame2D render_2d(const Scene& scene) {
-    Frame2D frame{raster::ColorImage(scene.width, scene.height, scene.background), raster::DepthImage(scene.width, scene.height, 1.0f)};
+Frame2D render_2d(const Scene& scene) { return render_2d(scene, scene.width, scene.height); }
+
+Frame2D render_2d(const Scene& scene, int width, int height) {
+    Frame2D frame{raster::ColorImage(width, height, scene.background), raster::DepthImage(width, height, 1.0f)};
     for (const Draw2D& draw : scene.draws) std::visit(Draw2DVisitor{frame}, draw);
     return frame;
 }

@@ -13,5 +13,7 @@ struct Frame2D {
 };
 
 Frame2D render_2d(const Scene& scene);
+// The same on a width x height canvas instead of the scene's own size.
+Frame2D render_2d(const Scene& scene, int width, int height);
 
 }  // namespace app

@@ -3,9 +3,30 @@
 #include "app/render_2d.h"
 #include "app/render_3d.h"
 
+#include "raster/texture.h"
+
+#include <array>
 #include <chrono>
+#include <cstdint>
 
 namespace app {
+namespace {
+
+// --srgb: the frame holds linear colour; a screen expects sRGB. Done on the 8-bit frame by a table (the darkest
+// linear steps land 13 sRGB levels apart); the data views (depth, normals, overdraw) are left as they are.
+void encode_srgb(raster::Framebuffer& frame) {
+    static const std::array<std::uint8_t, 256> table = [] {
+        std::array<std::uint8_t, 256> t{};
+        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = raster::to_rgba8(raster::Color(raster::linear_to_srgb(static_cast<float>(i) / 255.0f))).r;
+        return t;
+    }();
+    for (std::size_t i = 0; i < frame.color.size(); ++i) {
+        raster::Rgba8& p = frame.color.data()[i];
+        p = {table[p.r], table[p.g], table[p.b], p.a};
+    }
+}
+
+}  // namespace
 
 FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
                         raster::Framebuffer& frame, bool keep_size) {
@@ -15,16 +36,15 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
     frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background);
     FrameStats stats;
     if (!scene.draws.empty()) {
-        Scene sized = scene;
-        sized.width = frame.width();
-        sized.height = frame.height();
-        const Frame2D flat = render_2d(sized);
+        const Frame2D flat = render_2d(scene, frame.width(), frame.height());
         for (std::size_t i = 0; i < flat.color.size(); ++i) {
             frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
             frame.depth.data()[i] = flat.depth.data()[i] * 0.5f + 0.5f;  // NDC z to window depth, as the 3D pipeline keeps it
         }
     }
     if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame);
+    const bool shaded = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe;
+    if (settings.srgb && shaded) encode_srgb(frame);
     stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }
