@@ -1,0 +1,13 @@
+# Benchmarks (Google Benchmark). They are not tests: nothing here is registered with ctest; scripts/bench.sh builds
+# and runs them. docs/benchmarks.md says what each one measures.
+add_executable(bench_pipeline bench_pipeline.cpp)
+target_link_libraries(bench_pipeline PRIVATE app_core benchmark::benchmark rendu_warnings)
+
+# The OpenGL side is tests/glref's library, defined only when the tests are configured (RENDU_TESTS, added before
+# this folder in the top-level CMakeLists.txt).
+if(TARGET glref)
+  add_executable(bench_vs_llvmpipe bench_vs_llvmpipe.cpp)
+  target_link_libraries(bench_vs_llvmpipe PRIVATE app_core glref benchmark::benchmark rendu_warnings)
+else()
+  message(STATUS "bench: no glref target (RENDU_TESTS=OFF), bench_vs_llvmpipe is not built")
+endif()

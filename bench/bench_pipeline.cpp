@@ -1,0 +1,167 @@
+// rendu's pipeline alone: raster::draw with each shaders_cpu/ shader on one procedural sphere (what a fragment costs
+// per shading mode, and that a mode pays only for the varyings it interpolates), and the whole app::render_frame on
+// the built-in scene at 1280x720, the viewer's 60 fps target. docs/benchmarks.md says how to read the counters.
+#include "app/camera.h"
+#include "app/default_scene.h"
+#include "app/mesh_ops.h"
+#include "app/renderer.h"
+#include "raster/draw.h"
+#include "shaders_cpu/debug_views.h"
+#include "shaders_cpu/flat.h"
+#include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/phong.h"
+#include "shaders_cpu/unlit.h"
+
+#include <benchmark/benchmark.h>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <chrono>
+#include <string>
+#include <thread>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Resolution {
+    int width, height;
+};
+constexpr Resolution kResolutions[] = {{1280, 720}, {640, 480}};
+
+// [SECTION] raster::draw per shader.
+
+// One sphere, large on screen (about 0.75 of the image height) and dense enough to be smooth, so the cost is mostly
+// per fragment; back faces are culled and it is convex, so every fragment shaded is a visible pixel (no overdraw).
+struct SphereScene {
+    app::Mesh plain;    // positions, normals, uvs: the uniform-albedo shaders
+    app::Mesh colored;  // the same with vertex colours, for the shaders that interpolate them
+    SphereScene() : plain(app::make_uv_sphere(64, 128, 1.0f)), colored(plain) {
+        colored.colors.clear();
+        for (const glm::vec3& p : colored.positions) colored.colors.push_back(p * 0.5f + 0.5f);
+    }
+};
+
+const SphereScene& sphere_scene() {
+    static const SphereScene scene;
+    return scene;
+}
+
+template <class S>
+S make_shader(const app::Mesh& mesh, const Resolution& r) {
+    S s;
+    s.mesh = raster::MeshView{mesh.positions, mesh.normals, mesh.colors, mesh.uvs, mesh.triangles};
+    const glm::mat4 view = glm::lookAt(glm::vec3(0.6f, 0.8f, 2.3f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    const glm::mat4 projection = glm::perspective(glm::radians(60.0f), static_cast<float>(r.width) / static_cast<float>(r.height), 0.1f, 100.0f);
+    s.transforms = shaders::Transforms::make(view, projection);
+    s.base_color = {0.85f, 0.25f, 0.2f};
+    if constexpr (requires { s.distance; }) s.distance = shaders::DepthShader::ndc_z();  // the handout's z-buffer view
+    return s;  // lighting: the defaults, a white headlight
+}
+
+// Times raster::draw only (the clear before each frame is outside the timing): manual time, so that the two
+// rasterizer threads count in wall-clock time.
+template <class S>
+void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, raster::Rasterizer rasterizer) {
+    const app::Mesh& mesh = colored ? sphere_scene().colored : sphere_scene().plain;
+    const S shader = make_shader<S>(mesh, r);
+    raster::DrawState draw_state;
+    draw_state.threads = threads;
+    draw_state.rasterizer = rasterizer;
+    raster::Framebuffer fb(r.width, r.height);
+    const auto vertex_count = static_cast<std::uint32_t>(mesh.positions.size());
+    double seconds = 0.0;
+    unsigned long long fragments = 0, triangles = 0;
+    for (auto _ : state) {
+        fb.clear(raster::Color(0.0f));
+        const auto t0 = Clock::now();
+        const raster::DrawStats stats = raster::draw(shader, vertex_count, mesh.triangles, draw_state, fb);
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(fb.color.data());
+        const double s = std::chrono::duration<double>(t1 - t0).count();
+        state.SetIterationTime(s);
+        seconds += s;
+        fragments += stats.fragments_shaded;
+        triangles = stats.triangles_drawn;
+    }
+    const double iterations = static_cast<double>(state.iterations());
+    state.counters["varying_floats"] = raster::kFloatCount<typename S::Varyings>;
+    state.counters["fragments"] = static_cast<double>(fragments) / iterations;  // per frame
+    state.counters["triangles"] = static_cast<double>(triangles);
+    state.counters["fragments_per_s"] = static_cast<double>(fragments) / seconds;
+    state.counters["ns_per_fragment"] = seconds * 1e9 / static_cast<double>(fragments);
+}
+
+template <class S>
+void register_draw(const std::string& shader_name, bool colored) {
+    for (const Resolution& r : kResolutions)
+        for (const raster::Rasterizer rasterizer : {raster::Rasterizer::Halfspace, raster::Rasterizer::Scanline})
+            for (const int threads : {1, 2}) {
+                const std::string name = "draw/" + shader_name + "/" + std::to_string(r.width) + "x" + std::to_string(r.height) + "/" +
+                                         (rasterizer == raster::Rasterizer::Halfspace ? "halfspace" : "scanline") +
+                                         "/threads:" + std::to_string(threads);
+                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_draw<S>(st, colored, r, threads, rasterizer); })
+                    ->UseManualTime()
+                    ->Unit(benchmark::kMillisecond);
+            }
+}
+
+// [SECTION] app::render_frame on the built-in scene.
+
+// The whole frame as the viewer asks for it: clear, shader choice per mesh, four meshes (about 15k triangles).
+void bm_render_frame(benchmark::State& state, int threads) {
+    app::Scene scene = app::default_scene();
+    scene.width = 1280;
+    scene.height = 720;
+    app::RenderSettings settings = scene.settings;
+    settings.shading = app::Shading::Phong;
+    settings.threads = threads;
+    raster::Framebuffer frame;
+    double seconds = 0.0;
+    unsigned long long fragments = 0, triangles = 0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        const app::FrameStats stats = app::render_frame(scene, scene.camera, settings, frame);
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(frame.color.data());
+        const double s = std::chrono::duration<double>(t1 - t0).count();
+        state.SetIterationTime(s);
+        seconds += s;
+        fragments += stats.fragments_shaded;
+        triangles = stats.triangles_in;
+    }
+    const double iterations = static_cast<double>(state.iterations());
+    state.counters["ms_per_frame"] = seconds * 1e3 / iterations;
+    state.counters["fps"] = iterations / seconds;
+    state.counters["fragments"] = static_cast<double>(fragments) / iterations;
+    state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace shaders;
+    register_draw<UnlitShader<Albedo::Uniform>>("unlit", false);
+    register_draw<UnlitShader<Albedo::VertexColor>>("unlit_vertex_color", true);
+    register_draw<FlatShader<Albedo::Uniform>>("flat", false);
+    register_draw<GouraudShader<Albedo::Uniform>>("gouraud", false);
+    register_draw<PhongShader<Albedo::Uniform, Specular::Phong>>("phong", false);
+    register_draw<PhongShader<Albedo::VertexColor, Specular::Phong>>("phong_vertex_color", true);
+    register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
+    register_draw<DepthShader>("depth", false);
+    register_draw<NormalsShader>("normals", false);
+    for (const int threads : {1, 2}) {
+        const std::string name = "render_frame/default_scene/1280x720/phong/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_render_frame(st, threads); })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+    }
+    benchmark::AddCustomContext("hardware_concurrency", std::to_string(std::thread::hardware_concurrency()));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

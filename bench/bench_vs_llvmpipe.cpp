@@ -1,0 +1,214 @@
+// rendu's halfspace rasterizer against OpenGL on Mesa's llvmpipe (tests/glref) on the same scenes: same meshes,
+// matrices, light, resolution and shading, two threads each. Each iteration draws one frame with each, so a change in
+// the machine's load hits both alike; the counters give each one's ms per frame and their ratio.
+#include "app/camera.h"
+#include "app/default_scene.h"
+#include "app/mesh_ops.h"
+#include "raster/draw.h"
+#include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/phong.h"
+#include "tests/glref/gl_reference.h"
+
+#include <benchmark/benchmark.h>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kRenduThreads = 2;
+constexpr const char* kLlvmpipeThreads = "2";  // LP_NUM_THREADS, unless the caller set it
+
+// [SECTION] Scenes: a mesh in world space and the camera and light that both renderers get.
+
+struct BenchScene {
+    std::string name;
+    app::Mesh mesh;
+    app::CameraSettings camera;
+    glm::vec3 light_world{0.0f};
+    bool headlight = true;
+};
+
+BenchScene sphere_scene(const std::string& name, int stacks, int slices) {
+    BenchScene s;
+    s.name = name;
+    s.mesh = app::make_uv_sphere(stacks, slices, 1.0f);
+    s.camera.azimuth_deg = 15.0f;
+    s.camera.elevation_deg = 20.0f;
+    s.camera.distance = 2.5f;
+    return s;
+}
+
+// The built-in scene's four meshes as one (world space, vertex colours from their fills), its camera and its light.
+BenchScene default_scene_flattened() {
+    const app::Scene scene = app::default_scene();
+    BenchScene s;
+    s.name = "default_scene";
+    s.mesh = app::flatten(scene.model);
+    s.camera = scene.camera;
+    s.headlight = scene.settings.light.headlight;
+    s.light_world = scene.settings.light.position;
+    return s;
+}
+
+const std::vector<BenchScene>& scenes() {
+    // ~100k triangles and ~1k triangles covering the same pixels: per-triangle against per-pixel cost.
+    static const std::vector<BenchScene> all = {sphere_scene("sphere100k", 160, 320), sphere_scene("sphere1k", 16, 32),
+                                                default_scene_flattened()};
+    return all;
+}
+
+struct Resolution {
+    int width, height;
+};
+
+enum class Mode { Gouraud, Phong };
+
+struct Frame {
+    glm::mat4 view, projection;
+    glm::vec3 light_view;
+};
+
+Frame frame_of(const BenchScene& s, const Resolution& r) {
+    Frame f;
+    f.view = app::view_from_world(s.camera);
+    f.projection = app::clip_from_view(s.camera, static_cast<float>(r.width) / static_cast<float>(r.height));
+    f.light_view = s.headlight ? glm::vec3(0.0f) : glm::vec3(f.view * glm::vec4(s.light_world, 1.0f));
+    return f;
+}
+
+glref::GlScene gl_scene_of(const BenchScene& s, const Resolution& r, Mode mode) {
+    const Frame f = frame_of(s, r);
+    glref::GlScene g;
+    g.width = r.width;
+    g.height = r.height;
+    g.positions = s.mesh.positions;
+    g.normals = s.mesh.normals;
+    g.colors = s.mesh.colors;
+    for (const glm::uvec3& t : s.mesh.triangles) g.indices.insert(g.indices.end(), {t.x, t.y, t.z});
+    g.clip_from_view = f.projection;
+    g.view_from_model = f.view;
+    g.cull_back = true;
+    g.shading = mode == Mode::Phong ? glref::Shading::Phong : glref::Shading::Gouraud;
+    g.lighting.light_position_view = f.light_view;
+    return g;
+}
+
+template <class S>
+S rendu_shader_of(const BenchScene& s, const Resolution& r) {
+    const Frame f = frame_of(s, r);
+    S shader;
+    shader.mesh = raster::MeshView{s.mesh.positions, s.mesh.normals, s.mesh.colors, s.mesh.uvs, s.mesh.triangles};
+    shader.transforms = shaders::Transforms::make(f.view, f.projection);
+    shader.lighting.light.position_view = f.light_view;  // glref's defaults otherwise: Ka, Kd, Ks, es, white light
+    return shader;
+}
+
+std::size_t covered_pixels(const float* depth, std::size_t count) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < count; ++i) n += depth[i] != 1.0f;
+    return n;
+}
+
+// [SECTION] The benchmark.
+
+// Manual time is rendu's frame (clear + draw, as glref's last_draw_ms is glClear + glDrawElements + glFinish);
+// llvmpipe's comes from last_draw_ms. GlReference::render also uploads the mesh and reads the image back on every
+// call, outside its timing, so wall time per iteration is well above the two frames.
+template <class S>
+void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode) {
+    const S shader = rendu_shader_of<S>(scene, r);
+    raster::DrawState draw_state;
+    draw_state.threads = kRenduThreads;
+    draw_state.rasterizer = raster::Rasterizer::Halfspace;
+    draw_state.cull = raster::Cull::Back;
+    raster::Framebuffer fb(r.width, r.height);
+    const glref::GlScene gl_scene = gl_scene_of(scene, r, mode);
+    const auto vertex_count = static_cast<std::uint32_t>(scene.mesh.positions.size());
+
+    // Once, untimed: both draw the same pixels (tests/glref checks it exactly; here it guards the set-up).
+    fb.clear(raster::Color(0.0f));
+    raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+    gl.render(gl_scene);
+    const std::vector<float> gl_depth = gl.read_depth().depth;
+    const std::size_t px_rendu = covered_pixels(fb.depth.data(), fb.depth.size());
+    const std::size_t px_gl = covered_pixels(gl_depth.data(), gl_depth.size());
+
+    double rendu_s = 0.0, gl_s = 0.0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        fb.clear(raster::Color(0.0f));
+        raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(fb.color.data());
+        gl.render(gl_scene);
+        const double s = std::chrono::duration<double>(t1 - t0).count();
+        state.SetIterationTime(s);
+        rendu_s += s;
+        gl_s += gl.last_draw_ms() * 1e-3;
+    }
+    const double iterations = static_cast<double>(state.iterations());
+    state.counters["rendu_ms"] = rendu_s * 1e3 / iterations;
+    state.counters["llvmpipe_ms"] = gl_s * 1e3 / iterations;
+    state.counters["ratio"] = rendu_s / gl_s;  // rendu's time over llvmpipe's: below 1, rendu is faster
+    state.counters["triangles"] = static_cast<double>(scene.mesh.triangles.size());
+    state.counters["px_rendu"] = static_cast<double>(px_rendu);
+    state.counters["px_llvmpipe"] = static_cast<double>(px_gl);
+    if (px_rendu != px_gl) state.SetLabel("coverage differs");
+}
+
+// The uniform-albedo or vertex-colour shader, whichever the mesh needs: the one render_3d would pick.
+template <template <shaders::Albedo> class Shader>
+void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, const std::string& name) {
+    const bool colored = scene.mesh.colors.size() == scene.mesh.positions.size();
+    auto* b = colored ? benchmark::RegisterBenchmark(name.c_str(),
+                                                     [&gl, &scene, r, mode](benchmark::State& st) {
+                                                         bm_vs<Shader<shaders::Albedo::VertexColor>>(st, gl, scene, r, mode);
+                                                     })
+                      : benchmark::RegisterBenchmark(name.c_str(), [&gl, &scene, r, mode](benchmark::State& st) {
+                            bm_vs<Shader<shaders::Albedo::Uniform>>(st, gl, scene, r, mode);
+                        });
+    b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+
+template <shaders::Albedo A>
+using PhongOnly = shaders::PhongShader<A, shaders::Specular::Phong>;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Before the first EGL call: llvmpipe reads it when its context is made.
+    setenv("LP_NUM_THREADS", kLlvmpipeThreads, 0);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    auto created = glref::GlReference::create();
+    if (!created.reference) {
+        std::fprintf(stderr, "bench_vs_llvmpipe: skipped, no OpenGL reference: %s\n", created.error.c_str());
+        return 0;
+    }
+    glref::GlReference& gl = *created.reference;
+    benchmark::AddCustomContext("gl_renderer", gl.renderer());
+    benchmark::AddCustomContext("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS"));
+    benchmark::AddCustomContext("rendu_threads", std::to_string(kRenduThreads));
+
+    for (const BenchScene& scene : scenes())
+        for (const Resolution r : {Resolution{1280, 720}, Resolution{640, 480}})
+            for (const Mode mode : {Mode::Gouraud, Mode::Phong}) {
+                const std::string name = "rendu_vs_llvmpipe/" + scene.name + "/" + std::to_string(r.width) + "x" +
+                                         std::to_string(r.height) + "/" + (mode == Mode::Phong ? "phong" : "gouraud");
+                if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, name);
+                else register_mode<shaders::GouraudShader>(gl, scene, r, mode, name);
+            }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
