@@ -29,7 +29,11 @@ if ((run)); then
 
   mkdir -p "$out"
   {
-    echo "commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- raster shaders_cpu app 2>/dev/null || echo ' (+ uncommitted changes)')"
+    if git rev-parse --git-dir >/dev/null 2>&1; then
+      echo "commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- raster shaders_cpu app || echo ' (+ uncommitted changes)')"
+    else
+      echo "commit: ${RENDU_BENCH_COMMIT:-unknown (not a git checkout)}"
+    fi
     echo "date: $(date -u +%FT%TZ)"
     echo "cpus: $(nproc)"
     echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
