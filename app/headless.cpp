@@ -12,13 +12,27 @@
 
 #include <unistd.h>
 
+#include <glm/trigonometric.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 namespace app {
 namespace fs = std::filesystem;
+
+// The camera turned by `degrees` about the vertical axis through its target; an explicit eye turns with it.
+static CameraSettings orbit_step(CameraSettings camera, float degrees) {
+    camera.azimuth_deg += degrees;
+    if (camera.look_at_eye) {
+        const float a = glm::radians(degrees), c = std::cos(a), s = std::sin(a);
+        const glm::vec3 d = *camera.look_at_eye - camera.target;
+        camera.look_at_eye = camera.target + glm::vec3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
+    }
+    return camera;
+}
 
 Scene load_input(const Options& options) {
     Scene scene;
@@ -55,8 +69,7 @@ std::vector<std::string> run_headless(const Options& options) {
     raster::Framebuffer frame;
     for (int i = 0; i < options.frames; ++i) {
         // N frames orbit the camera through 360 degrees.
-        CameraSettings camera = scene.camera;
-        camera.azimuth_deg += 360.0f * static_cast<float>(i) / static_cast<float>(options.frames);
+        CameraSettings camera = orbit_step(scene.camera, 360.0f * static_cast<float>(i) / static_cast<float>(options.frames));
         last = render_frame(scene, camera, scene.settings, frame);
         frame_ms.push_back(last.ms);
         char name[32];

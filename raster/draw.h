@@ -169,7 +169,7 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
         }
         if (!usable) continue;
 
-        bool any_drawn = false, any_culled = false;
+        bool any_drawn = false;
         for (int k = 1; k + 1 < count; ++k) {  // fan around vertex 0
             std::array<int, 3> id = {0, k, k + 1};
             const unsigned edge_mask = clipped ? ((k == 1 ? 1u : 0u) | 2u | (k + 2 == count ? 4u : 0u)) : 7u;
@@ -188,7 +188,7 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
             if (area == 0.0 || std::isnan(area)) continue;
             // Counter-clockwise in OpenGL's y-up window is counter-clockwise on screen too: a negative area in y-down.
             const bool front = area < 0.0;
-            if (!front && state.cull == Cull::Back) { any_culled = true; continue; }
+            if (!front && state.cull == Cull::Back) continue;
             unsigned mask = edge_mask;
             if (front) {  // the rasterizer wants positive area: (v0, v2, v1), which swaps edges 0 and 2
                 std::swap(id[1], id[2]);
@@ -220,8 +220,9 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
             prepared.push_back(item);
             any_drawn = true;
         }
+        // Culled counts back faces and triangles of zero area on screen alike: neither reaches the rasterizer.
         if (any_drawn) ++stats.triangles_drawn;
-        else if (any_culled) ++stats.triangles_culled;
+        else ++stats.triangles_culled;
     }
 
     // Rasterization, one band per thread.

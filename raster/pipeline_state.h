@@ -13,6 +13,8 @@ struct PipelineState {
     int threads = 1;
 };
 
+// Each input triangle ends up in exactly one of: dropped by clipping (wholly outside, or non-finite), culled (back
+// face or zero area), drawn. triangles_clipped also counts those the clipper cut, which are then culled or drawn.
 struct DrawStats {
     unsigned long long triangles_in = 0, triangles_clipped = 0, triangles_culled = 0, triangles_drawn = 0;
     unsigned long long fragments_shaded = 0;
