@@ -67,6 +67,12 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         ->check(CLI::Range(0.1f, 2.0f));
     std::string window;
     cli.add_option("--window", window, "Viewer: window size WxH (default 1280x720)");
+    const std::map<std::string, ViewSource> sources{{"cpu", ViewSource::Cpu}, {"gl", ViewSource::Gl}, {"diff", ViewSource::Diff}};
+    cli.add_option("--view-source", o.view_source,
+                   "Viewer: show the CPU frame (cpu, default), the OpenGL reference (gl) or their difference (diff)")
+        ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case));
+    cli.add_flag("--print-stats", o.print_stats, "Viewer: on close, print frame times and the CPU-vs-OpenGL difference on stdout");
+    cli.add_flag("--continuous", o.continuous, "Viewer: render every frame, not only when something changed (to measure fps)");
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -84,7 +90,8 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     if (!window.empty()) o.window = parse_size(window, "--window");
     const bool viewer_only = o.has_viewer_options() || cli.count("--vsync") > 0 || cli.count("--scale") > 0;
     if (o.frames > 0 && viewer_only)
-        throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale and --window are for the viewer; drop --frames");
+        throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale, --window, --view-source, --print-stats and "
+                         "--continuous are for the viewer; drop --frames");
     if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png or .ppm file");
     if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");

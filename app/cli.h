@@ -10,6 +10,8 @@
 namespace app {
 
 enum class DepthMapping { Handout, Linear };
+// What the viewer shows: the CPU frame, the OpenGL reference drawing of the same scene, or their difference.
+enum class ViewSource { Cpu, Gl, Diff };
 
 struct Options {
     std::string input;                  // scene (.json) or model file; empty = the built-in default scene
@@ -29,8 +31,14 @@ struct Options {
     bool vsync = true;
     float scale = 1.0f;                 // resolution scale: CPU frame = window framebuffer size times this
     std::optional<std::pair<int, int>> window;  // window size; default 1280x720
+    ViewSource view_source = ViewSource::Cpu;
+    bool print_stats = false;           // on close, print frame and CPU-vs-GL statistics on stdout
+    bool continuous = false;            // render every frame, not only when something changed (to measure fps)
 
-    bool has_viewer_options() const { return !screenshot.empty() || quit_after > 0 || !replay.empty() || window.has_value(); }
+    bool has_viewer_options() const {
+        return !screenshot.empty() || quit_after > 0 || !replay.empty() || window.has_value() || view_source != ViewSource::Cpu ||
+               print_stats || continuous;
+    }
 };
 
 // Returns nullopt when --help or --version was printed.

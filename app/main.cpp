@@ -30,6 +30,8 @@ int run_main_job(app::Options options) {
             with_file.size.reset();
             return app::load_input(with_file);
         };
+        // The scanline overlay's triangle: the 3D meshes projected with the viewer's camera, else the 2D triangles.
+        hooks.pick_triangle = app::viewer::pick_triangle;
         const auto outcome = app::viewer::run_viewer(options, app::load_input(options), hooks);
         if (outcome.opened) return 0;
         no_viewer = outcome.why_not;

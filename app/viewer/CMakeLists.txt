@@ -5,6 +5,7 @@
 add_library(viewer_models
   bresenham_steps.cpp
   camera_control.cpp
+  frame_diff.cpp
   replay_script.cpp
   scanline_steps.cpp
   triangle_pick.cpp
@@ -31,6 +32,7 @@ endif()
 # (GL_GLEXT_PROTOTYPES), so no loader library is needed.
 add_library(app_viewer
   gl_present.cpp
+  gl_scene_view.cpp
   overlays.cpp
   panels.cpp
   step_windows.cpp

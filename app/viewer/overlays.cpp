@@ -5,6 +5,7 @@
 #include "raster/triangle_scanline.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 #include <glm/trigonometric.hpp>
 #include <imgui.h>
 
@@ -39,12 +40,14 @@ void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placeme
 
 void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& placement, const glm::ivec2& pixel) {
     const auto& p = triangle.p;
-    const raster::TriangleScanline<raster::Color> table(p[0], p[1], p[2], triangle.c[0], triangle.c[1], triangle.c[2], 0,
-                                                        placement.frame.y - 1);
+    // Colour and window depth ride together through the table: the overlay shows both at each span's ends.
+    using Row = raster::ScanlineRow<glm::vec4>;
+    auto value = [&](std::size_t k) { return glm::vec4(triangle.c[k], triangle.has_depth ? triangle.depth[k] : 0.0f); };
+    const raster::TriangleScanline<glm::vec4> table(p[0], p[1], p[2], value(0), value(1), value(2), 0, placement.frame.y - 1);
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const float cell = placement.pixel_size();
-    const ColorRow* hovered = nullptr;
-    for (const ColorRow& row : table) {
+    const Row* hovered = nullptr;
+    for (const Row& row : table) {
         const glm::vec2 a = placement.to_window({static_cast<float>(row.left.coordinate.x), static_cast<float>(row.y)});
         const glm::vec2 b = placement.to_window({static_cast<float>(row.right.coordinate.x) + 1.0f, static_cast<float>(row.y) + 1.0f});
         const bool is_hovered = row.y == pixel.y;
@@ -64,17 +67,26 @@ void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& plac
     ImGui::BeginTooltip();
     ImGui::Text("%s: (%d, %d) (%d, %d) (%d, %d), %zu rows", triangle.label.c_str(), p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y,
                 table.size());
+    if (triangle.has_depth) ImGui::TextDisabled("vertices truncated to pixels, as the scanline rasterizer does");
     if (hovered) {
-        const raster::Color& l = hovered->left.parameter;
-        const raster::Color& r = hovered->right.parameter;
+        const glm::vec4& l = hovered->left.parameter;
+        const glm::vec4& r = hovered->right.parameter;
         ImGui::Text("row y = %d: left x = %d, right x = %d (%d pixels)", hovered->y, hovered->left.coordinate.x,
                     hovered->right.coordinate.x, hovered->right.coordinate.x - hovered->left.coordinate.x + 1);
         ImGui::ColorButton("##left", ImVec4(l.r, l.g, l.b, 1.0f));
         ImGui::SameLine();
         ImGui::Text("left (%.3f, %.3f, %.3f)", static_cast<double>(l.r), static_cast<double>(l.g), static_cast<double>(l.b));
+        if (triangle.has_depth) {
+            ImGui::SameLine();
+            ImGui::Text("depth %.5f", static_cast<double>(l.a));
+        }
         ImGui::ColorButton("##right", ImVec4(r.r, r.g, r.b, 1.0f));
         ImGui::SameLine();
         ImGui::Text("right (%.3f, %.3f, %.3f)", static_cast<double>(r.r), static_cast<double>(r.g), static_cast<double>(r.b));
+        if (triangle.has_depth) {
+            ImGui::SameLine();
+            ImGui::Text("depth %.5f", static_cast<double>(r.a));
+        }
     }
     ImGui::TextDisabled("T: open it in the scanline step view");
     ImGui::EndTooltip();

@@ -7,6 +7,9 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 namespace app::viewer {
@@ -198,6 +201,48 @@ bool pipeline_panel(RenderSettings& settings, DisplaySettings& display) {
     changed |= ImGui::SliderFloat("resolution scale", &display.resolution_scale, 0.1f, 2.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     hint("The CPU frame is the window's size times this; below 1 its pixels show as blocks.");
     ImGui::Checkbox("vsync", &display.vsync);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("render every frame", &display.continuous);
+    hint("Off (default): a new frame is rendered only when the settings, the camera, the window or the scene change.\n"
+         "On: every loop iteration renders, to measure the frame rate.");
+    return changed;
+}
+
+bool view_source_panel(DisplaySettings& display, const GlCompareReport& report) {
+    ImGui::TextUnformatted("show");
+    ImGui::SameLine();
+    bool changed = enum_radio("CPU", display.view_source, ViewSource::Cpu);
+    ImGui::SameLine();
+    changed |= enum_radio("OpenGL", display.view_source, ViewSource::Gl);
+    ImGui::SameLine();
+    changed |= enum_radio("diff", display.view_source, ViewSource::Diff);
+    hint("OpenGL: the same scene drawn by GLSL shaders that compute what shaders_cpu/ computes, same matrices,\n"
+         "lighting and culling, into an offscreen framebuffer of the CPU frame's size.\n"
+         "diff: max channel difference per pixel, black = equal, then violet (1 step), blue (4), cyan (16),\n"
+         "yellow (64), red (255).");
+    if (display.view_source == ViewSource::Cpu) return changed;
+    if (!report.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", report.error.c_str());
+        ImGui::PopStyleColor();
+        return changed;
+    }
+    if (!report.drawn) return changed;
+    const FrameDiff& d = report.diff;
+    if (d.valid) {
+        char psnr[32];
+        if (std::isinf(d.psnr_db)) std::snprintf(psnr, sizeof psnr, "inf (equal)");
+        else std::snprintf(psnr, sizeof psnr, "%.1f dB", d.psnr_db);
+        ImGui::Text("max diff %d  RMSE %.4f  PSNR %s", d.max_diff, d.rmse, psnr);
+        ImGui::Text("%ld of %ld pixels differ, %ld by more than 1 step", d.differing, d.pixels, d.beyond_one);
+        ImGui::Text("coverage mismatches (drawn by one side only) %ld", d.coverage_mismatch);
+    }
+    ImGui::TextDisabled("GL draw %.2f ms, read-back %.2f ms", report.draw_ms, report.read_ms);
+    if (!report.note.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+        ImGui::TextWrapped("%s", report.note.c_str());
+        ImGui::PopStyleColor();
+    }
     return changed;
 }
 
@@ -229,6 +274,12 @@ void stats_panel(const FrameReport& report, const FrameTimeHistory& history) {
     ImGui::Text("%.1f fps, %.2f ms per frame, CPU frame %d x %d", static_cast<double>(report.fps), report.frame_ms, report.frame_width,
                 report.frame_height);
     ImGui::Text("render %.2f  upload %.2f  UI %.2f  present %.2f ms", s.ms, report.upload_ms, report.ui_ms, report.present_ms);
+    // Frames are rendered only when something changes, so the render time above is the last render's.
+    if (report.rendered)
+        ImGui::Text("rendered this frame (%d renders in %d frames)", report.renders, report.loop_frame);
+    else
+        ImGui::TextDisabled("last render: frame %d, %.1f s ago (%d renders in %d frames)", report.last_render_frame,
+                            report.seconds_since_render, report.renders, report.loop_frame);
     const std::vector<float> times = history.ordered();
     char overlay[64];
     std::snprintf(overlay, sizeof overlay, "avg %.2f ms, max %.2f ms", static_cast<double>(history.average()),

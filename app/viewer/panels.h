@@ -3,8 +3,10 @@
 // They hold no state of their own; whatever must outlive a frame lives in the structs passed in.
 #pragma once
 
+#include "app/cli.h"
 #include "app/render_settings.h"
 #include "app/scene.h"
+#include "app/viewer/frame_diff.h"
 
 #include <array>
 #include <string>
@@ -22,6 +24,17 @@ struct DisplaySettings {
     bool axes = true;                // world axes seen from the camera, bottom-right
     bool show_bresenham_steps = false;
     bool show_scanline_steps = false;
+    ViewSource view_source = ViewSource::Cpu;  // the CPU frame, the OpenGL reference, or their difference
+    bool continuous = false;         // render every frame, changed or not (to measure fps)
+};
+
+// The OpenGL reference's side of the View panel: what the last comparison found.
+struct GlCompareReport {
+    bool drawn = false;              // the GL view was drawn for the frame on screen
+    FrameDiff diff;
+    std::string note;                // what GL does not draw as the CPU does
+    std::string error;               // why there is no GL view
+    double draw_ms = 0.0, read_ms = 0.0;
 };
 
 // The last frame times, for the stats graph.
@@ -51,6 +64,10 @@ struct FrameReport {
     double ui_ms = 0.0;              // building the ImGui panels and overlays
     double present_ms = 0.0;         // drawing the frame and the panels with GL, then swapping buffers
     float fps = 0.0f;
+    // The CPU frame is rendered only when something changed: when that last happened.
+    bool rendered = false;           // this loop iteration rendered a new frame
+    int loop_frame = 0, last_render_frame = 0, renders = 0;
+    double seconds_since_render = 0.0;
 };
 
 struct FilePanelState {
@@ -71,6 +88,8 @@ bool lighting_panel(RenderSettings& settings);
 bool shading_panel(RenderSettings& settings);
 bool view_panel(RenderSettings& settings, DisplaySettings& display);
 bool pipeline_panel(RenderSettings& settings, DisplaySettings& display);
+// CPU | OpenGL | diff, and the comparison's figures (max difference, RMSE, PSNR); true when the source changed.
+bool view_source_panel(DisplaySettings& display, const GlCompareReport& report);
 void stats_panel(const FrameReport& report, const FrameTimeHistory& history);
 FileRequest file_panel(FilePanelState& state, const Scene& scene);
 // Loader warnings and the scene summary; nothing when there are no warnings.

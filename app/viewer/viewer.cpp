@@ -1,6 +1,6 @@
-// The viewer's window, main loop and input. Implemented: GL 3.3 core window (GLFW, no loader library), one CPU frame
-// per loop iteration through render_frame, upload into one RGBA8 texture, ImGui panels and overlays, mouse camera
-// (skipped when ImGui wants the mouse), drag and drop, screenshots, input replay, minimising (nothing is rendered).
+// The viewer's window, main loop and input: GL 3.3 core window (GLFW, no loader library), a CPU frame through
+// render_frame whenever something changed (settings, camera, window, scene), the OpenGL reference view and the diff
+// heatmap, upload into one RGBA8 texture, ImGui panels and overlays, mouse camera, drop, screenshots, input replay.
 // [SECTION] set-up and teardown, input, replay, the frame, the UI
 #include "app/viewer/viewer.h"
 
@@ -8,8 +8,10 @@
 #include "app/image_io.h"
 #include "app/renderer.h"
 #include "app/viewer/camera_control.h"
+#include "app/viewer/frame_diff.h"
 #include "app/viewer/frame_placement.h"
 #include "app/viewer/gl_present.h"
+#include "app/viewer/gl_scene_view.h"
 #include "app/viewer/overlays.h"
 #include "app/viewer/panels.h"
 #include "app/viewer/replay_script.h"
@@ -27,6 +29,7 @@
 #include <cstdlib>
 #include <deque>
 #include <memory>
+#include <stdexcept>
 
 namespace app::viewer {
 namespace {
@@ -101,6 +104,8 @@ public:
         settings_ = scene_.settings;
         display_.vsync = options.vsync;
         display_.resolution_scale = options.scale;
+        display_.view_source = options.view_source;
+        display_.continuous = options.continuous;
         if (!options.replay.empty()) {
             const auto events = load_replay(options.replay);
             replay_.assign(events.begin(), events.end());
@@ -150,13 +155,17 @@ private:
         glfwGetWindowSize(window_, &width, &height);
         if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) orbit(camera_, delta.x, delta.y);
         else pan(camera_, delta.x, delta.y, static_cast<float>(height));
+        dirty_ = true;
     }
     void on_scroll(float steps) {
         if (ImGui::GetIO().WantCaptureMouse) return;
         zoom(camera_, steps);
+        dirty_ = true;
     }
     void on_key(int key) {
         if (ImGui::GetIO().WantCaptureKeyboard) return;
+        // Every key below but T and Escape changes the camera or the shading.
+        if (key != GLFW_KEY_T && key != GLFW_KEY_ESCAPE) dirty_ = true;
         switch (key) {
             case GLFW_KEY_R: camera_ = home_camera_; break;
             case GLFW_KEY_F: frame_model(camera_, scene_); break;
@@ -182,6 +191,11 @@ private:
     void save_window(const std::string& path, int width, int height);
     void draw_frame(bool final_frame);
     void draw_ui(float seconds);
+    void render(bool canvas);
+    // Idle: nothing to render, no script to play, nobody counting frames. The loop then waits for events.
+    bool idle() const {
+        return !dirty_ && !display_.continuous && replay_.empty() && options_.quit_after == 0 && quiet_frames_ > 3;
+    }
 
     GLFWwindow* window_;
     const Options& options_;
@@ -199,6 +213,16 @@ private:
     FrameReport report_;
     FrameTimeHistory history_;
     std::optional<PickedTriangle> hovered_triangle_;
+    GlSceneView gl_view_;
+    GlCompareReport gl_report_;
+    raster::Image<raster::Rgba8> heatmap_;
+    std::uint64_t scene_generation_ = 0;     // bumped on every load: the GL view re-uploads its meshes
+    bool dirty_ = true;                       // something the frame depends on changed since it was rendered
+    bool last_canvas_ = false;
+    ViewSource shown_source_ = ViewSource::Cpu;
+    int quiet_frames_ = 0;                    // loop iterations since the last render
+    int renders_ = 0, last_render_frame_ = 0;
+    double last_render_time_ = 0.0, render_ms_sum_ = 0.0;
 
     glm::vec2 cursor_{0.0f}, drag_last_{0.0f};
     int drag_button_ = -1;
@@ -211,7 +235,7 @@ private:
     bool applied_vsync_ = false, vsync_known_ = false;
     int frames_ = 0, drawn_frames_ = 0;
     double started_ = 0.0, last_time_ = 0.0;
-    double render_ms_total_ = 0.0, frame_ms_total_ = 0.0;
+    double frame_ms_total_ = 0.0;
 };
 
 // [SECTION] replay
@@ -257,6 +281,8 @@ void Viewer::open_file(const std::string& path) {
     }
     try {
         scene_ = hooks_.load_scene(path);
+        ++scene_generation_;
+        dirty_ = true;
         home_camera_ = scene_.camera;
         camera_ = home_camera_;
         settings_ = scene_.settings;
@@ -315,7 +341,9 @@ void Viewer::run() {
             draw_frame(true);
             break;
         }
-        glfwPollEvents();
+        // Nothing changed: sleep until an event (or half a second, for the "last rendered" clock) instead of spinning.
+        if (idle()) glfwWaitEventsTimeout(0.5);
+        else glfwPollEvents();
         ++frames_;
         apply_replay_events(frames_);
         if (glfwWindowShouldClose(window_)) continue;
@@ -366,27 +394,33 @@ void Viewer::draw_frame(bool final_frame) {
     double ui_seconds = glfwGetTime() - ui_start;
 
     // The CPU frame: a 2D-only scene at its own size (its primitives are in its pixels), else the window's size.
+    // It is rendered again only when something it depends on changed.
     const glm::vec2 window_size(static_cast<float>(width), static_cast<float>(height));
     const bool canvas = !scene_.has_3d() && display_.fit_2d_canvas;
     if (!canvas) {
         const int w = std::max(1, static_cast<int>(std::lround(static_cast<float>(fb_width) * display_.resolution_scale)));
         const int h = std::max(1, static_cast<int>(std::lround(static_cast<float>(fb_height) * display_.resolution_scale)));
-        frame_.resize(w, h);
+        if (w != frame_.width() || h != frame_.height()) {
+            frame_.resize(w, h);
+            dirty_ = true;
+        }
     }
-    report_.stats = render_frame(scene_, camera_, settings_, frame_, !canvas);
-    presenter_.upload(frame_.color);
+    if (canvas != last_canvas_ || display_.view_source != shown_source_) dirty_ = true;
+    report_.rendered = dirty_ || display_.continuous;
+    if (report_.rendered) render(canvas);
+    else ++quiet_frames_;
     placement_ = canvas ? fit_frame({frame_.width(), frame_.height()}, window_size)
                         : fill_window({frame_.width(), frame_.height()}, window_size);
     report_.frame_width = frame_.width();
     report_.frame_height = frame_.height();
-    report_.upload_ms = presenter_.upload_ms();
     report_.fps = ImGui::GetIO().Framerate;
+    report_.loop_frame = frames_;
+    report_.renders = renders_;
+    report_.last_render_frame = last_render_frame_;
+    report_.seconds_since_render = now - last_render_time_;
     history_.push(static_cast<float>(report_.frame_ms));
     ++drawn_frames_;
-    if (drawn_frames_ > 1) {  // the first iteration's time includes start-up
-        render_ms_total_ += report_.stats.ms;
-        frame_ms_total_ += report_.frame_ms;
-    }
+    if (drawn_frames_ > 1) frame_ms_total_ += report_.frame_ms;  // the first iteration's time includes start-up
 
     // Overlays read the frame just rendered.
     const double overlays_start = glfwGetTime();
@@ -398,7 +432,7 @@ void Viewer::draw_frame(bool final_frame) {
     if (pixel && display_.scanline_overlay) {
         hovered_triangle_ = hooks_.pick_triangle
                                 ? hooks_.pick_triangle(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *pixel)
-                                : pick_2d_triangle(scene_, *pixel);
+                                : pick_triangle(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *pixel);
         if (hovered_triangle_) scanline_overlay(*hovered_triangle_, placement_, *pixel);
     }
     if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, *pixel);
@@ -420,6 +454,40 @@ void Viewer::draw_frame(bool final_frame) {
     window_shots_.clear();
     glfwSwapBuffers(window_);
     report_.present_ms = 1000.0 * (glfwGetTime() - present_start);
+}
+
+// The CPU frame, and for the OpenGL and diff views the GL drawing of the same scene and settings at the same size,
+// compared pixel by pixel; then what is shown is uploaded.
+void Viewer::render(bool canvas) {
+    report_.stats = render_frame(scene_, camera_, settings_, frame_, !canvas);
+    render_ms_sum_ += report_.stats.ms;
+    ++renders_;
+    last_render_frame_ = frames_;
+    last_render_time_ = glfwGetTime();
+    dirty_ = false;
+    quiet_frames_ = 0;
+    last_canvas_ = canvas;
+    shown_source_ = display_.view_source;
+    const raster::Image<raster::Rgba8>* shown = &frame_.color;
+    gl_report_.drawn = false;
+    if (display_.view_source != ViewSource::Cpu && gl_report_.error.empty()) {
+        try {
+            gl_view_.render(scene_, scene_generation_, camera_, settings_, frame_.width(), frame_.height());
+            const bool heat = display_.view_source == ViewSource::Diff;
+            gl_report_.diff = compare_frames(frame_.color, gl_view_.color(), &frame_.depth, &gl_view_.depth(), heat ? &heatmap_ : nullptr);
+            gl_report_.note = gl_view_.note();
+            gl_report_.draw_ms = gl_view_.draw_ms();
+            gl_report_.read_ms = gl_view_.read_ms();
+            gl_report_.drawn = true;
+            shown = heat ? &heatmap_ : &gl_view_.color();
+        } catch (const std::runtime_error& e) {
+            // Said once, in the panel and on stderr; the CPU frame is shown instead.
+            gl_report_.error = std::string("no OpenGL view: ") + e.what();
+            if (!options_.quiet) std::fprintf(stderr, "rendu: %s\n", gl_report_.error.c_str());
+        }
+    }
+    presenter_.upload(*shown);
+    report_.upload_ms = presenter_.upload_ms();
 }
 
 // [SECTION] the UI
@@ -445,11 +513,17 @@ void Viewer::draw_ui(float seconds) {
                 case FileRequest::Kind::None: break;
             }
         }
-        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_panel(camera_, home_camera_);
-        if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) shading_panel(settings_);
-        if (ImGui::CollapsingHeader("Lighting")) lighting_panel(settings_);
-        if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_panel(settings_, display_);
-        if (ImGui::CollapsingHeader("Pipeline")) pipeline_panel(settings_, display_);
+        // Each panel says whether it changed something the frame depends on.
+        bool changed = false;
+        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) changed |= camera_panel(camera_, home_camera_);
+        if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) changed |= shading_panel(settings_);
+        if (ImGui::CollapsingHeader("Lighting")) changed |= lighting_panel(settings_);
+        if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+            changed |= view_source_panel(display_, gl_report_);
+            changed |= view_panel(settings_, display_);
+        }
+        if (ImGui::CollapsingHeader("Pipeline")) changed |= pipeline_panel(settings_, display_);
+        if (changed) dirty_ = true;
         ImGui::PopItemWidth();
     }
     ImGui::End();
@@ -463,13 +537,28 @@ void Viewer::draw_ui(float seconds) {
 }
 
 void Viewer::print_summary() const {
-    if (options_.quiet) return;
     const int timed = std::max(1, drawn_frames_ - 1);
     const double wall = glfwGetTime() - started_;
-    std::fprintf(stderr, "rendu: viewer drew %d frames in %.2f s (%.1f fps), %.2f ms per frame of which render_frame %.2f ms; "
+    if (options_.print_stats) {
+        // stdout, one "key value" line each, for scripts (tests/viewer/viewer_smoke.sh).
+        const char* source = display_.view_source == ViewSource::Gl ? "gl" : display_.view_source == ViewSource::Diff ? "diff" : "cpu";
+        std::printf("frames %d renders %d wall_s %.3f fps %.2f frame_ms %.3f render_ms %.3f size %dx%d view %s\n", drawn_frames_, renders_,
+                    wall, drawn_frames_ > 1 ? 1000.0 * timed / frame_ms_total_ : 0.0, frame_ms_total_ / timed,
+                    render_ms_sum_ / std::max(1, renders_), frame_.width(), frame_.height(), source);
+        const FrameDiff& d = gl_report_.diff;
+        if (gl_report_.drawn && d.valid)
+            std::printf("gl_diff max %d rmse %.5f psnr_db %.2f differing %ld beyond_one %ld coverage_mismatch %ld pixels %ld gl_draw_ms %.3f\n",
+                        d.max_diff, d.rmse, std::isinf(d.psnr_db) ? 999.0 : d.psnr_db, d.differing, d.beyond_one, d.coverage_mismatch,
+                        d.pixels, gl_report_.draw_ms);
+        else if (!gl_report_.error.empty())
+            std::printf("gl_diff none (%s)\n", gl_report_.error.c_str());
+        std::fflush(stdout);
+    }
+    if (options_.quiet) return;
+    std::fprintf(stderr, "rendu: viewer drew %d frames in %.2f s (%.1f fps), %.2f ms per frame; %d renders, render_frame %.2f ms each; "
                          "CPU frame %d x %d; %s\n",
-                 drawn_frames_, wall, drawn_frames_ > 1 ? 1000.0 * timed / frame_ms_total_ : 0.0, frame_ms_total_ / timed,
-                 render_ms_total_ / timed, frame_.width(), frame_.height(), gl_description().c_str());
+                 drawn_frames_, wall, drawn_frames_ > 1 ? 1000.0 * timed / frame_ms_total_ : 0.0, frame_ms_total_ / timed, renders_,
+                 render_ms_sum_ / std::max(1, renders_), frame_.width(), frame_.height(), gl_description().c_str());
     const glm::vec3 eye = eye_position(camera_);
     std::fprintf(stderr, "rendu: camera azimuth %.2f elevation %.2f distance %.4f target (%.4f, %.4f, %.4f) eye (%.4f, %.4f, %.4f)\n",
                  static_cast<double>(camera_.azimuth_deg), static_cast<double>(camera_.elevation_deg),

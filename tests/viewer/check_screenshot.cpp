@@ -2,6 +2,7 @@
 //   check_screenshot shows-scene SHOT.png                  the default scene's frame and the ImGui panels both show
 //   check_screenshot differ A.png B.png X0 Y0 X1 Y1 MIN     at least MIN pixels differ inside the rectangle
 //   check_screenshot size SHOT.png W H                     the picture is W x H
+//   check_screenshot mostly-black SHOT.png X0 Y0 X1 Y1 P    at most P percent of the rectangle's pixels are not black
 // Prints what it counted; exits 0 when the check holds, 1 when it does not, 2 on bad arguments.
 #include "app/default_scene.h"
 #include "app/error.h"
@@ -73,6 +74,21 @@ int differ(const app::Rgb8Image& a, const app::Rgb8Image& b, int x0, int y0, int
     return changed >= minimum ? 0 : 1;
 }
 
+// The diff view's heatmap: black where the CPU and GL frames agree. "Not black" is any channel above 2, so every
+// heatmap colour (one step's violet included) counts, and so do the overlays drawn over the frame (the axes).
+int mostly_black(const app::Rgb8Image& shot, int x0, int y0, int x1, int y1, double max_percent) {
+    long lit = 0, looked = 0;
+    for (int y = std::max(0, y0); y < std::min(shot.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(shot.width, x1); ++x) {
+            ++looked;
+            if (!near(pixel(shot, x, y), {0, 0, 0}, 2)) ++lit;
+        }
+    const double percent = looked > 0 ? 100.0 * static_cast<double>(lit) / static_cast<double>(looked) : 100.0;
+    std::printf("%ld of %ld pixels are not black (%.3f%%) in [%d, %d) x [%d, %d)\n", lit, looked, percent, x0, x1, y0, y1);
+    if (percent > max_percent) std::printf("FAIL: expected at most %.3f%%\n", max_percent);
+    return percent <= max_percent ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,12 +98,16 @@ int main(int argc, char** argv) {
         if (command == "differ" && argc == 9)
             return differ(app::read_image(argv[2]), app::read_image(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]), std::atoi(argv[6]),
                           std::atoi(argv[7]), std::atol(argv[8]));
+        if (command == "mostly-black" && argc == 8)
+            return mostly_black(app::read_image(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]), std::atoi(argv[6]),
+                                std::atof(argv[7]));
         if (command == "size" && argc == 5) {
             const app::Rgb8Image shot = app::read_image(argv[2]);
             std::printf("%d x %d\n", shot.width, shot.height);
             return shot.width == std::atoi(argv[3]) && shot.height == std::atoi(argv[4]) ? 0 : 1;
         }
-        std::fprintf(stderr, "usage: check_screenshot shows-scene SHOT | differ A B X0 Y0 X1 Y1 MIN | size SHOT W H\n");
+        std::fprintf(stderr, "usage: check_screenshot shows-scene SHOT | differ A B X0 Y0 X1 Y1 MIN | size SHOT W H | "
+                             "mostly-black SHOT X0 Y0 X1 Y1 PERCENT\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "check_screenshot: %s\n", e.what());

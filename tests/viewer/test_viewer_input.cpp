@@ -1,7 +1,8 @@
 // The viewer's pieces that need no window: mouse camera control, depth linearisation, input replay scripts, the map
-// from window positions to frame pixels, and the 2D triangle picker.
+// from window positions to frame pixels, the 2D and 3D triangle pickers, and the CPU-vs-GL frame comparison.
 #include "app/error.h"
 #include "app/viewer/camera_control.h"
+#include "app/viewer/frame_diff.h"
 #include "app/viewer/frame_placement.h"
 #include "app/viewer/replay_script.h"
 #include "app/viewer/triangle_pick.h"
@@ -216,6 +217,82 @@ TEST(TrianglePick, FindsTheLastDrawnTriangleUnderThePixel) {
     EXPECT_EQ(below->label, "draw[0] triangle");
     EXPECT_FALSE(pick_2d_triangle(scene, {19, 19}).has_value());
     EXPECT_FALSE(pick_2d_triangle(scene, {-1, 3}).has_value());
+}
+
+// Two squares facing the camera (on +Z looking at the origin), a red one at z = 0 and a blue one nearer at z = 0.5
+// covering only the right half of the view; each square is two counter-clockwise triangles.
+app::Scene two_square_scene() {
+    app::Scene scene;
+    auto square = [](float x0, float x1, float z, glm::vec3 color) {
+        app::Mesh mesh;
+        mesh.positions = {{x0, -1.0f, z}, {x1, -1.0f, z}, {x1, 1.0f, z}, {x0, 1.0f, z}};
+        mesh.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+        mesh.colors.assign(4, color);
+        mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+        return mesh;
+    };
+    scene.model.meshes.push_back(square(-1.0f, 1.0f, 0.0f, {1, 0, 0}));
+    scene.model.meshes.push_back(square(0.0f, 1.0f, 0.5f, {0, 0, 1}));
+    scene.camera.distance = 3.0f;
+    return scene;
+}
+
+TEST(TrianglePick, FindsTheFrontMost3DTriangleUnderThePixel) {
+    const app::Scene scene = two_square_scene();
+    const glm::ivec2 frame{200, 200};
+    const auto left = pick_3d_triangle(scene, scene.camera, scene.settings, frame, {60, 100});
+    ASSERT_TRUE(left.has_value());
+    EXPECT_EQ(left->label.rfind("mesh[0] triangle[", 0), 0u) << left->label;
+    EXPECT_EQ(left->c[0], raster::Color(1, 0, 0));
+    ASSERT_TRUE(left->has_depth);
+    const auto right = pick_3d_triangle(scene, scene.camera, scene.settings, frame, {150, 100});
+    ASSERT_TRUE(right.has_value());
+    EXPECT_EQ(right->label.rfind("mesh[1] triangle[", 0), 0u) << right->label;  // nearer, so in front
+    EXPECT_EQ(right->c[0], raster::Color(0, 0, 1));
+    EXPECT_LT(right->depth[0], left->depth[0]);
+    // Vertices truncated to pixels as the scanline rasterizer does: the blue square's left edge is x = 0, the centre.
+    for (const glm::ivec2& p : right->p) EXPECT_TRUE(p.x == 100 || p.x > 150) << p.x;
+    EXPECT_FALSE(pick_3d_triangle(scene, scene.camera, scene.settings, frame, {2, 2}).has_value());
+    // Seen from behind, every face is a back face: culled, nothing is picked; without culling the red one is.
+    app::CameraSettings behind = scene.camera;
+    behind.azimuth_deg = 180.0f;
+    EXPECT_FALSE(pick_3d_triangle(scene, behind, scene.settings, frame, {100, 100}).has_value());
+    app::RenderSettings no_cull = scene.settings;
+    no_cull.cull_back = false;
+    const auto from_behind = pick_3d_triangle(scene, behind, no_cull, frame, {60, 100});
+    ASSERT_TRUE(from_behind.has_value());
+    // The default picker prefers the 3D pick and falls back to 2D triangles.
+    EXPECT_EQ(pick_triangle(scene, scene.camera, scene.settings, frame, {150, 100})->label, right->label);
+}
+
+TEST(FrameDiff, CountsDifferencesAndComputesPsnr) {
+    raster::Image<raster::Rgba8> cpu(4, 2, raster::Rgba8{10, 20, 30, 255}), gl = cpu;
+    raster::Image<raster::Rgba8> heat;
+    const FrameDiff same = compare_frames(cpu, gl, nullptr, nullptr, &heat);
+    EXPECT_TRUE(same.valid);
+    EXPECT_EQ(same.max_diff, 0);
+    EXPECT_EQ(same.differing, 0);
+    EXPECT_TRUE(std::isinf(same.psnr_db));
+    EXPECT_EQ(same.coverage_mismatch, -1);
+    EXPECT_EQ(heat(3, 1), (raster::Rgba8{0, 0, 0, 255}));
+    gl(1, 0).g = 21;   // one step
+    gl(2, 1).b = 130;  // a hundred steps
+    raster::Image<float> depth_a(4, 2, 0.5f), depth_b = depth_a;
+    depth_b(0, 0) = 1.0f;
+    const FrameDiff d = compare_frames(cpu, gl, &depth_a, &depth_b, &heat);
+    EXPECT_EQ(d.max_diff, 100);
+    EXPECT_EQ(d.differing, 2);
+    EXPECT_EQ(d.beyond_one, 1);
+    EXPECT_EQ(d.coverage_mismatch, 1);
+    const double rmse = std::sqrt((1.0 + 100.0 * 100.0) / 24.0);
+    EXPECT_NEAR(d.rmse, rmse, 1e-9);
+    EXPECT_NEAR(d.psnr_db, 20.0 * std::log10(255.0 / rmse), 1e-9);
+    EXPECT_EQ(heat(1, 0), diff_color(1));
+    EXPECT_NE(heat(1, 0), (raster::Rgba8{0, 0, 0, 255}));  // one step still shows on black
+    EXPECT_EQ(heat(2, 1), diff_color(100));
+    EXPECT_EQ(diff_color(255), (raster::Rgba8{255, 0, 0, 255}));
+    // Frames of different sizes are not compared.
+    EXPECT_FALSE(compare_frames(cpu, raster::Image<raster::Rgba8>(2, 2), nullptr, nullptr, nullptr).valid);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The viewer end to end (run by ctest as `viewer_smoke.sh MODE RENDU CHECK_SCREENSHOT`):
 #   screenshot  under Xvfb: the default scene and the panels show; a replayed drag, wheel and R key move the camera;
-#               resizing and minimising do not crash
+#               resizing and minimising do not crash; the OpenGL view shows the scene, the diff view is black and
+#               reports PSNR >= 40 dB; frames are rendered only when something changed
 #   xdotool     under Xvfb: a real X pointer drag (xdotool) orbits the camera, Escape closes the window
 #   headless    without a display: --frames never needs one, `rendu` alone falls back to a headless render
 # Exit 77 (ctest: skipped) when a tool the mode needs is not installed (scripts/install-deps.sh --test installs them).
@@ -89,6 +90,29 @@ REPLAY
   grep -q "^rendu: broken.json" drop.err || fail "the broken scene was not reported: $(cat drop.err)"
   grep -q "^rendu: nowhere.obj" drop.err || fail "the missing file was not reported: $(cat drop.err)"
   "$check" differ scene.png model.png 460 240 1280 720 1000 || fail "the dropped model did not replace the scene"
+
+  # The OpenGL reference view shows the scene; the diff view against the CPU frame is black but for a few pixels one
+  # step apart (and the axes overlay), and the comparison printed on exit says PSNR >= 40 dB. Nothing changes after
+  # the first frame, so only one frame is rendered.
+  xvfb "$rendu" --quit-after 10 --vsync off --view-source diff --print-stats --screenshot diff.png >diff.out 2>diff.err ||
+    fail "the diff view did not run: $(cat diff.err)"
+  cat diff.out
+  psnr=$(awk '/^gl_diff/ { for (i = 1; i < NF; ++i) if ($i == "psnr_db") print $(i + 1) }' diff.out)
+  [ -n "$psnr" ] && awk -v p="$psnr" 'BEGIN { exit !(p >= 40) }' || fail "CPU vs GL PSNR is '$psnr', expected >= 40 dB"
+  grep -q "^gl_diff .* coverage_mismatch 0 " diff.out || fail "CPU and GL coverage differ: $(cat diff.out)"
+  grep -q "^frames 10 renders 1 " diff.out || fail "with no input, expected one render in 10 frames: $(head -1 diff.out)"
+  "$check" mostly-black diff.png 460 240 1280 720 3 || fail "the diff heatmap is not mostly black"
+  # (The screenshot comes before the drag: a click in the frame takes the focus off the panel and its title bar.)
+  printf '%s\n' "4 screenshot gl.png" "6 drag left 700 400 760 400 6" >gl.replay
+  xvfb "$rendu" --quit-after 16 --vsync off --view-source gl --print-stats --replay gl.replay >gl.out 2>gl.err ||
+    fail "the GL view did not run: $(cat gl.err)"
+  cat gl.out
+  "$check" shows-scene gl.png || fail "the OpenGL view does not show the scene"
+  # The drag moves the camera on 6 frames: those are rendered again, and the GL view still agrees.
+  renders=$(awk '/^frames/ { print $4 }' gl.out)
+  [ -n "$renders" ] && [ "$renders" -ge 5 ] && [ "$renders" -le 10 ] || fail "a 6-move drag gave $renders renders, expected 5 to 10"
+  psnr=$(awk '/^gl_diff/ { for (i = 1; i < NF; ++i) if ($i == "psnr_db") print $(i + 1) }' gl.out)
+  [ -n "$psnr" ] && awk -v p="$psnr" 'BEGIN { exit !(p >= 40) }' || fail "CPU vs GL PSNR after the drag is '$psnr'"
 
   # Resizing and minimising: the frame follows the window, a minimised window draws nothing and does not crash.
   printf '%s\n' "3 resize 640 360" "8 screenshot small.png" "10 iconify" "14 restore" "18 screenshot restored.png" >window.replay

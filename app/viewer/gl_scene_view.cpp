@@ -1,0 +1,469 @@
+// The GL reference view. The GLSL is tests/glref/gl_reference.cpp's (which test_glref_vs_gl holds to shaders_cpu/:
+// coverage identical, colours within one step), adapted: the albedo is the material colour times the vertex colour
+// as MeshShaderBase::albedo computes it, the depth view takes DepthShader's mapping, and affine varyings
+// (perspective-correct off) become `noperspective`. Two copies are kept: glref depends on nothing in app/.
+#include "app/viewer/gl_scene_view.h"
+
+#include "app/camera.h"
+#include "raster/texture.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace app::viewer {
+namespace {
+
+enum Mode { kUnlit, kFlat, kGouraud, kPhong, kBlinn, kNormals, kDepth };
+
+constexpr const char* kModeDefines[] = {"SHADING_UNLIT", "SHADING_FLAT",    "SHADING_GOURAUD", "SHADING_PHONG",
+                                        "SHADING_BLINN", "SHADING_NORMALS", "SHADING_DEPTH"};
+
+constexpr const char* kLightingGlsl = R"glsl(
+uniform float u_ka, u_kd, u_ks, u_shininess;
+uniform vec3 u_light_position_view, u_light_color;
+uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
+
+// shaders_cpu/lighting.h: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the
+// origin; the light colour scales the diffuse and specular terms, not the ambient one.
+vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
+    vec3 to_light = normalize(u_light_position_view - pos_view);
+    vec3 to_eye = normalize(-pos_view);
+    float diffuse = clamp(dot(n, to_light), 0.0, 1.0);
+#ifdef SHADING_BLINN
+    float specular_base = clamp(dot(n, normalize(to_light + to_eye)), 0.0, 1.0);
+#else
+    float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
+#endif
+    float specular = pow(specular_base, u_shininess);
+    return u_terms.x * u_ka * albedo + u_terms.y * u_kd * diffuse * u_light_color * albedo
+         + u_terms.z * u_ks * specular * u_light_color;
+}
+
+// A zero vector (a degenerate normal) stays zero instead of becoming NaN.
+vec3 safe_normalize(vec3 v) {
+    float length_squared = dot(v, v);
+    return length_squared > 0.0 ? v / sqrt(length_squared) : vec3(0.0);
+}
+
+#ifdef SHADING_FLAT
+#define FACE_CONSTANT flat
+#else
+#define FACE_CONSTANT VARYING
+#endif
+)glsl";
+
+constexpr const char* kVertexGlsl = R"glsl(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_color;
+uniform mat4 u_clip_from_view, u_view_from_model;
+uniform mat3 u_normal_view_from_model;
+uniform vec3 u_base_color;
+out Varyings {
+    VARYING vec3 color;
+    VARYING vec3 pos_view;
+    VARYING vec3 normal_view;
+} vs_out;
+
+void main() {
+    vec4 pos_view = u_view_from_model * vec4(a_position, 1.0);
+    vec3 albedo = u_base_color * a_color;
+    vs_out.pos_view = pos_view.xyz;
+    vs_out.normal_view = safe_normalize(u_normal_view_from_model * a_normal);
+#ifdef SHADING_GOURAUD
+    vs_out.color = handout_lighting(vs_out.normal_view, vs_out.pos_view, albedo);
+#else
+    vs_out.color = albedo;
+#endif
+    gl_Position = u_clip_from_view * pos_view;
+}
+)glsl";
+
+// Flat: one lighting evaluation per triangle (face normal from the winding, centroid, mean albedo), as FlatShader.
+constexpr const char* kGeometryGlsl = R"glsl(
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in Varyings {
+    vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} gs_in[];
+out Varyings {
+    flat vec3 color;
+    vec3 pos_view;
+    vec3 normal_view;
+} gs_out;
+
+void main() {
+    vec3 p0 = gs_in[0].pos_view, p1 = gs_in[1].pos_view, p2 = gs_in[2].pos_view;
+    vec3 face_normal = safe_normalize(cross(p1 - p0, p2 - p0));
+    vec3 albedo_mean = (gs_in[0].color + gs_in[1].color + gs_in[2].color) / 3.0;
+    vec3 face_color = handout_lighting(face_normal, (p0 + p1 + p2) / 3.0, albedo_mean);
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = gl_in[i].gl_Position;
+        gs_out.color = face_color;
+        gs_out.pos_view = gs_in[i].pos_view;
+        gs_out.normal_view = face_normal;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+)glsl";
+
+constexpr const char* kFragmentGlsl = R"glsl(
+in Varyings {
+    FACE_CONSTANT vec3 color;
+    VARYING vec3 pos_view;
+    VARYING vec3 normal_view;
+} fs_in;
+uniform vec4 u_depth_abcd;  // DepthShader: distance = (a + b z) / (c + d z) of NDC z
+uniform vec2 u_depth_range; // gray = (distance - lo) / (hi - lo)
+layout(location = 0) out vec4 o_color;
+
+void main() {
+#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
+    vec3 c = fs_in.color;
+#elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
+    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, fs_in.color);
+#elif defined(SHADING_NORMALS)
+    vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
+#elif defined(SHADING_DEPTH)
+    float z = 2.0 * gl_FragCoord.z - 1.0;
+    float value = (u_depth_abcd.x + u_depth_abcd.y * z) / (u_depth_abcd.z + u_depth_abcd.w * z);
+    vec3 c = vec3(clamp((value - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0));
+#endif
+    o_color = vec4(c, 1.0);
+}
+)glsl";
+
+GLuint compile_shader(GLenum stage, const std::string& source) {
+    const GLuint shader = glCreateShader(stage);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::array<char, 4096> log{};
+        glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+        glDeleteShader(shader);
+        throw std::runtime_error(std::string("GL reference shader does not compile: ") + log.data());
+    }
+    return shader;
+}
+
+void check_gl(const char* what) {
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+        char code[16];
+        std::snprintf(code, sizeof code, "0x%04x", error);
+        throw std::runtime_error(std::string("GL reference view, ") + what + ": GL error " + code);
+    }
+}
+
+// CONVENTIONS.md's area-weighted vertex normals, for a mesh that comes without any.
+std::vector<glm::vec3> area_weighted_normals(const Mesh& mesh) {
+    std::vector<glm::vec3> normals(mesh.positions.size(), glm::vec3(0.0f));
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 face = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+        normals[t.x] += face;
+        normals[t.y] += face;
+        normals[t.z] += face;
+    }
+    for (glm::vec3& n : normals) {
+        const float length = glm::length(n);
+        n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    return normals;
+}
+
+// As render_3d: the material's colour, and whether the CPU maps a texture on this mesh (the GL view does not).
+glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
+    if (mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()))
+        return scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color;
+    return glm::vec3(1.0f);
+}
+bool is_textured(const Scene& scene, const Mesh& mesh) {
+    if (mesh.uvs.size() != mesh.positions.size() || mesh.material < 0 || mesh.material >= static_cast<int>(scene.model.materials.size()))
+        return false;
+    const int texture = scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color_texture;
+    return texture >= 0 && texture < static_cast<int>(scene.model.textures.size());
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+struct GlSceneView::GpuMesh {
+    GLuint vertex_array = 0, index_buffer = 0;
+    std::array<GLuint, 3> buffers{};  // positions, normals, colours
+    GLsizei index_count = 0;
+    glm::mat4 world_from_model{1.0f};
+    glm::vec3 base_color{1.0f};
+    bool textured = false;
+    ~GpuMesh() {
+        glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
+        glDeleteBuffers(1, &index_buffer);
+        glDeleteVertexArrays(1, &vertex_array);
+    }
+};
+
+GlSceneView::GlSceneView() = default;
+
+GlSceneView::~GlSceneView() {
+    meshes_.clear();
+    for (const auto& [key, p] : programs_) glDeleteProgram(p);
+    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+    if (color_buffer_) glDeleteRenderbuffers(1, &color_buffer_);
+    if (depth_buffer_) glDeleteRenderbuffers(1, &depth_buffer_);
+}
+
+unsigned GlSceneView::program(int mode, bool affine) {
+    const int key = mode * 2 + (affine ? 1 : 0);
+    if (auto found = programs_.find(key); found != programs_.end()) return found->second;
+    // Flat interpolates nothing it uses, so its geometry stage keeps the default qualifiers.
+    const std::string header = std::string("#version 330 core\n#define ") + kModeDefines[mode] + "\n#define VARYING " +
+                               (affine && mode != kFlat ? "noperspective" : "") + "\n";
+    std::vector<GLuint> stages = {compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl),
+                                  compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl)};
+    if (mode == kFlat) stages.push_back(compile_shader(GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl));
+    const GLuint p = glCreateProgram();
+    for (GLuint s : stages) glAttachShader(p, s);
+    glLinkProgram(p);
+    for (GLuint s : stages) glDeleteShader(s);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::array<char, 4096> log{};
+        glGetProgramInfoLog(p, static_cast<GLsizei>(log.size()), nullptr, log.data());
+        glDeleteProgram(p);
+        throw std::runtime_error(std::string("GL reference program ") + kModeDefines[mode] + " does not link: " + log.data());
+    }
+    programs_.emplace(key, p);
+    return p;
+}
+
+void GlSceneView::upload_scene(const Scene& scene) {
+    meshes_.clear();
+    for (const Mesh& mesh : scene.model.meshes) {
+        if (mesh.triangles.empty()) continue;
+        auto gpu = std::make_unique<GpuMesh>();
+        gpu->world_from_model = mesh.world_from_model;
+        gpu->base_color = material_color(scene, mesh);
+        gpu->textured = is_textured(scene, mesh);
+        const std::size_t n = mesh.positions.size();
+        const std::vector<glm::vec3> normals = mesh.normals.size() == n ? mesh.normals : area_weighted_normals(mesh);
+        // No vertex colours: white, so that u_base_color * a_color is the material colour exactly, as on the CPU.
+        const std::vector<glm::vec3> colors = mesh.colors.size() == n ? mesh.colors : std::vector<glm::vec3>(n, glm::vec3(1.0f));
+        glGenVertexArrays(1, &gpu->vertex_array);
+        glGenBuffers(static_cast<GLsizei>(gpu->buffers.size()), gpu->buffers.data());
+        glGenBuffers(1, &gpu->index_buffer);
+        glBindVertexArray(gpu->vertex_array);
+        const std::array<const std::vector<glm::vec3>*, 3> streams = {&mesh.positions, &normals, &colors};
+        for (GLuint location = 0; location < 3; ++location) {
+            glBindBuffer(GL_ARRAY_BUFFER, gpu->buffers[location]);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(glm::vec3)), streams[location]->data(), GL_STATIC_DRAW);
+            glEnableVertexAttribArray(location);
+            glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        }
+        // Indices outside the positions are skipped by the CPU pipeline; GL would read past the buffers.
+        std::vector<std::uint32_t> indices;
+        indices.reserve(mesh.triangles.size() * 3);
+        for (const glm::uvec3& t : mesh.triangles)
+            if (t.x < n && t.y < n && t.z < n) indices.insert(indices.end(), {t.x, t.y, t.z});
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->index_buffer);  // recorded in the vertex array
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                     GL_STATIC_DRAW);
+        gpu->index_count = static_cast<GLsizei>(indices.size());
+        glBindVertexArray(0);
+        meshes_.push_back(std::move(gpu));
+    }
+    check_gl("uploading the meshes");
+}
+
+void GlSceneView::resize_target(int width, int height) {
+    if (!framebuffer_) {
+        glGenFramebuffers(1, &framebuffer_);
+        glGenRenderbuffers(1, &color_buffer_);
+        glGenRenderbuffers(1, &depth_buffer_);
+    }
+    if (width == target_width_ && height == target_height_) return;
+    glBindRenderbuffer(GL_RENDERBUFFER, color_buffer_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_buffer_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("GL reference framebuffer " + std::to_string(width) + " x " + std::to_string(height) + " is incomplete");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    target_width_ = width;
+    target_height_ = height;
+}
+
+void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, const CameraSettings& camera,
+                         const RenderSettings& settings, int width, int height) {
+    if (width <= 0 || height <= 0) return;
+    if (scene_generation != generation_) {
+        upload_scene(scene);
+        generation_ = scene_generation;
+    }
+    resize_target(width, height);
+
+    // The mode, as render_3d picks the CPU shader; what GL cannot draw is said in note_.
+    note_.clear();
+    int mode = kPhong;
+    switch (settings.shading) {
+        case Shading::Unlit: mode = kUnlit; break;
+        case Shading::Flat: mode = kFlat; break;
+        case Shading::Gouraud: mode = kGouraud; break;
+        case Shading::Phong: mode = kPhong; break;
+        case Shading::Blinn: mode = kBlinn; break;
+    }
+    if (settings.view == ViewMode::Normals) mode = kNormals;
+    if (settings.view == ViewMode::Depth) mode = kDepth;
+    if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe || settings.view == ViewMode::Overdraw)
+        note_ = "GL draws this view mode shaded: no wireframe or overdraw here. ";
+    if (settings.rasterizer == RasterizerKind::Scanline)
+        note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
+    if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
+    if (std::any_of(meshes_.begin(), meshes_.end(), [](const auto& m) { return m->textured; }))
+        note_ += "Textured meshes are drawn untextured by GL. ";
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat4 view = view_from_world(camera);
+    const glm::mat4 projection = clip_from_view(camera, aspect);
+    const glm::vec3 light_position = settings.light.headlight   ? glm::vec3(0.0f)
+                                     : settings.light.view_space ? settings.light.position
+                                                                 : glm::vec3(view * glm::vec4(settings.light.position, 1.0f));
+    // The depth view's mapping, as render_3d sets DepthShader's.
+    glm::vec4 depth_abcd(0.0f, 1.0f, 1.0f, 0.0f);
+    glm::vec2 depth_range(-1.0f, 1.0f);
+    if (mode == kDepth && settings.depth_view == DepthView::Linear) {
+        const float n = camera.near_plane, f = camera.far_plane;
+        depth_abcd = camera.perspective ? glm::vec4(2.0f * f * n, 0.0f, f + n, -(f - n)) : glm::vec4((f + n) / 2.0f, (f - n) / 2.0f, 1.0f, 0.0f);
+        float lo = f, hi = n;
+        for (const Mesh& mesh : scene.model.meshes) {
+            const glm::mat4 view_from_model = view * mesh.world_from_model;
+            for (const glm::vec3& p : mesh.positions) {
+                const float d = glm::length(glm::vec3(view_from_model * glm::vec4(p, 1.0f)));
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
+            }
+        }
+        depth_range = {std::max(n, lo), std::min(f, hi)};
+        if (!(depth_range.y > depth_range.x)) depth_range.y = depth_range.x + 1.0f;
+    }
+
+    const GLuint p = program(mode, !settings.perspective_correct);
+    glUseProgram(p);
+    auto uniform = [p](const char* name) { return glGetUniformLocation(p, name); };
+    glUniformMatrix4fv(uniform("u_clip_from_view"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniform1f(uniform("u_ka"), settings.phong.ka);
+    glUniform1f(uniform("u_kd"), settings.phong.kd);
+    glUniform1f(uniform("u_ks"), settings.phong.ks);
+    glUniform1f(uniform("u_shininess"), settings.phong.shininess);
+    glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(light_position));
+    glUniform3f(uniform("u_light_color"), settings.light.color.r, settings.light.color.g, settings.light.color.b);
+    glUniform3f(uniform("u_terms"), settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f,
+                settings.terms.specular ? 1.0f : 0.0f);
+    glUniform4fv(uniform("u_depth_abcd"), 1, glm::value_ptr(depth_abcd));
+    glUniform2fv(uniform("u_depth_range"), 1, glm::value_ptr(depth_range));
+
+    // The reference recipe's state (docs/gl_reference.md): LESS, depth cleared to 1, no dither, blend or MSAA, CCW front.
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthRange(0.0, 1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DITHER);
+    glDisable(GL_BLEND);
+    glDisable(GL_MULTISAMPLE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glFrontFace(GL_CCW);
+    if (settings.cull_back) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    // The CPU clears to the background's 8-bit value: clearing to byte / 255 gives GL the same byte.
+    const raster::Rgba8 clear = raster::to_rgba8(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background);
+    glClearColor(clear.r / 255.0f, clear.g / 255.0f, clear.b / 255.0f, 1.0f);
+    glClearDepth(1.0);
+    const auto draw_start = std::chrono::steady_clock::now();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const auto& mesh : meshes_) {
+        const glm::mat4 view_from_model = view * mesh->world_from_model;
+        // The inverse transpose of the whole modelview, as shaders_cpu/transforms.h.
+        const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(view_from_model)));
+        glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(view_from_model));
+        glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));
+        glUniform3fv(uniform("u_base_color"), 1, glm::value_ptr(mesh->base_color));
+        glBindVertexArray(mesh->vertex_array);
+        glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+    glFinish();
+    draw_ms_ = ms_since(draw_start);
+    check_gl("drawing");
+
+    // Read back; GL's row 0 is the bottom of the view, rendu's the top.
+    const auto read_start = std::chrono::steady_clock::now();
+    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    bottom_up_.resize(count * 4);
+    bottom_up_depth_.resize(count);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up_.data());
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, bottom_up_depth_.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DITHER);
+    glUseProgram(0);
+    check_gl("reading back");
+    color_.resize(width, height);
+    depth_.resize(width, height);
+    const std::size_t w = static_cast<std::size_t>(width);
+    for (int y = 0; y < height; ++y) {
+        const std::size_t from = w * static_cast<std::size_t>(height - 1 - y);
+        std::memcpy(color_.row(y).data(), bottom_up_.data() + from * 4, w * 4);
+        std::memcpy(depth_.row(y).data(), bottom_up_depth_.data() + from, w * sizeof(float));
+    }
+    // --srgb: render_frame encodes the 8-bit shaded frame through a table; the same table here.
+    const bool shaded = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe;
+    if (settings.srgb && shaded) {
+        static const std::array<std::uint8_t, 256> table = [] {
+            std::array<std::uint8_t, 256> t{};
+            for (int i = 0; i < 256; ++i)
+                t[static_cast<std::size_t>(i)] = raster::to_rgba8(raster::Color(raster::linear_to_srgb(static_cast<float>(i) / 255.0f))).r;
+            return t;
+        }();
+        for (std::size_t i = 0; i < color_.size(); ++i) {
+            raster::Rgba8& px = color_.data()[i];
+            px = {table[px.r], table[px.g], table[px.b], px.a};
+        }
+    }
+    read_ms_ = ms_since(read_start);
+}
+
+}  // namespace app::viewer
