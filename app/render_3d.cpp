@@ -1,6 +1,7 @@
 #include "app/render_3d.h"
 
 #include "app/camera.h"
+#include "app/render_textured.h"
 #include "raster/draw.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
@@ -11,6 +12,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <thread>
 
 namespace app {
@@ -63,6 +66,31 @@ glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
     return glm::vec3(1.0f);
 }
 
+// The material of a mesh that has a base colour texture and uvs to map it with; null otherwise.
+const Material* textured_material(const Scene& scene, const Mesh& mesh) {
+    if (mesh.uvs.size() != mesh.positions.size() || mesh.material < 0 || mesh.material >= static_cast<int>(scene.model.materials.size()))
+        return nullptr;
+    const Material& m = scene.model.materials[static_cast<std::size_t>(mesh.material)];
+    if (m.base_color_texture < 0 || m.base_color_texture >= static_cast<int>(scene.model.textures.size())) return nullptr;
+    return &m;
+}
+
+// `keep` holds the cached texture for the draw, so that the cache may drop it meanwhile.
+shaders::TextureBinding bind_texture(const Scene& scene, const Material& m, const RenderSettings& settings, TextureCache& cache,
+                                     std::shared_ptr<const raster::Texture2D>& keep) {
+    const TextureImage& image = scene.model.textures[static_cast<std::size_t>(m.base_color_texture)];
+    keep = cache.get(image, settings.srgb && image.srgb ? raster::TexelEncoding::Srgb : raster::TexelEncoding::Linear);
+    shaders::TextureBinding b;
+    b.texture = keep.get();
+    b.sampler = m.sampler();
+    if (settings.override_filter) b.sampler.filter = settings.filter;
+    // uv' = offset + R(rotation) diag(scale) uv, as Material::transform_uv; glm matrices are column-major.
+    const float c = std::cos(m.uv_rotation), s = std::sin(m.uv_rotation);
+    b.uv_matrix = glm::mat2(c * m.uv_scale.x, s * m.uv_scale.x, -s * m.uv_scale.y, c * m.uv_scale.y);
+    b.uv_offset = m.uv_offset;
+    return b;
+}
+
 }  // namespace
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
@@ -110,6 +138,8 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         if (!(depth_hi > depth_lo)) depth_hi = depth_lo + 1.0f;
     }
 
+    // A scene built without one (a designated initialiser, a moved-from copy) gets a cache for this frame only.
+    std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     raster::DrawStats total;
     for (const Mesh& mesh : scene.model.meshes) {
         if (mesh.triangles.empty()) continue;
@@ -134,10 +164,17 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
                 break;
             }
             default:
+                if (const Material* material = textured_material(scene, mesh)) {
+                    std::shared_ptr<const raster::Texture2D> keep;
+                    const TexturedDraw d{mesh, m.transforms, m.base_color, lighting, bind_texture(scene, *material, settings, *cache, keep)};
+                    total += draw_textured(d, settings.shading, state, frame);
+                    break;
+                }
                 total += has_colors ? draw_shaded<shaders::Albedo::VertexColor>(m, settings, state, frame)
                                     : draw_shaded<shaders::Albedo::Uniform>(m, settings, state, frame);
         }
     }
+    cache->end_frame();
     stats.triangles_in = total.triangles_in;
     stats.triangles_clipped = total.triangles_clipped;
     stats.triangles_culled = total.triangles_culled;

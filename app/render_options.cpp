@@ -3,6 +3,7 @@
 #include "app/error.h"
 #include "app/scene.h"
 #include "app/scene_3d_json.h"
+#include "app/texture_cache.h"
 
 #include <CLI/CLI.hpp>
 
@@ -50,6 +51,12 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
     cli.add_option("--fit", o.fit, "Centre the model and scale it to radius 1 (default: on for a bare model file)")
         ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}, CLI::ignore_case))
         ->expected(0, 1)->default_str("on")->group(group);
+    cli.add_option("--texture", o.texture, "Image file (PPM, PNG, JPEG) mapped as the albedo of every mesh with uvs")->group(group);
+    cli.add_option("--filter", o.filter, "Texture filter: nearest, bilinear or trilinear (default: each material's own)")
+        ->transform(CLI::CheckedTransformer(names_of(filter_names()), CLI::ignore_case))->group(group);
+    cli.add_option("--srgb", o.srgb, "Colour management: decode colour textures from sRGB, encode the image to sRGB (default off)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}, CLI::ignore_case))
+        ->expected(0, 1)->default_str("on")->group(group);
     cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
         ->group(group);
 }
@@ -83,6 +90,12 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
     if (o.kd) s.phong.kd = *o.kd;
     if (o.ks) s.phong.ks = *o.ks;
     if (o.shininess) s.phong.shininess = *o.shininess;
+    if (o.filter) {
+        s.filter = *o.filter;
+        s.override_filter = true;
+    }
+    if (o.srgb) s.srgb = *o.srgb;
+    if (!o.texture.empty()) set_albedo_texture(scene.model, load_texture_image(o.texture), scene.name);
 }
 
 }  // namespace app

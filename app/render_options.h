@@ -24,6 +24,9 @@ struct RenderOverrides {
     std::string light;   // "X,Y,Z" in view space
     std::optional<float> ka, kd, ks, shininess;
     std::optional<bool> fit;
+    std::string texture;  // image file: the albedo texture of every mesh with uvs
+    std::optional<Filter> filter;
+    std::optional<bool> srgb;
     bool stats = false;
 };
 

@@ -56,7 +56,8 @@ struct RenderSettings {
     LightSettings light;
     LightingTerms terms;
     Filter filter = Filter::Bilinear;
-    bool srgb = false;
+    bool override_filter = false;     // true: `filter` replaces each material's own (--filter, scene "filter")
+    bool srgb = false;                // decode colour textures from sRGB, encode the shaded frame to sRGB
     DepthView depth_view = DepthView::Linear;
     raster::Color wireframe_color{1.0f, 1.0f, 1.0f};
 };

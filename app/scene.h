@@ -4,11 +4,13 @@
 
 #include "app/model.h"
 #include "app/render_settings.h"
+#include "app/texture_cache.h"
 #include "raster/color.h"
 
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -46,6 +48,8 @@ struct Scene {
     Model model;                    // 3D content; empty for a 2D scene
     CameraSettings camera;
     RenderSettings settings;
+    // The model's textures with their mip chains, built on first use; copies of the scene share it.
+    std::shared_ptr<TextureCache> textures = std::make_shared<TextureCache>();
 
     bool has_3d() const { return !model.meshes.empty(); }
 };

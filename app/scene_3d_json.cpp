@@ -2,6 +2,7 @@
 
 #include "app/mesh_ops.h"
 #include "app/model_loader.h"
+#include "app/texture_cache.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -28,7 +29,33 @@ const std::map<std::string, RasterizerKind>& rasterizer_names() {
     return names;
 }
 
+const std::map<std::string, Filter>& filter_names() {
+    static const std::map<std::string, Filter> names{{"nearest", Filter::Nearest}, {"bilinear", Filter::Bilinear}, {"trilinear", Filter::Trilinear}};
+    return names;
+}
+
 namespace {
+
+// A mesh's "texture": an image file, or {"checker": cells, "size": pixels, "colors": [a, b]} made here.
+TextureImage parse_texture(const Node& n, const std::filesystem::path& base_dir) {
+    if (n.value().is_string()) {
+        std::filesystem::path path = n.value().get<std::string>();
+        if (path.is_relative()) path = base_dir / path;
+        return load_texture_image(path);
+    }
+    n.expect_object({"checker", "size", "colors"});
+    const int cells = n.at("checker").integer(1, 4096);
+    const int size = n.has("size") ? n.at("size").integer(1, 8192) : 256;
+    if (size < cells) n.fail("'size' must be at least 'checker' (one pixel per cell)");
+    raster::Color a(1.0f), b(0.0f);
+    if (n.has("colors")) {
+        const Node colors = n.at("colors");
+        colors.array_size(2, 2, "two colours [a, b]");
+        a = colors.item(0).color();
+        b = colors.item(1).color();
+    }
+    return make_checker_image(cells, size, a, b);
+}
 
 Model builtin_mesh(const Node& n) {
     static const std::map<std::string, int> kinds{{"sphere", 0}, {"cube", 1}, {"plane", 2}, {"torus", 3}};
@@ -95,7 +122,7 @@ Model triangles_mesh(const Node& n) {
 // One entry of "meshes": a built-in, a file or raw triangles, then the handout's mesh operations in the order they
 // are written here: fit, scale, rotate, translate; then the colour.
 void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& scene) {
-    n.expect_object({"builtin", "file", "triangles", "fit", "scale", "rotate", "translate", "color"});
+    n.expect_object({"builtin", "file", "triangles", "fit", "scale", "rotate", "translate", "color", "texture"});
     if (int{n.has("builtin")} + int{n.has("file")} + int{n.has("triangles")} != 1)
         n.fail("give exactly one of 'builtin', 'file' or 'triangles'");
     Model model;
@@ -124,10 +151,29 @@ void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& sce
     if (n.has("color")) fill_color(mesh, n.at("color").color());
     int material = -1;
     if (mesh.material >= 0 && mesh.material < static_cast<int>(model.materials.size())) {
-        scene.model.materials.push_back(model.materials[static_cast<std::size_t>(mesh.material)]);
+        Material copy = model.materials[static_cast<std::size_t>(mesh.material)];
+        // The texture comes along, at its index in the scene's list.
+        if (copy.base_color_texture >= 0 && copy.base_color_texture < static_cast<int>(model.textures.size())) {
+            scene.model.textures.push_back(std::move(model.textures[static_cast<std::size_t>(copy.base_color_texture)]));
+            copy.base_color_texture = static_cast<int>(scene.model.textures.size()) - 1;
+        } else {
+            copy.base_color_texture = -1;
+        }
+        scene.model.materials.push_back(std::move(copy));
         material = static_cast<int>(scene.model.materials.size()) - 1;
     }
     mesh.material = material;
+    if (n.has("texture")) {
+        const Node t = n.at("texture");
+        TextureImage image = parse_texture(t, base_dir);
+        if (mesh.uvs.size() != mesh.positions.size()) t.fail("the mesh has no texture coordinates to map it with");
+        if (mesh.material < 0) {
+            scene.model.materials.push_back(Material{});
+            mesh.material = static_cast<int>(scene.model.materials.size()) - 1;
+        }
+        scene.model.textures.push_back(std::move(image));
+        scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color_texture = static_cast<int>(scene.model.textures.size()) - 1;
+    }
     for (std::string& w : model.warnings) scene.model.warnings.push_back(std::move(w));
     scene.model.meshes.push_back(std::move(mesh));
 }
@@ -166,6 +212,8 @@ void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Sce
         if (!meshes.value().is_array()) meshes.fail("expected a list of meshes");
         for (std::size_t i = 0; i < meshes.value().size(); ++i) parse_mesh(meshes.item(i), base_dir, scene);
     }
+    // Top-level "fit" frames the whole model (all meshes together), after each mesh's own operations.
+    if (root.has("fit") && root.at("fit").boolean()) auto_fit(scene.model);
     if (root.has("camera")) parse_camera(root.at("camera"), scene.camera);
     if (root.has("projection")) parse_projection(root.at("projection"), scene.camera);
     if (root.has("light")) {
@@ -202,6 +250,11 @@ void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Sce
     if (root.has("depth_view"))
         s.depth_view = root.at("depth_view").choice(std::map<std::string, DepthView>{{"linear", DepthView::Linear}, {"handout", DepthView::Handout}});
     if (root.has("wireframe_color")) s.wireframe_color = root.at("wireframe_color").color();
+    if (root.has("filter")) {
+        s.filter = root.at("filter").choice(filter_names());
+        s.override_filter = true;
+    }
+    if (root.has("srgb")) s.srgb = root.at("srgb").boolean();
 }
 
 }  // namespace app

@@ -15,5 +15,6 @@ void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Sce
 const std::map<std::string, Shading>& shading_names();
 const std::map<std::string, ViewMode>& view_names();
 const std::map<std::string, RasterizerKind>& rasterizer_names();
+const std::map<std::string, Filter>& filter_names();
 
 }  // namespace app

@@ -2,7 +2,7 @@
 //   using Varyings = ...;                        interpolated per fragment (kFloatCount<Varyings> floats)
 //   using Face = ...;                            optional: computed once per triangle (flat shading), never interpolated
 //   VertexOut<Varyings> vertex(uint32_t i) const;  clip-space position + varyings of vertex i
-//   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face& | const Derivatives<Varyings>&]) const;
+//   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face&][, const Derivatives<Varyings>&]) const;
 // The pipeline is a template over the shader: no virtual call and no mode switch per pixel.
 #pragma once
 
@@ -68,7 +68,8 @@ concept WantsDerivatives = requires { requires S::kNeedsDerivatives; };
 template <class S>
 glm::vec3 shade_fragment(const S& s, const typename S::Varyings& v, const FragmentInput& f, const typename FaceOf<S>::type& face,
                          const Derivatives<typename S::Varyings>* derivatives = nullptr) {
-    if constexpr (HasFace<S>) return s.fragment(v, f, face);
+    if constexpr (HasFace<S> && WantsDerivatives<S>) return s.fragment(v, f, face, *derivatives);  // flat + texture
+    else if constexpr (HasFace<S>) return s.fragment(v, f, face);
     else if constexpr (WantsDerivatives<S>) return s.fragment(v, f, *derivatives);
     else return s.fragment(v, f);
 }

@@ -55,6 +55,23 @@ inline glm::vec3 blinn_phong(const glm::vec3& n, const glm::vec3& pos_view, cons
     return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
 }
 
+// The same two models split for a texture that is fetched later (textured Gouraud and flat shading): the colour is
+// albedo_scale * albedo + specular, term for term what phong() / blinn_phong() return.
+struct SplitLighting {
+    glm::vec3 albedo_scale;  // (Ka + Kd <n, uL> light) per channel
+    glm::vec3 specular;      // Ks <s, t>^es light
+};
+
+inline SplitLighting phong_split(const glm::vec3& n, const glm::vec3& pos_view, const LightingUniforms& u) {
+    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
+    const glm::vec3 to_eye = glm::normalize(-pos_view);
+    const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
+    const float ambient = u.terms.ambient * u.material.ka;
+    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
+    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(mirrored, to_eye), u.material.shininess);
+    return {ambient + diffuse * u.light.color, specular * u.light.color};
+}
+
 // A zero vector (a degenerate normal) stays zero instead of becoming NaN.
 inline glm::vec3 safe_normalize(const glm::vec3& v) {
     const float len2 = glm::dot(v, v);

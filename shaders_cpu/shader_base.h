@@ -19,7 +19,7 @@ struct MeshShaderBase {
     glm::vec3 normal_view(std::uint32_t i) const { return safe_normalize(transforms.normal_view_from_model * mesh.normals[i]); }
     template <Albedo A>
     glm::vec3 albedo(std::uint32_t i) const {
-        if constexpr (A == Albedo::VertexColor) return base_color * mesh.colors[i];
+        if constexpr (A == Albedo::VertexColor || A == Albedo::TextureVertexColor) return base_color * mesh.colors[i];
         else return base_color;
     }
 };

@@ -20,7 +20,8 @@ struct Transforms {
 };
 
 // Where a vertex's albedo comes from. Each choice is a separate shader type, so a scene without vertex colours or
-// textures interpolates neither.
-enum class Albedo { Uniform, VertexColor };
+// textures interpolates neither. The texture kinds (shaders_cpu/textured.h) multiply the texel by the material colour
+// and, with TextureVertexColor, by the vertex colour too (glTF's rule for COLOR_0).
+enum class Albedo { Uniform, VertexColor, Texture, TextureVertexColor };
 
 }  // namespace shaders

@@ -133,11 +133,13 @@ bool shading_panel(RenderSettings& settings) {
     hint("Keys 1 to 5 pick these too.");
     ImGui::TextUnformatted("texture filter");
     ImGui::SameLine();
-    changed |= enum_radio("nearest", settings.filter, Filter::Nearest);
+    bool filter_changed = enum_radio("nearest", settings.filter, Filter::Nearest);
     ImGui::SameLine();
-    changed |= enum_radio("bilinear", settings.filter, Filter::Bilinear);
+    filter_changed |= enum_radio("bilinear", settings.filter, Filter::Bilinear);
     ImGui::SameLine();
-    changed |= enum_radio("trilinear", settings.filter, Filter::Trilinear);
+    filter_changed |= enum_radio("trilinear", settings.filter, Filter::Trilinear);
+    if (filter_changed) settings.override_filter = true;  // a choice here wins over the materials' own filters
+    changed |= filter_changed;
     changed |= ImGui::Checkbox("sRGB output", &settings.srgb);
     return changed;
 }

@@ -1,0 +1,23 @@
+// The textured draws of render_3d, in their own translation unit: the texture shaders' pipeline instantiations
+// compile beside the untextured ones instead of after them.
+#pragma once
+
+#include "app/model.h"
+#include "app/render_settings.h"
+#include "raster/draw.h"
+#include "shaders_cpu/textured.h"
+
+namespace app {
+
+struct TexturedDraw {
+    const Mesh& mesh;
+    shaders::Transforms transforms;
+    glm::vec3 base_color;
+    shaders::LightingUniforms lighting;
+    shaders::TextureBinding binding;
+};
+
+// The mesh must have one uv per position. Vertex colours, when the mesh has them, multiply the texel.
+raster::DrawStats draw_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::Framebuffer& frame);
+
+}  // namespace app

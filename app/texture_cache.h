@@ -1,0 +1,50 @@
+// Textures for rendering: a cache of Texture2D objects (mip chains built once, not per frame), shared by the copies of
+// a Scene, and the helpers that put an image on a model (--texture, a scene mesh's "texture", the checker).
+#pragma once
+
+#include "app/model.h"
+#include "raster/texture.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+
+namespace app {
+
+// Keyed by the image's identity (its texel storage, size and a sample of its bytes) and the decoding, so a model
+// replaced or edited in place gets new textures. Thread-safe; what get() returns stays valid while it is held.
+class TextureCache {
+public:
+    std::shared_ptr<const raster::Texture2D> get(const TextureImage& image, raster::TexelEncoding encoding);
+    // Drops the entries that no get() asked for in the last `frames` calls of end_frame().
+    void end_frame(int frames = 8);
+    std::size_t size() const;
+    // How many Texture2D were built since construction (tests check that frames reuse them).
+    std::uint64_t builds() const;
+
+private:
+    using Key = std::tuple<const void*, int, int, std::uint64_t, raster::TexelEncoding>;
+    struct Entry {
+        std::shared_ptr<const raster::Texture2D> texture;
+        std::uint64_t last_used = 0;
+    };
+    mutable std::mutex mutex_;
+    std::map<Key, Entry> entries_;
+    std::uint64_t frame_ = 0, builds_ = 0;
+};
+
+// Reads an image file (PPM, PNG, JPEG) as an sRGB colour map. Throws InputError naming the file.
+TextureImage load_texture_image(const std::filesystem::path& path);
+
+// A cells x cells checker of two colours (bytes as given, linear), `size` pixels square.
+TextureImage make_checker_image(int cells, int size, raster::Color a, raster::Color b);
+
+// Makes `image` the base colour texture of every triangle mesh of the model that has uvs (a mesh without a material
+// gets a white one). Throws InputError naming `what` when no triangle mesh has uvs.
+void set_albedo_texture(Model& model, TextureImage image, const std::string& what);
+
+}  // namespace app

@@ -1,0 +1,124 @@
+// Textured shaders (the handout's §7.1): the mesh's uv, with the material's texture transform applied in the vertex
+// stage, is a 2-float varying; the fragment samples the texture with the material's sampler, its level of detail from
+// the uv derivatives the pipeline hands over. albedo = texel * base colour [* vertex colour]; texel alpha is ignored.
+#pragma once
+
+#include "shaders_cpu/phong.h"
+#include "shaders_cpu/shader_base.h"
+#include "raster/texture.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat2x2.hpp>
+#include <glm/vec2.hpp>
+
+namespace shaders {
+
+template <Albedo A>
+inline constexpr bool kVertexColored = A == Albedo::VertexColor || A == Albedo::TextureVertexColor;
+
+// A texture bound to a draw. The uv transform is affine, so applying it per vertex commutes with interpolation and
+// with the derivatives. A null texture samples as white.
+struct TextureBinding {
+    const raster::Texture2D* texture = nullptr;
+    raster::Sampler sampler;
+    glm::mat2 uv_matrix{1.0f};
+    glm::vec2 uv_offset{0.0f};
+
+    glm::vec2 transform(glm::vec2 uv) const { return uv_offset + uv_matrix * uv; }
+    glm::vec3 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const {
+        if (texture == nullptr || texture->empty()) return glm::vec3(1.0f);
+        return glm::vec3(texture->sample_grad(uv, duv_dx, duv_dy, sampler));
+    }
+};
+
+struct TexturedShaderBase : MeshShaderBase {
+    static constexpr bool kNeedsDerivatives = true;
+    TextureBinding binding;
+
+    glm::vec2 uv(std::uint32_t i) const { return binding.transform(mesh.uvs[i]); }
+};
+
+// Unlit: texel * albedo. 2 floats per pixel, 5 with vertex colours.
+template <Albedo A>
+struct TexturedUnlitShader : TexturedShaderBase {
+    struct Plain { glm::vec2 uv; };
+    struct Colored { glm::vec2 uv; glm::vec3 color; };
+    using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
+
+    raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
+        if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), albedo<A>(i)}};
+        else return {pos_clip(pos_view(i)), {uv(i)}};
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
+        const glm::vec3 texel = binding.sample(in.uv, d.ddx.uv, d.ddy.uv);
+        if constexpr (kVertexColored<A>) return texel * in.color;
+        else return texel * base_color;
+    }
+};
+
+// Gouraud as the handout writes it, c = (Ka + Kd <n, uL>) texel + Ks <s, t>^es white: the lighting is evaluated per
+// vertex and carried as two colours, the factor of the albedo (vertex albedo folded in) and the specular, plus the uv:
+// 8 floats per pixel. Vertex colours cost nothing more here, so one type serves both (vertex_colors picks).
+struct TexturedGouraudShader : TexturedShaderBase {
+    struct Varyings { glm::vec3 albedo_scale, specular; glm::vec2 uv; };
+    LightingUniforms lighting;
+    bool vertex_colors = false;
+
+    raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
+        const glm::vec3 p = pos_view(i);
+        const SplitLighting l = phong_split(normal_view(i), p, lighting);
+        const glm::vec3 a = vertex_colors ? albedo<Albedo::VertexColor>(i) : base_color;
+        return {pos_clip(p), {l.albedo_scale * a, l.specular, uv(i)}};
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
+        return in.albedo_scale * binding.sample(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+    }
+};
+
+// Flat: the face's lighting (face normal at the centroid, as FlatShader) times the texel at each fragment.
+struct TexturedFlatShader : TexturedShaderBase {
+    struct Varyings { glm::vec2 uv; };
+    struct Face { glm::vec3 albedo_scale, specular; };
+    LightingUniforms lighting;
+    bool vertex_colors = false;
+
+    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {pos_clip(pos_view(i)), {uv(i)}}; }
+    Face face(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
+        const glm::vec3 p0 = pos_view(i0), p1 = pos_view(i1), p2 = pos_view(i2);
+        const glm::vec3 n = safe_normalize(glm::cross(p1 - p0, p2 - p0));
+        const glm::vec3 albedo_mean = vertex_colors ? (albedo<Albedo::VertexColor>(i0) + albedo<Albedo::VertexColor>(i1) +
+                                                       albedo<Albedo::VertexColor>(i2)) / 3.0f
+                                                    : base_color;
+        const SplitLighting l = phong_split(n, (p0 + p1 + p2) / 3.0f, lighting);
+        return {l.albedo_scale * albedo_mean, l.specular};
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const Face& face,
+                       const raster::Derivatives<Varyings>& d) const {
+        return face.albedo_scale * binding.sample(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
+    }
+};
+
+// Phong / Blinn-Phong per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
+template <Albedo A, Specular M>
+struct TexturedPhongShader : TexturedShaderBase {
+    struct Plain { glm::vec3 normal_view, pos_view; glm::vec2 uv; };
+    struct Colored { glm::vec3 normal_view, pos_view; glm::vec2 uv; glm::vec3 color; };
+    using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
+    LightingUniforms lighting;
+
+    raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
+        const glm::vec3 p = pos_view(i);
+        if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), albedo<A>(i)}};
+        else return {pos_clip(p), {normal_view(i), p, uv(i)}};
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
+        const glm::vec3 n = safe_normalize(in.normal_view);
+        glm::vec3 color = binding.sample(in.uv, d.ddx.uv, d.ddy.uv);
+        if constexpr (kVertexColored<A>) color *= in.color;
+        else color *= base_color;
+        if constexpr (M == Specular::Blinn) return blinn_phong(n, in.pos_view, color, lighting);
+        else return phong(n, in.pos_view, color, lighting);
+    }
+};
+
+}  // namespace shaders
