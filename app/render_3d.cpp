@@ -141,8 +141,13 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     // A scene built without one (a designated initialiser, a moved-from copy) gets a cache for this frame only.
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     raster::DrawStats total;
+    const raster::Cull cull = state.cull;
     for (const Mesh& mesh : scene.model.meshes) {
         if (mesh.triangles.empty()) continue;
+        // A double-sided material (glTF doubleSided) shows its back faces too.
+        const bool double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&
+                                  scene.model.materials[static_cast<std::size_t>(mesh.material)].double_sided;
+        state.cull = double_sided ? raster::Cull::None : cull;
         const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), material_color(scene, mesh), lighting};
         const bool has_colors = mesh.colors.size() == mesh.positions.size();
         switch (settings.view) {

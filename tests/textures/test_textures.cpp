@@ -503,6 +503,8 @@ TEST(GltfTextures, SomeMatchTheirGoldens) {
             scene.camera.elevation_deg = 0.0f;
             scene.settings.shading = app::Shading::Unlit;
         }
+        // TextureCoordinateTest faces -Z: seen from there, its labels read "Top Left" at the top left, unmirrored.
+        if (std::string(name) == "TextureCoordinateTest") scene.camera.azimuth_deg = 180.0f;
         expect_golden(render(scene), std::string("gltf_") + name);
     }
 }
