@@ -125,14 +125,15 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     // The depth view stretches the model's distance range over black..white.
     float depth_lo = camera.near_plane, depth_hi = camera.far_plane;
     if (settings.view == ViewMode::Depth && settings.depth_view == DepthView::Linear) {
-        const glm::mat4 view_model_eye = view;
         float lo = camera.far_plane, hi = camera.near_plane;
-        for (const Mesh& mesh : scene.model.meshes)
+        for (const Mesh& mesh : scene.model.meshes) {
+            const glm::mat4 view_from_model = view * mesh.world_from_model;
             for (const glm::vec3& p : mesh.positions) {
-                const float d = glm::length(glm::vec3(view_model_eye * mesh.world_from_model * glm::vec4(p, 1.0f)));
+                const float d = -(view_from_model * glm::vec4(p, 1.0f)).z;  // depth along the view axis, as the shader shows
                 lo = std::min(lo, d);
                 hi = std::max(hi, d);
             }
+        }
         depth_lo = std::max(camera.near_plane, lo);
         depth_hi = std::min(camera.far_plane, hi);
         if (!(depth_hi > depth_lo)) depth_hi = depth_lo + 1.0f;

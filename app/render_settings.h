@@ -38,7 +38,7 @@ struct LightSettings {
 struct CameraSettings {
     float azimuth_deg = 0.0f, elevation_deg = 0.0f, distance = 3.0f;
     glm::vec3 target{0.0f, 0.0f, 0.0f};
-    std::optional<glm::vec3> look_at_eye;  // set: look from here at target, up +Y
+    std::optional<glm::vec3> look_at_eye;  // set: look from here at target, with `up`
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     bool perspective = true;
     float fov_deg = 60.0f, near_plane = 0.1f, far_plane = 100.0f;
