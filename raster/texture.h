@@ -15,11 +15,11 @@
 
 namespace raster {
 
-enum class TextureWrap : std::uint8_t { Repeat, MirroredRepeat, ClampToEdge };
+enum class TextureWrap { Repeat, MirroredRepeat, ClampToEdge };
 // Nearest and Bilinear read level 0 only (GL_NEAREST, GL_LINEAR); Trilinear is GL_LINEAR_MIPMAP_LINEAR.
-enum class TextureFilter : std::uint8_t { Nearest, Bilinear, Trilinear };
+enum class TextureFilter { Nearest, Bilinear, Trilinear };
 // How the colour bytes are encoded. Alpha is always linear. Srgb texels are decoded to linear when fetched.
-enum class TexelEncoding : std::uint8_t { Linear, Srgb };
+enum class TexelEncoding { Linear, Srgb };
 
 struct Sampler {
     TextureFilter filter = TextureFilter::Bilinear;
