@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include "app/cli_choices.h"
 #include "app/error.h"
 #include "app/scene_json.h"
 
@@ -49,10 +50,10 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
                    "(default)")
-        ->transform(CLI::CheckedTransformer(depth_maps, CLI::ignore_case));
+        ->transform(choice_of(depth_maps));
     const std::map<std::string, PpmEncoding> ppm_kinds{{"ascii", PpmEncoding::Ascii}, {"binary", PpmEncoding::Binary}};
     cli.add_option("--ppm", o.ppm, "PPM flavour for .ppm outputs: ascii (P3, as the handout; default) or binary (P6)")
-        ->transform(CLI::CheckedTransformer(ppm_kinds, CLI::ignore_case));
+        ->transform(choice_of(ppm_kinds));
     cli.add_flag("-q,--quiet", o.quiet, "No progress or notes on stderr");
     add_render_options(cli, o.render);
     cli.add_option("--screenshot", o.screenshot, "Viewer: save the window, panels included, as PNG when it closes");
@@ -60,9 +61,8 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         ->check(CLI::Range(1, 10000000));
     cli.add_option("--replay", o.replay, "Viewer: play the mouse, key and window events of a script (docs/viewer.md)")
         ->check(CLI::ExistingFile);
-    const std::map<std::string, bool> on_off{{"on", true}, {"off", false}};
     cli.add_option("--vsync", o.vsync, "Viewer: wait for the display's refresh, on (default) or off")
-        ->transform(CLI::CheckedTransformer(on_off, CLI::ignore_case));
+        ->transform(choice_of(on_off_choices()));
     cli.add_option("--scale", o.scale, "Viewer: resolution scale, CPU frame = window size times this (0.1 to 2, default 1)")
         ->check(CLI::Range(0.1f, 2.0f));
     std::string window;
@@ -70,7 +70,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     const std::map<std::string, ViewSource> sources{{"cpu", ViewSource::Cpu}, {"gl", ViewSource::Gl}, {"diff", ViewSource::Diff}};
     cli.add_option("--view-source", o.view_source,
                    "Viewer: show the CPU frame (cpu, default), the OpenGL reference (gl) or their difference (diff)")
-        ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case));
+        ->transform(choice_of(sources));
     cli.add_flag("--print-stats", o.print_stats, "Viewer: on close, print frame times and the CPU-vs-OpenGL difference on stdout");
     cli.add_flag("--continuous", o.continuous, "Viewer: render every frame, not only when something changed (to measure fps)");
     try {

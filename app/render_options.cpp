@@ -1,5 +1,6 @@
 #include "app/render_options.h"
 
+#include "app/cli_choices.h"
 #include "app/error.h"
 #include "app/scene.h"
 #include "app/scene_3d_json.h"
@@ -7,30 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cctype>
 #include <cmath>
 #include <sstream>
 
 namespace app {
 namespace {
-
-// A validator that maps a name (any case) to its value and names the choices when the text is none of them, where
-// CLI::CheckedTransformer would print its map's internals.
-template <class E>
-CLI::Validator names_of(const std::map<std::string, E>& m) {
-    std::string names;
-    for (const auto& [name, ignored] : m) names += (names.empty() ? "" : "|") + name;
-    return CLI::Validator(
-        [m, names](std::string& text) -> std::string {
-            std::string key = text;
-            for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-            const auto it = m.find(key);
-            if (it == m.end()) return "'" + text + "' is not one of " + names;
-            text = std::to_string(static_cast<int>(it->second));
-            return {};
-        },
-        names);
-}
 
 glm::vec3 parse_triple(const std::string& text, const char* option) {
     std::istringstream in(text);
@@ -47,13 +29,13 @@ glm::vec3 parse_triple(const std::string& text, const char* option) {
 void add_render_options(CLI::App& cli, RenderOverrides& o) {
     const char* group = "Rendering (each also a scene key; the command line wins)";
     cli.add_option("--shading", o.shading, "unlit, flat, gouraud (Phong per vertex), phong (per fragment) or blinn")
-        ->transform(names_of(shading_names()))->group(group);
+        ->transform(choice_of(shading_names()))->group(group);
     cli.add_option("--view", o.view, "shaded, wireframe, shaded+wireframe, depth, normals or overdraw")
-        ->transform(names_of(view_names()))->group(group);
+        ->transform(choice_of(view_names()))->group(group);
     cli.add_option("--raster", o.rasterizer, "halfspace (default: OpenGL's rules) or scanline (the handout's algorithm)")
-        ->transform(names_of(rasterizer_names()))->group(group);
+        ->transform(choice_of(rasterizer_names()))->group(group);
     cli.add_option("--cull", o.cull_back, "back (default) or none")
-        ->transform(names_of(std::map<std::string, bool>{{"back", true}, {"none", false}}))->group(group);
+        ->transform(choice_of(std::map<std::string, bool>{{"back", true}, {"none", false}}))->group(group);
     cli.add_option("--threads", o.threads, "Rasterizer threads; 0 = one per core (default)")->check(CLI::Range(0, 256))->group(group);
     cli.add_option("--camera", o.camera, "Orbit camera AZ,EL,DIST: azimuth and elevation in degrees, distance")->group(group);
     cli.add_option("--fov", o.fov, "Vertical field of view in degrees (default 60)")->check(CLI::Range(0.01f, 179.0f))->group(group);
@@ -65,13 +47,13 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
     cli.add_option("--ks", o.ks, "Specular coefficient (default 0.6)")->check(CLI::Range(0.0f, 1e3f))->group(group);
     cli.add_option("--shininess", o.shininess, "Specular exponent (default 128)")->check(CLI::Range(0.0f, 1e4f))->group(group);
     cli.add_option("--fit", o.fit, "Centre the model and scale it to radius 1 (default: on for a bare model file)")
-        ->transform(names_of(std::map<std::string, bool>{{"on", true}, {"off", false}}))
+        ->transform(choice_of(on_off_choices()))
         ->expected(0, 1)->default_str("on")->group(group);
     cli.add_option("--texture", o.texture, "Image file (PPM, PNG, JPEG) mapped as the albedo of every mesh with uvs")->group(group);
     cli.add_option("--filter", o.filter, "Texture filter: nearest, bilinear or trilinear (default: each material's own)")
-        ->transform(names_of(filter_names()))->group(group);
+        ->transform(choice_of(filter_names()))->group(group);
     cli.add_option("--srgb", o.srgb, "Colour management: decode colour textures from sRGB, encode the image to sRGB (default off)")
-        ->transform(names_of(std::map<std::string, bool>{{"on", true}, {"off", false}}))
+        ->transform(choice_of(on_off_choices()))
         ->expected(0, 1)->default_str("on")->group(group);
     cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
         ->group(group);

@@ -48,6 +48,15 @@ rc=$?
 [ "$(lines unknown.err)" = 1 ] || fail "unknown option printed $(lines unknown.err) lines on stderr, expected 1: $(cat unknown.err)"
 grep -q -- '--no-such-option' unknown.err || fail "the usage error does not name the option: $(cat unknown.err)"
 
+# A bad choice: exit 2, one line that names the option, the value and the choices, nothing written.
+"$rendu" --frames 1 --out bad_choice.png --shading glossy scene.json >/dev/null 2>bad_choice.err
+rc=$?
+[ $rc -eq 2 ] || fail "--shading glossy exited $rc, expected 2"
+[ "$(lines bad_choice.err)" = 1 ] || fail "--shading glossy printed $(lines bad_choice.err) lines on stderr: $(cat bad_choice.err)"
+grep -q -- "--shading: 'glossy' is not one of blinn|flat|gouraud|phong|unlit" bad_choice.err ||
+  fail "the error does not name the choices: $(cat bad_choice.err)"
+[ ! -e bad_choice.png ] || fail "a bad choice left an output file"
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?

@@ -1,0 +1,35 @@
+// A CLI11 validator for options that take one of a few names.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cctype>
+#include <map>
+#include <string>
+
+namespace app {
+
+// Maps a name (any case) to its value. It shows the names in --help and names them again when the text is none of
+// them, where CLI::CheckedTransformer would print its map's internals (and a one-byte enum as a raw character).
+template <class E>
+CLI::Validator choice_of(const std::map<std::string, E>& choices) {
+    std::string names;
+    for (const auto& [name, ignored] : choices) names += (names.empty() ? "" : "|") + name;
+    return CLI::Validator(
+        [choices, names](std::string& text) -> std::string {
+            std::string key = text;
+            for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            const auto it = choices.find(key);
+            if (it == choices.end()) return "'" + text + "' is not one of " + names;
+            text = std::to_string(static_cast<int>(it->second));
+            return {};
+        },
+        names);
+}
+
+inline const std::map<std::string, bool>& on_off_choices() {
+    static const std::map<std::string, bool> choices{{"on", true}, {"off", false}};
+    return choices;
+}
+
+}  // namespace app
