@@ -5,6 +5,7 @@ add_library(app_core
   cli.cpp
   crash_log.cpp
   default_scene.cpp
+  file_camera_light.cpp
   depth_image.cpp
   headless.cpp
   image_io.cpp

@@ -54,6 +54,11 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     const std::map<std::string, PpmEncoding> ppm_kinds{{"ascii", PpmEncoding::Ascii}, {"binary", PpmEncoding::Binary}};
     cli.add_option("--ppm", o.ppm, "PPM flavour for .ppm outputs: ascii (P3, as the handout; default) or binary (P6)")
         ->transform(choice_of(ppm_kinds));
+    cli.add_option("--data", o.data_dirs,
+                   "Folder where a scene's relative file paths are looked up when they are not beside it (repeatable; "
+                   "RENDU_DATA, a ':'-separated list, is searched after), e.g. the handout's seed data for "
+                   "assets/scenes/handout_dino.json")
+        ->check(CLI::ExistingDirectory)->take_all();
     cli.add_flag("-q,--quiet", o.quiet, "No progress or notes on stderr");
     add_render_options(cli, o.render);
     cli.add_option("--screenshot", o.screenshot, "Viewer: save the window, panels included, as PNG when it closes");

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace app {
 
@@ -23,6 +24,7 @@ struct Options {
     PpmEncoding ppm = PpmEncoding::Ascii;
     std::optional<std::pair<int, int>> size;
     bool quiet = false;
+    std::vector<std::string> data_dirs; // --data: where a scene's relative files are looked up after its own folder
     RenderOverrides render;
     // The viewer's own options (only without --frames).
     std::string screenshot;             // save the window (panels included) there when the viewer closes

@@ -3,6 +3,7 @@
 #include "app/default_scene.h"
 #include "app/depth_image.h"
 #include "app/error.h"
+#include "app/file_camera_light.h"
 #include "app/image_io.h"
 #include "app/mesh_ops.h"
 #include "app/model_loader.h"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -34,6 +36,19 @@ static CameraSettings orbit_step(CameraSettings camera, float degrees) {
     return camera;
 }
 
+std::vector<fs::path> data_dirs(const Options& options) {
+    std::vector<fs::path> dirs(options.data_dirs.begin(), options.data_dirs.end());
+    if (const char* env = std::getenv("RENDU_DATA")) {
+        std::string list = env;
+        for (std::size_t start = 0; start <= list.size();) {
+            const std::size_t end = std::min(list.find(':', start), list.size());
+            if (end > start) dirs.emplace_back(list.substr(start, end - start));
+            start = end + 1;
+        }
+    }
+    return dirs;
+}
+
 Scene load_input(const Options& options) {
     Scene scene;
     bool fit = false;
@@ -42,9 +57,11 @@ Scene load_input(const Options& options) {
         scene.name = options.input;
         scene.model = load_model(options.input);
         fit = true;  // a bare model comes in any size: frame it
-    } else scene = load_scene(options.input);
+    } else scene = load_scene(options.input, data_dirs(options));
     if (options.render.fit) fit = *options.render.fit;
-    if (fit) auto_fit(scene.model);
+    if (fit) auto_fit(scene.model);  // moves the file's cameras and lights with the geometry
+    if (is_model_file(options.input))
+        if (const std::string w = use_file_light(scene.model, scene.settings.light); !w.empty()) scene.model.warnings.push_back(w);
     if (options.size) std::tie(scene.width, scene.height) = *options.size;
     apply_overrides(options.render, scene);
     return scene;

@@ -4,9 +4,16 @@
 #include "app/cli.h"
 #include "app/scene.h"
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
 namespace app {
 
+// The scene, model file or built-in scene that the options name, with their overrides applied.
 Scene load_input(const Options& options);
+// The folders where a scene's relative files are looked up after its own: --data, then RENDU_DATA.
+std::vector<std::filesystem::path> data_dirs(const Options& options);
 // Returns the paths written.
 std::vector<std::string> run_headless(const Options& options);
 

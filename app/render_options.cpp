@@ -2,6 +2,7 @@
 
 #include "app/cli_choices.h"
 #include "app/error.h"
+#include "app/file_camera_light.h"
 #include "app/scene.h"
 #include "app/scene_3d_json.h"
 #include "app/texture_cache.h"
@@ -38,6 +39,9 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
         ->transform(choice_of(std::map<std::string, bool>{{"back", true}, {"none", false}}))->group(group);
     cli.add_option("--threads", o.threads, "Rasterizer threads; 0 = one per core (default)")->check(CLI::Range(0, 256))->group(group);
     cli.add_option("--camera", o.camera, "Orbit camera AZ,EL,DIST: azimuth and elevation in degrees, distance")->group(group);
+    cli.add_option("--file-camera", o.file_camera,
+                   "Look through camera N (from 0) of a glTF model file instead of orbiting; --fov, --near, --far still apply")
+        ->check(CLI::Range(0, 1 << 20))->excludes("--camera")->group(group);
     cli.add_option("--fov", o.fov, "Vertical field of view in degrees (default 60)")->check(CLI::Range(0.01f, 179.0f))->group(group);
     cli.add_option("--near", o.near_plane, "Near plane distance (default 0.1)")->check(CLI::Range(1e-6f, 1e9f))->group(group);
     cli.add_option("--far", o.far_plane, "Far plane distance (default 100)")->check(CLI::Range(1e-6f, 1e30f))->group(group);
@@ -74,6 +78,13 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
         c.azimuth_deg = v.x;
         c.elevation_deg = v.y;
         c.distance = v.z;
+    }
+    if (o.file_camera) {
+        const std::size_t count = scene.model.cameras.size();
+        if (static_cast<std::size_t>(*o.file_camera) >= count)
+            throw InputError(scene.name + ": --file-camera " + std::to_string(*o.file_camera) + ": " +
+                             (count == 0 ? "the model has no cameras" : "the model has cameras 0.." + std::to_string(count - 1)));
+        c = camera_from_file(scene.model.cameras[static_cast<std::size_t>(*o.file_camera)], scene.model);
     }
     if (o.fov) c.fov_deg = *o.fov;
     if (o.near_plane) c.near_plane = *o.near_plane;

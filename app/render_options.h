@@ -20,6 +20,7 @@ struct RenderOverrides {
     std::optional<bool> cull_back;
     std::optional<int> threads;
     std::string camera;  // "AZ,EL,DIST"
+    std::optional<int> file_camera;  // index into the model file's cameras
     std::optional<float> fov, near_plane, far_plane;
     std::string light;   // "X,Y,Z" in view space
     std::optional<float> ka, kd, ks, shininess;

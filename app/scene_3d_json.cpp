@@ -37,12 +37,8 @@ const std::map<std::string, Filter>& filter_names() {
 namespace {
 
 // A mesh's "texture": an image file, or {"checker": cells, "size": pixels, "colors": [a, b]} made here.
-TextureImage parse_texture(const Node& n, const std::filesystem::path& base_dir) {
-    if (n.value().is_string()) {
-        std::filesystem::path path = n.value().get<std::string>();
-        if (path.is_relative()) path = base_dir / path;
-        return load_texture_image(path);
-    }
+TextureImage parse_texture(const Node& n, const FileSearch& files) {
+    if (n.value().is_string()) return load_texture_image(files.find(n));
     n.expect_object({"checker", "size", "colors"});
     const int cells = n.at("checker").integer(1, 4096);
     const int size = n.has("size") ? n.at("size").integer(1, 8192) : 256;
@@ -121,7 +117,7 @@ Model triangles_mesh(const Node& n) {
 
 // One entry of "meshes": a built-in, a file or raw triangles, then the handout's mesh operations in the order they
 // are written here: fit, scale, rotate, translate; then the colour.
-void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& scene) {
+void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
     n.expect_object({"builtin", "file", "triangles", "fit", "scale", "rotate", "translate", "color", "texture"});
     if (int{n.has("builtin")} + int{n.has("file")} + int{n.has("triangles")} != 1)
         n.fail("give exactly one of 'builtin', 'file' or 'triangles'");
@@ -129,11 +125,7 @@ void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& sce
     if (n.has("builtin")) model = builtin_mesh(n.at("builtin"));
     else if (n.has("triangles")) model = triangles_mesh(n.at("triangles"));
     else {
-        const Node file = n.at("file");
-        if (!file.value().is_string()) file.fail("expected a file path");
-        std::filesystem::path path = file.value().get<std::string>();
-        if (path.is_relative()) path = base_dir / path;
-        model = load_model(path);
+        model = load_model(files.find(n.at("file")));
     }
     Mesh mesh = flatten(model);
     if (n.has("fit") && n.at("fit").boolean()) auto_fit(mesh);
@@ -165,7 +157,7 @@ void parse_mesh(const Node& n, const std::filesystem::path& base_dir, Scene& sce
     mesh.material = material;
     if (n.has("texture")) {
         const Node t = n.at("texture");
-        TextureImage image = parse_texture(t, base_dir);
+        TextureImage image = parse_texture(t, files);
         if (mesh.uvs.size() != mesh.positions.size()) t.fail("the mesh has no texture coordinates to map it with");
         if (mesh.material < 0) {
             scene.model.materials.push_back(Material{});
@@ -205,12 +197,26 @@ void parse_projection(const Node& n, CameraSettings& camera) {
 
 }  // namespace
 
-void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Scene& scene) {
+std::filesystem::path FileSearch::find(const Node& key) const {
+    if (!key.value().is_string() || key.value().get<std::string>().empty()) key.fail("expected a file path");
+    const std::filesystem::path path = key.value().get<std::string>();
+    if (path.is_absolute()) return path;  // a missing one is the loader's to report, by its own name
+    std::error_code ec;
+    if (std::filesystem::exists(scene_dir / path, ec)) return scene_dir / path;
+    for (const auto& dir : data_dirs)
+        if (std::filesystem::exists(dir / path, ec)) return dir / path;
+    std::string where = "beside the scene";
+    for (const auto& dir : data_dirs) where += ", in " + dir.string();
+    key.fail("'" + path.string() + "' not found " + where +
+             (data_dirs.empty() ? " (name the folder that holds it with --data DIR or RENDU_DATA)" : ""));
+}
+
+void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
     RenderSettings& s = scene.settings;
     if (root.has("meshes")) {
         const Node meshes = root.at("meshes");
         if (!meshes.value().is_array()) meshes.fail("expected a list of meshes");
-        for (std::size_t i = 0; i < meshes.value().size(); ++i) parse_mesh(meshes.item(i), base_dir, scene);
+        for (std::size_t i = 0; i < meshes.value().size(); ++i) parse_mesh(meshes.item(i), files, scene);
     }
     // Top-level "fit" frames the whole model (all meshes together), after each mesh's own operations.
     if (root.has("fit") && root.at("fit").boolean()) auto_fit(scene.model);

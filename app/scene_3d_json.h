@@ -5,11 +5,22 @@
 #include "app/scene.h"
 
 #include <filesystem>
+#include <vector>
 
 namespace app {
 
-// Reads the 3D keys of `root` into `scene`; mesh files are resolved relative to `base_dir`.
-void parse_scene_3d(const Node& root, const std::filesystem::path& base_dir, Scene& scene);
+// Where a scene's relative file paths are looked up: beside the scene first, then in each data folder in turn
+// (--data, RENDU_DATA). A scene can so name data it does not ship, such as the handout's dino.obj.
+struct FileSearch {
+    std::filesystem::path scene_dir;
+    std::vector<std::filesystem::path> data_dirs;
+
+    // The file that `key`, a path string, names. Fails on `key` when no candidate exists.
+    std::filesystem::path find(const Node& key) const;
+};
+
+// Reads the 3D keys of `root` into `scene`.
+void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene);
 
 // The names used by scene files and the command line alike.
 const std::map<std::string, Shading>& shading_names();

@@ -72,7 +72,7 @@ Draw2D parse_draw(const Node& n) {
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, const std::string& name) {
+Scene parse_scene(std::string_view text, const std::string& name, const std::vector<std::filesystem::path>& data_dirs) {
     json document;
     try {
         document = json::parse(text);
@@ -98,16 +98,16 @@ Scene parse_scene(std::string_view text, const std::string& name) {
         if (!draws.value().is_array()) draws.fail("expected a list of primitives");
         for (std::size_t i = 0; i < draws.value().size(); ++i) scene.draws.push_back(parse_draw(draws.item(i)));
     }
-    parse_scene_3d(root, std::filesystem::path(name).parent_path(), scene);
+    parse_scene_3d(root, FileSearch{std::filesystem::path(name).parent_path(), data_dirs}, scene);
     return scene;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const std::vector<std::filesystem::path>& data_dirs) {
     std::ifstream file(path, std::ios::binary);
     if (!file) throw InputError(path.string() + ": cannot open");
     std::ostringstream text;
     text << file.rdbuf();
-    return parse_scene(text.str(), path.string());
+    return parse_scene(text.str(), path.string(), data_dirs);
 }
 
 }  // namespace app

@@ -6,11 +6,13 @@
 
 #include <filesystem>
 #include <string_view>
+#include <vector>
 
 namespace app {
 
-Scene load_scene(const std::filesystem::path& path);
-Scene parse_scene(std::string_view text, const std::string& name);
+// Relative file paths in the scene are looked up beside it, then in `data_dirs` in turn.
+Scene load_scene(const std::filesystem::path& path, const std::vector<std::filesystem::path>& data_dirs = {});
+Scene parse_scene(std::string_view text, const std::string& name, const std::vector<std::filesystem::path>& data_dirs = {});
 
 inline constexpr int kMaxImageSide = 16384;
 

@@ -1,6 +1,8 @@
 // [SECTION] helpers, camera, lighting, shading, view, pipeline, stats, file, warnings
 #include "app/viewer/panels.h"
 
+#include "app/file_camera_light.h"
+
 #include "app/viewer/camera_control.h"
 
 #include <imgui.h>
@@ -49,8 +51,27 @@ const char* shading_name(Shading shading) {
 
 // [SECTION] camera
 
-bool camera_panel(CameraSettings& camera, const CameraSettings& home) {
+bool camera_panel(CameraSettings& camera, const CameraSettings& home, const Model& model) {
     bool changed = false;
+    if (!model.cameras.empty()) {
+        // The file's own cameras (glTF): looking through one makes a look-at camera, which a drag turns into an orbit.
+        static int chosen = -1;
+        std::string label = chosen < 0 ? "orbit" : "camera " + std::to_string(chosen);
+        if (ImGui::BeginCombo("file camera", label.c_str())) {
+            for (int i = 0; i < static_cast<int>(model.cameras.size()); ++i) {
+                const CameraDesc& c = model.cameras[static_cast<std::size_t>(i)];
+                const std::string item = std::to_string(i) + ": " + (c.name.empty() ? "camera" : c.name) +
+                                         (c.perspective ? " (perspective)" : " (orthographic)");
+                if (ImGui::Selectable(item.c_str(), chosen == i)) {
+                    chosen = i;
+                    camera = camera_from_file(c, model);
+                    changed = true;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        if (!camera.look_at_eye) chosen = -1;
+    }
     if (camera.look_at_eye) {
         const glm::vec3& eye = *camera.look_at_eye;
         ImGui::Text("Look-at camera from (%.2f, %.2f, %.2f)", static_cast<double>(eye.x), static_cast<double>(eye.y),

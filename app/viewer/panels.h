@@ -83,7 +83,7 @@ struct FileRequest {
     std::string path;
 };
 
-bool camera_panel(CameraSettings& camera, const CameraSettings& home);
+bool camera_panel(CameraSettings& camera, const CameraSettings& home, const Model& model);
 bool lighting_panel(RenderSettings& settings);
 bool shading_panel(RenderSettings& settings);
 bool view_panel(RenderSettings& settings, DisplaySettings& display);

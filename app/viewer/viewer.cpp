@@ -515,7 +515,7 @@ void Viewer::draw_ui(float seconds) {
         }
         // Each panel says whether it changed something the frame depends on.
         bool changed = false;
-        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) changed |= camera_panel(camera_, home_camera_);
+        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) changed |= camera_panel(camera_, home_camera_, scene_.model);
         if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) changed |= shading_panel(settings_);
         if (ImGui::CollapsingHeader("Lighting")) changed |= lighting_panel(settings_);
         if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {

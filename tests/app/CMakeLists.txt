@@ -3,6 +3,7 @@ add_executable(test_app
   test_scene_json.cpp
   test_image_io.cpp
   test_asset_scenes.cpp
+  test_file_camera_light.cpp
 )
 target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE

@@ -309,9 +309,10 @@ struct CliRun {
     std::string err;
 };
 
-CliRun run_rendu(const std::string& args) {
+// Runs rendu with `args`, in an environment without RENDU_DATA but for the assignments in `env`.
+CliRun run_rendu(const std::string& args, const std::string& env = "") {
     const fs::path err = output_dir() / "stderr.txt";
-    const std::string command = std::string("'") + RENDU_BIN + "' " + args + " 2> '" + err.string() + "'";
+    const std::string command = "env -u RENDU_DATA " + env + " '" + RENDU_BIN + "' " + args + " 2> '" + err.string() + "'";
     const int raw = std::system(command.c_str());
     std::ifstream in(err);
     std::stringstream text;
@@ -413,9 +414,11 @@ bool have_shared() { return std::string(RENDU_SHARED_DIR) != "" && fs::exists(fs
 
 class HandoutScene : public ::testing::TestWithParam<std::string> {};
 
+// The asset scenes assets/scenes/handout_NAME.json, which find the handout's data through a data folder.
 TEST_P(HandoutScene, MatchesItsGoldenWithBothRasterizers) {
     if (!have_shared()) GTEST_SKIP() << "../shared/seed_data not found";
-    app::Scene scene = app::load_scene(fs::path(RENDU_TEXTURE_SCENE_DIR) / (GetParam() + ".json"));
+    app::Scene scene = app::load_scene(fs::path(RENDU_ASSET_SCENE_DIR) / ("handout_" + GetParam() + ".json"),
+                                       {fs::path(RENDU_SHARED_DIR) / "seed_data"});
     expect_golden(render(scene), GetParam() + ".halfspace");
     // The classic path as the handout has it: scanline, screen-space (affine) uv.
     scene.settings.rasterizer = RasterizerKind::Scanline;
@@ -423,7 +426,32 @@ TEST_P(HandoutScene, MatchesItsGoldenWithBothRasterizers) {
     expect_golden(render(scene), GetParam() + ".scanline");
 }
 
-INSTANTIATE_TEST_SUITE_P(Textures, HandoutScene, ::testing::Values("dino", "plane", "dino_on_plane"));
+INSTANTIATE_TEST_SUITE_P(Textures, HandoutScene, ::testing::Values("dino", "plane", "dino_on_plane", "dino_white", "monkey"));
+
+// Without its data folder, a handout scene fails on one line that names the scene, the key and the way out.
+TEST(HandoutScene, WithoutItsDataNamesTheMissingFileAndTheDataOption) {
+    const fs::path dir = output_dir();
+    const CliRun r = run_rendu("'" + (fs::path(RENDU_ASSET_SCENE_DIR) / "handout_dino.json").string() +
+                               "' -q --frames 1 --out '" + (dir / "no_data.png").string() + "'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(one_line_naming(r.err, "handout_dino.json: meshes[0].file: 'dino.obj' not found beside the scene")) << r.err;
+    EXPECT_NE(r.err.find("--data DIR"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "no_data.png"));
+}
+
+// --data and RENDU_DATA both find it.
+TEST(HandoutScene, DataOptionAndEnvironmentFindTheFiles) {
+    if (!have_shared()) GTEST_SKIP() << "../shared/seed_data not found";
+    const fs::path dir = output_dir();
+    const std::string scene = (fs::path(RENDU_ASSET_SCENE_DIR) / "handout_monkey.json").string();
+    const std::string data = (fs::path(RENDU_SHARED_DIR) / "seed_data").string();
+    const CliRun by_option = run_rendu("'" + scene + "' -q --frames 1 --data '" + data + "' --out '" + (dir / "by_option.png").string() + "'");
+    EXPECT_EQ(by_option.status, 0) << by_option.err;
+    const CliRun by_env = run_rendu("'" + scene + "' -q --frames 1 --out '" + (dir / "by_env.png").string() + "'",
+                                    "RENDU_DATA=/nowhere:'" + data + "'");
+    EXPECT_EQ(by_env.status, 0) << by_env.err;
+    EXPECT_EQ(app::read_image(dir / "by_option.png").rgb, app::read_image(dir / "by_env.png").rgb);
+}
 
 TEST(AssetScene, TexturedCheckerMatchesItsGolden) {
     app::Scene scene = app::load_scene(fs::path(RENDU_ASSET_SCENE_DIR) / "textured_checker.json");
