@@ -24,6 +24,8 @@ if(RENDU_SANITIZE)
 endif()
 # Frame pointers keep the crash log's stack trace readable in Release builds.
 add_compile_options(-fno-omit-frame-pointer)
+# Nothing reads errno after a maths call: without it sqrt is one instruction, not an instruction and a libm fallback.
+add_compile_options(-fno-math-errno)
 
 include(third_party/dependencies.cmake)   # imported targets must be visible to every folder
 add_subdirectory(raster)

@@ -16,7 +16,9 @@ inline std::uint8_t to_byte(float c) {
     // NaN fails both comparisons in clamp's favour only if tested first: map it to 0 explicitly.
     if (!(c > 0.0f)) return 0;
     if (c >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(std::lround(255.0f * c));
+    // lround for a value in (0, 255): adding 0.5 in double is exact (a float has 24 bits), so truncation rounds half
+    // up exactly as lround does, without the library call.
+    return static_cast<std::uint8_t>(static_cast<double>(255.0f * c) + 0.5);
 }
 
 inline float from_byte(std::uint8_t b) { return static_cast<float>(b) / 255.0f; }

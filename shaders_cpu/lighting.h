@@ -34,6 +34,16 @@ struct LightingUniforms {
 
 inline float clamped_dot(const glm::vec3& a, const glm::vec3& b) { return std::clamp(glm::dot(a, b), 0.0f, 1.0f); }
 
+// pow(s, es) for s in [0, 1], es >= 0, as exp2(es log2 s) (within 1e-5 relative for es <= 1000: a thousandth of an
+// 8-bit level), and 0 below 2^-126.
+// std::powf takes libm's underflow path there (errno included): that was a fifth of a Phong fragment's cost, for a
+// term worth nothing.
+inline float specular_power(float s, float es) {
+    if (!(s > 0.0f)) return es > 0.0f ? 0.0f : 1.0f;  // pow(0, es), pow(0, 0) = 1
+    const float exponent = es * std::log2(s);
+    return exponent < -126.0f ? 0.0f : std::exp2(exponent);
+}
+
 // n must be unit length; pos_view is the shaded point in view space.
 inline glm::vec3 phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
     const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
@@ -41,7 +51,7 @@ inline glm::vec3 phong(const glm::vec3& n, const glm::vec3& pos_view, const glm:
     const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
     const float ambient = u.terms.ambient * u.material.ka;
     const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(mirrored, to_eye), u.material.shininess);
+    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(mirrored, to_eye), u.material.shininess);
     return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
 }
 
@@ -51,7 +61,7 @@ inline glm::vec3 blinn_phong(const glm::vec3& n, const glm::vec3& pos_view, cons
     const glm::vec3 halfway = glm::normalize(to_light + to_eye);
     const float ambient = u.terms.ambient * u.material.ka;
     const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(n, halfway), u.material.shininess);
+    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(n, halfway), u.material.shininess);
     return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
 }
 
@@ -68,7 +78,7 @@ inline SplitLighting phong_split(const glm::vec3& n, const glm::vec3& pos_view, 
     const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
     const float ambient = u.terms.ambient * u.material.ka;
     const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * std::pow(clamped_dot(mirrored, to_eye), u.material.shininess);
+    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(mirrored, to_eye), u.material.shininess);
     return {ambient + diffuse * u.light.color, specular * u.light.color};
 }
 

@@ -47,6 +47,29 @@ TEST(Lighting, BlinnUsesTheHalfVector) {
     EXPECT_NEAR(shaders::blinn_phong(n, p, glm::vec3(1.0f), u).r, expected, 1e-5);
 }
 
+// The specular power is pow(s, es) to float rounding wherever it is worth anything, and exactly 0 where powf would
+// underflow; the corner cases keep pow's values.
+TEST(Lighting, SpecularPowerIsPowToRoundingAndZeroBelowTheSmallestNormal) {
+    double worst = 0.0;
+    for (float es : {0.5f, 1.0f, 5.0f, 32.0f, 128.0f, 1000.0f})
+        for (int i = 1; i <= 4096; ++i) {
+            const float s = static_cast<float>(i) / 4096.0f;
+            const double want = std::pow(static_cast<double>(s), static_cast<double>(es));
+            const float got = shaders::specular_power(s, es);
+            if (want < 0x1p-126) {
+                EXPECT_EQ(got, 0.0f) << "s " << s << " es " << es;
+            } else if (want > 0x1p-120) {
+                worst = std::max(worst, std::abs(static_cast<double>(got) - want) / want);
+            }
+        }
+    EXPECT_LT(worst, 1e-5);  // log2's rounding, times es: 5e-6 at es = 1000, a thousandth of an 8-bit level
+    EXPECT_EQ(shaders::specular_power(1.0f, 128.0f), 1.0f);
+    EXPECT_EQ(shaders::specular_power(0.0f, 128.0f), 0.0f);
+    EXPECT_EQ(shaders::specular_power(0.0f, 0.0f), 1.0f);  // pow(0, 0)
+    EXPECT_EQ(shaders::specular_power(0.3f, 0.0f), 1.0f);
+    EXPECT_EQ(shaders::specular_power(std::nanf(""), 8.0f), 0.0f);
+}
+
 TEST(Shaders, GouraudVertexStageLightsAndProjects) {
     const std::vector<glm::vec3> pos = {{0, 0, -2}}, normal = {{0, 0, 1}};
     shaders::GouraudShader<shaders::Albedo::Uniform> s;

@@ -86,4 +86,19 @@ TEST(Color, BytesRoundAfterClamping) {
     EXPECT_EQ(raster::to_rgba8({1.0f, 0.5f, 0.0f}), (raster::Rgba8{255, 128, 0, 255}));
 }
 
+// to_byte adds 0.5 in double instead of calling lround: every float of (0, 1) gives lround's byte. The floats next to
+// each half-level boundary are the ones a float addition would get wrong; all 2^23 floats of [0.5, 1) and those near
+// each boundary below are checked.
+TEST(Color, BytesAreLroundForEveryFloatNearAHalfLevel) {
+    auto want = [](float c) { return static_cast<int>(std::lround(255.0f * c)); };
+    int wrong = 0;
+    for (float c = 0.5f; c < 1.0f; c = std::nextafter(c, 2.0f)) wrong += raster::to_byte(c) != want(c);
+    for (int level = 0; level < 255; ++level) {
+        float c = (static_cast<float>(level) + 0.5f) / 255.0f;
+        for (int i = 0; i < 64; ++i) c = std::nextafter(c, 0.0f);
+        for (int i = 0; i < 128; ++i, c = std::nextafter(c, 1.0f)) wrong += raster::to_byte(c) != want(c);
+    }
+    EXPECT_EQ(wrong, 0);
+}
+
 }  // namespace
