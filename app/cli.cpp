@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <regex>
@@ -59,6 +60,10 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "RENDU_DATA, a ':'-separated list, is searched after), e.g. the handout's seed data for "
                    "assets/scenes/handout_dino.json")
         ->check(CLI::ExistingDirectory)->take_all();
+    cli.add_option("--export-gltf", o.export_gltf,
+                   "Write the scene's meshes, materials, camera and light as glTF 2.0 (.glb, or .gltf with embedded "
+                   "buffers) with tinygltf's writer, and render nothing")
+        ->excludes("--frames");
     cli.add_flag("-q,--quiet", o.quiet, "No progress or notes on stderr");
     add_render_options(cli, o.render);
     cli.add_option("--screenshot", o.screenshot, "Viewer: save the window, panels included, as PNG when it closes");
@@ -100,6 +105,11 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png or .ppm file");
     if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
+    if (!o.export_gltf.empty()) {
+        const std::string ext = std::filesystem::path(o.export_gltf).extension().string();
+        if (ext != ".glb" && ext != ".gltf") throw UsageError("--export-gltf: use a .glb or .gltf file");
+        if (o.has_viewer_options()) throw UsageError("--export-gltf opens no viewer: drop the viewer's options");
+    }
     if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png or .ppm file");
     return o;
 }

@@ -24,6 +24,7 @@ struct Options {
     PpmEncoding ppm = PpmEncoding::Ascii;
     std::optional<std::pair<int, int>> size;
     bool quiet = false;
+    std::string export_gltf;            // write the scene's model as glTF (.glb or .gltf) there, and render nothing
     std::vector<std::string> data_dirs; // --data: where a scene's relative files are looked up after its own folder
     RenderOverrides render;
     // The viewer's own options (only without --frames).

@@ -5,6 +5,7 @@
 #include "app/error.h"
 #include "app/file_camera_light.h"
 #include "app/image_io.h"
+#include "app/io/gltf_writer.h"
 #include "app/mesh_ops.h"
 #include "app/model_loader.h"
 #include "app/renderer.h"
@@ -65,6 +66,14 @@ Scene load_input(const Options& options) {
     if (options.size) std::tie(scene.width, scene.height) = *options.size;
     apply_overrides(options.render, scene);
     return scene;
+}
+
+std::vector<std::string> export_scene_gltf(const Options& options) {
+    const Scene scene = load_input(options);
+    const GltfExport file = export_gltf(scene.model, scene.camera, scene.settings.light, scene.width, scene.height,
+                                        fs::path(options.export_gltf).extension() == ".glb");
+    write_file_atomically(options.export_gltf, file.bytes.data(), file.bytes.size());
+    return file.warnings;
 }
 
 std::vector<std::string> run_headless(const Options& options) {

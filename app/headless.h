@@ -14,6 +14,8 @@ namespace app {
 Scene load_input(const Options& options);
 // The folders where a scene's relative files are looked up after its own: --data, then RENDU_DATA.
 std::vector<std::filesystem::path> data_dirs(const Options& options);
+// --export-gltf: writes the loaded scene as glTF (atomically); returns the warnings, what the file leaves out.
+std::vector<std::string> export_scene_gltf(const Options& options);
 // Returns the paths written.
 std::vector<std::string> run_headless(const Options& options);
 

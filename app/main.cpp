@@ -55,6 +55,11 @@ int main(int argc, char** argv) {
     try {
         const auto options = app::parse_cli(argc, argv);
         if (!options) return 0;
+        if (!options->export_gltf.empty()) {
+            for (const std::string& w : app::export_scene_gltf(*options))
+                if (!options->quiet) std::fprintf(stderr, "rendu: %s: %s\n", options->export_gltf.c_str(), w.c_str());
+            return 0;
+        }
         if (options->frames == 0) return run_main_job(*options);
         app::run_headless(*options);
         return 0;

@@ -3,6 +3,7 @@ find_package(TinyGLTF REQUIRED)   # libtinygltf-dev: a SHARED library that holds
 
 add_library(app_io STATIC
   gltf_loader.cpp
+  gltf_writer.cpp
   load_options.cpp
   obj_loader.cpp
   ../mesh_ops.cpp

@@ -4,10 +4,12 @@ add_executable(test_app
   test_image_io.cpp
   test_asset_scenes.cpp
   test_file_camera_light.cpp
+  test_gltf_export.cpp
 )
 target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  RENDU_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   RENDU_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   RENDU_SHARED_DIR="${RENDU_SHARED_DIR}"
   RENDU_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")

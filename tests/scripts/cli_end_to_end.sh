@@ -57,6 +57,13 @@ grep -q -- "--shading: 'glossy' is not one of blinn|flat|gouraud|phong|unlit" ba
   fail "the error does not name the choices: $(cat bad_choice.err)"
 [ ! -e bad_choice.png ] || fail "a bad choice left an output file"
 
+# --export-gltf wants a glTF file name, and writes a whole file or none.
+"$rendu" --export-gltf scene.txt scene.json >/dev/null 2>export_bad.err
+[ $? -eq 2 ] || fail "--export-gltf scene.txt did not exit 2"
+[ ! -e scene.txt ] || fail "--export-gltf scene.txt wrote a file"
+"$rendu" -q --export-gltf exported.glb >/dev/null 2>export.err || fail "--export-gltf exported.glb failed: $(cat export.err)"
+[ "$(head -c 4 exported.glb)" = glTF ] || fail "exported.glb is not a binary glTF"
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?
