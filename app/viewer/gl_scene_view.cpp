@@ -1,7 +1,7 @@
 // The GL reference view. The GLSL is tests/glref/gl_reference.cpp's (which test_glref_vs_gl holds to shaders_cpu/:
 // coverage identical, colours within one step), adapted: the albedo is the material colour times the vertex colour
-// as MeshShaderBase::albedo computes it, the depth view takes DepthShader's mapping, and affine varyings
-// (perspective-correct off) become `noperspective`. Two copies are kept: glref depends on nothing in app/.
+// as MeshShaderBase::albedo computes it, times the texel as shaders_cpu/textured.h does, the depth view takes
+// DepthShader's mapping, and affine varyings (perspective-correct off) become `noperspective`. Two copies are kept: glref depends on nothing in app/.
 #include "app/viewer/gl_scene_view.h"
 
 #include "app/camera.h"
@@ -37,18 +37,31 @@ uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product wit
 
 // shaders_cpu/lighting.h: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the
 // origin; the light colour scales the diffuse and specular terms, not the ambient one.
-vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
+void handout_terms(vec3 n, vec3 pos_view, out float diffuse, out float specular) {
     vec3 to_light = normalize(u_light_position_view - pos_view);
     vec3 to_eye = normalize(-pos_view);
-    float diffuse = clamp(dot(n, to_light), 0.0, 1.0);
+    diffuse = clamp(dot(n, to_light), 0.0, 1.0);
 #ifdef SHADING_BLINN
     float specular_base = clamp(dot(n, normalize(to_light + to_eye)), 0.0, 1.0);
 #else
     float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
 #endif
-    float specular = pow(specular_base, u_shininess);
+    specular = pow(specular_base, u_shininess);
+}
+
+vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
+    float diffuse, specular;
+    handout_terms(n, pos_view, diffuse, specular);
     return u_terms.x * u_ka * albedo + u_terms.y * u_kd * diffuse * u_light_color * albedo
          + u_terms.z * u_ks * specular * u_light_color;
+}
+
+// phong_split, for a texel that comes later: c = albedo_scale * texel + specular.
+void handout_lighting_split(vec3 n, vec3 pos_view, out vec3 albedo_scale, out vec3 specular_color) {
+    float diffuse, specular;
+    handout_terms(n, pos_view, diffuse, specular);
+    albedo_scale = u_terms.x * u_ka + u_terms.y * u_kd * diffuse * u_light_color;
+    specular_color = u_terms.z * u_ks * specular * u_light_color;
 }
 
 // A zero vector (a degenerate normal) stays zero instead of becoming NaN.
@@ -68,13 +81,18 @@ constexpr const char* kVertexGlsl = R"glsl(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_color;
+layout(location = 3) in vec2 a_uv;
 uniform mat4 u_clip_from_view, u_view_from_model;
 uniform mat3 u_normal_view_from_model;
 uniform vec3 u_base_color;
+uniform mat2 u_uv_matrix;  // the material's texture transform, as TextureBinding::transform
+uniform vec2 u_uv_offset;
 out Varyings {
     VARYING vec3 color;
     VARYING vec3 pos_view;
     VARYING vec3 normal_view;
+    VARYING vec3 specular;
+    VARYING vec2 uv;
 } vs_out;
 
 void main() {
@@ -82,7 +100,13 @@ void main() {
     vec3 albedo = u_base_color * a_color;
     vs_out.pos_view = pos_view.xyz;
     vs_out.normal_view = safe_normalize(u_normal_view_from_model * a_normal);
-#ifdef SHADING_GOURAUD
+    vs_out.specular = vec3(0.0);
+    vs_out.uv = u_uv_offset + u_uv_matrix * a_uv;
+#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+    vec3 albedo_scale;
+    handout_lighting_split(vs_out.normal_view, vs_out.pos_view, albedo_scale, vs_out.specular);
+    vs_out.color = albedo_scale * albedo;
+#elif defined(SHADING_GOURAUD)
     vs_out.color = handout_lighting(vs_out.normal_view, vs_out.pos_view, albedo);
 #else
     vs_out.color = albedo;
@@ -96,26 +120,39 @@ constexpr const char* kGeometryGlsl = R"glsl(
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 in Varyings {
-    vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
+    VARYING vec3 color;
+    VARYING vec3 pos_view;
+    VARYING vec3 normal_view;
+    VARYING vec3 specular;
+    VARYING vec2 uv;
 } gs_in[];
 out Varyings {
     flat vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
+    VARYING vec3 pos_view;
+    VARYING vec3 normal_view;
+    flat vec3 specular;
+    VARYING vec2 uv;
 } gs_out;
 
 void main() {
     vec3 p0 = gs_in[0].pos_view, p1 = gs_in[1].pos_view, p2 = gs_in[2].pos_view;
     vec3 face_normal = safe_normalize(cross(p1 - p0, p2 - p0));
     vec3 albedo_mean = (gs_in[0].color + gs_in[1].color + gs_in[2].color) / 3.0;
+#ifdef TEXTURED
+    vec3 albedo_scale, face_specular;
+    handout_lighting_split(face_normal, (p0 + p1 + p2) / 3.0, albedo_scale, face_specular);
+    vec3 face_color = albedo_scale * albedo_mean;
+#else
     vec3 face_color = handout_lighting(face_normal, (p0 + p1 + p2) / 3.0, albedo_mean);
+    vec3 face_specular = vec3(0.0);
+#endif
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
         gs_out.color = face_color;
         gs_out.pos_view = gs_in[i].pos_view;
         gs_out.normal_view = face_normal;
+        gs_out.specular = face_specular;
+        gs_out.uv = gs_in[i].uv;
         EmitVertex();
     }
     EndPrimitive();
@@ -127,16 +164,26 @@ in Varyings {
     FACE_CONSTANT vec3 color;
     VARYING vec3 pos_view;
     VARYING vec3 normal_view;
+    FACE_CONSTANT vec3 specular;
+    VARYING vec2 uv;
 } fs_in;
 uniform vec4 u_depth_abcd;  // DepthShader: distance = (a + b z) / (c + d z) of NDC z
 uniform vec2 u_depth_range; // gray = (distance - lo) / (hi - lo)
+uniform sampler2D u_texture;  // rows uploaded bottom first, so that v = 0 is the bottom row, as on the CPU
 layout(location = 0) out vec4 o_color;
 
 void main() {
-#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
-    vec3 c = fs_in.color;
+#ifdef TEXTURED
+    vec3 texel = texture(u_texture, fs_in.uv).rgb;
+#else
+    vec3 texel = vec3(1.0);
+#endif
+#if defined(SHADING_UNLIT)
+    vec3 c = texel * fs_in.color;
+#elif defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
+    vec3 c = fs_in.color * texel + fs_in.specular;
 #elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
-    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, fs_in.color);
+    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, texel * fs_in.color);
 #elif defined(SHADING_NORMALS)
     vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
 #elif defined(SHADING_DEPTH)
@@ -188,17 +235,27 @@ std::vector<glm::vec3> area_weighted_normals(const Mesh& mesh) {
     return normals;
 }
 
-// As render_3d: the material's colour, and whether the CPU maps a texture on this mesh (the GL view does not).
+// As render_3d: the material's colour, and the material when the CPU maps a texture on this mesh.
 glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
     if (mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()))
         return scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color;
     return glm::vec3(1.0f);
 }
-bool is_textured(const Scene& scene, const Mesh& mesh) {
+const Material* textured_material(const Scene& scene, const Mesh& mesh) {
     if (mesh.uvs.size() != mesh.positions.size() || mesh.material < 0 || mesh.material >= static_cast<int>(scene.model.materials.size()))
-        return false;
-    const int texture = scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color_texture;
-    return texture >= 0 && texture < static_cast<int>(scene.model.textures.size());
+        return nullptr;
+    const Material& m = scene.model.materials[static_cast<std::size_t>(mesh.material)];
+    if (m.base_color_texture < 0 || m.base_color_texture >= static_cast<int>(scene.model.textures.size())) return nullptr;
+    return &m;
+}
+
+GLint gl_wrap(Wrap wrap) {
+    switch (wrap) {
+        case Wrap::Repeat: return GL_REPEAT;
+        case Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+        case Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    }
+    return GL_REPEAT;
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {
@@ -209,11 +266,14 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 struct GlSceneView::GpuMesh {
     GLuint vertex_array = 0, index_buffer = 0;
-    std::array<GLuint, 3> buffers{};  // positions, normals, colours
+    std::array<GLuint, 4> buffers{};  // positions, normals, colours, uvs
     GLsizei index_count = 0;
     glm::mat4 world_from_model{1.0f};
     glm::vec3 base_color{1.0f};
-    bool textured = false;
+    int texture = -1;                 // index into the scene's textures, -1 = untextured
+    raster::Sampler sampler;
+    glm::mat2 uv_matrix{1.0f};
+    glm::vec2 uv_offset{0.0f};
     ~GpuMesh() {
         glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
         glDeleteBuffers(1, &index_buffer);
@@ -225,18 +285,20 @@ GlSceneView::GlSceneView() = default;
 
 GlSceneView::~GlSceneView() {
     meshes_.clear();
+    if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
     for (const auto& [key, p] : programs_) glDeleteProgram(p);
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
     if (color_buffer_) glDeleteRenderbuffers(1, &color_buffer_);
     if (depth_buffer_) glDeleteRenderbuffers(1, &depth_buffer_);
 }
 
-unsigned GlSceneView::program(int mode, bool affine) {
-    const int key = mode * 2 + (affine ? 1 : 0);
+unsigned GlSceneView::program(int mode, bool affine, bool textured) {
+    const int key = (mode * 2 + (affine ? 1 : 0)) * 2 + (textured ? 1 : 0);
     if (auto found = programs_.find(key); found != programs_.end()) return found->second;
-    // Flat interpolates nothing it uses, so its geometry stage keeps the default qualifiers.
+    // Flat's varyings keep the default qualifiers unless textured: then its uv follows the setting.
+    const bool noperspective = affine && (mode != kFlat || textured);
     const std::string header = std::string("#version 330 core\n#define ") + kModeDefines[mode] + "\n#define VARYING " +
-                               (affine && mode != kFlat ? "noperspective" : "") + "\n";
+                               (noperspective ? "noperspective" : "") + "\n" + (textured ? "#define TEXTURED\n" : "");
     std::vector<GLuint> stages = {compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl),
                                   compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl)};
     if (mode == kFlat) stages.push_back(compile_shader(GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl));
@@ -263,7 +325,14 @@ void GlSceneView::upload_scene(const Scene& scene) {
         auto gpu = std::make_unique<GpuMesh>();
         gpu->world_from_model = mesh.world_from_model;
         gpu->base_color = material_color(scene, mesh);
-        gpu->textured = is_textured(scene, mesh);
+        if (const Material* m = textured_material(scene, mesh)) {
+            gpu->texture = m->base_color_texture;
+            gpu->sampler = m->sampler();
+            // uv' = offset + R(rotation) diag(scale) uv, as render_3d's bind_texture.
+            const float c = std::cos(m->uv_rotation), s = std::sin(m->uv_rotation);
+            gpu->uv_matrix = glm::mat2(c * m->uv_scale.x, s * m->uv_scale.x, -s * m->uv_scale.y, c * m->uv_scale.y);
+            gpu->uv_offset = m->uv_offset;
+        }
         const std::size_t n = mesh.positions.size();
         const std::vector<glm::vec3> normals = mesh.normals.size() == n ? mesh.normals : area_weighted_normals(mesh);
         // No vertex colours: white, so that u_base_color * a_color is the material colour exactly, as on the CPU.
@@ -279,6 +348,11 @@ void GlSceneView::upload_scene(const Scene& scene) {
             glEnableVertexAttribArray(location);
             glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
         }
+        const std::vector<glm::vec2> uvs = mesh.uvs.size() == n ? mesh.uvs : std::vector<glm::vec2>(n, glm::vec2(0.0f));
+        glBindBuffer(GL_ARRAY_BUFFER, gpu->buffers[3]);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(glm::vec2)), uvs.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(3);
+        glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
         // Indices outside the positions are skipped by the CPU pipeline; GL would read past the buffers.
         std::vector<std::uint32_t> indices;
         indices.reserve(mesh.triangles.size() * 3);
@@ -292,6 +366,33 @@ void GlSceneView::upload_scene(const Scene& scene) {
         meshes_.push_back(std::move(gpu));
     }
     check_gl("uploading the meshes");
+}
+
+void GlSceneView::upload_textures(const Scene& scene, bool srgb) {
+    if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    textures_.assign(scene.model.textures.size(), 0);
+    if (!textures_.empty()) glGenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    std::vector<raster::Rgba8> bottom_first;
+    for (std::size_t i = 0; i < textures_.size(); ++i) {
+        const TextureImage& image = scene.model.textures[i];
+        const int w = image.texels.width(), h = image.texels.height();
+        if (w == 0 || h == 0) continue;
+        // Bottom row first: GL's t = 0 is the first row uploaded, rendu's v = 0 the bottom row.
+        bottom_first.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        for (int y = 0; y < h; ++y)
+            std::memcpy(bottom_first.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w),
+                        image.texels.row(h - 1 - y).data(), static_cast<std::size_t>(w) * sizeof(raster::Rgba8));
+        glBindTexture(GL_TEXTURE_2D, textures_[i]);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        // As the CPU's texture cache: sRGB texels are decoded before filtering only with --srgb.
+        glTexImage2D(GL_TEXTURE_2D, 0, srgb && image.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     bottom_first.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    textures_srgb_ = srgb;
+    check_gl("uploading the textures");
 }
 
 void GlSceneView::resize_target(int width, int height) {
@@ -323,6 +424,10 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         upload_scene(scene);
         generation_ = scene_generation;
     }
+    if (textures_generation_ != scene_generation || textures_srgb_ != settings.srgb) {
+        upload_textures(scene, settings.srgb);
+        textures_generation_ = scene_generation;
+    }
     resize_target(width, height);
 
     // The mode, as render_3d picks the CPU shader; what GL cannot draw is said in note_.
@@ -342,8 +447,11 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     if (settings.rasterizer == RasterizerKind::Scanline)
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
-    if (std::any_of(meshes_.begin(), meshes_.end(), [](const auto& m) { return m->textured; }))
-        note_ += "Textured meshes are drawn untextured by GL. ";
+    const bool shows_texture = mode != kNormals && mode != kDepth;
+    if (shows_texture && std::any_of(meshes_.begin(), meshes_.end(), [&](const auto& m) {
+            return m->texture >= 0 && (settings.override_filter ? settings.filter : m->sampler.filter) == Filter::Trilinear;
+        }))
+        note_ += "Trilinear: GL picks its own mip level and builds its own mips, so minified texels may differ. ";
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 view = view_from_world(camera);
@@ -370,20 +478,27 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         if (!(depth_range.y > depth_range.x)) depth_range.y = depth_range.x + 1.0f;
     }
 
-    const GLuint p = program(mode, !settings.perspective_correct);
-    glUseProgram(p);
-    auto uniform = [p](const char* name) { return glGetUniformLocation(p, name); };
-    glUniformMatrix4fv(uniform("u_clip_from_view"), 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform1f(uniform("u_ka"), settings.phong.ka);
-    glUniform1f(uniform("u_kd"), settings.phong.kd);
-    glUniform1f(uniform("u_ks"), settings.phong.ks);
-    glUniform1f(uniform("u_shininess"), settings.phong.shininess);
-    glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(light_position));
-    glUniform3f(uniform("u_light_color"), settings.light.color.r, settings.light.color.g, settings.light.color.b);
-    glUniform3f(uniform("u_terms"), settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f,
-                settings.terms.specular ? 1.0f : 0.0f);
-    glUniform4fv(uniform("u_depth_abcd"), 1, glm::value_ptr(depth_abcd));
-    glUniform2fv(uniform("u_depth_range"), 1, glm::value_ptr(depth_range));
+    // The frame's uniforms, set each time a mesh needs the other program (textured or not).
+    GLuint p = 0;
+    auto uniform = [&p](const char* name) { return glGetUniformLocation(p, name); };
+    auto use_program = [&](bool textured) {
+        const GLuint wanted = program(mode, !settings.perspective_correct, textured && shows_texture);
+        if (wanted == p) return;
+        p = wanted;
+        glUseProgram(p);
+        glUniformMatrix4fv(uniform("u_clip_from_view"), 1, GL_FALSE, glm::value_ptr(projection));
+        glUniform1f(uniform("u_ka"), settings.phong.ka);
+        glUniform1f(uniform("u_kd"), settings.phong.kd);
+        glUniform1f(uniform("u_ks"), settings.phong.ks);
+        glUniform1f(uniform("u_shininess"), settings.phong.shininess);
+        glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(light_position));
+        glUniform3f(uniform("u_light_color"), settings.light.color.r, settings.light.color.g, settings.light.color.b);
+        glUniform3f(uniform("u_terms"), settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f,
+                    settings.terms.specular ? 1.0f : 0.0f);
+        glUniform4fv(uniform("u_depth_abcd"), 1, glm::value_ptr(depth_abcd));
+        glUniform2fv(uniform("u_depth_range"), 1, glm::value_ptr(depth_range));
+        glUniform1i(uniform("u_texture"), 0);
+    };
 
     // The reference recipe's state (docs/gl_reference.md): LESS, depth cleared to 1, no dither, blend or MSAA, CCW front.
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
@@ -411,7 +526,21 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     glClearDepth(1.0);
     const auto draw_start = std::chrono::steady_clock::now();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glActiveTexture(GL_TEXTURE0);
     for (const auto& mesh : meshes_) {
+        const bool textured = mesh->texture >= 0 && textures_[static_cast<std::size_t>(mesh->texture)] != 0;
+        use_program(textured);
+        if (textured && shows_texture) {
+            glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(mesh->texture)]);
+            const Filter filter = settings.override_filter ? settings.filter : mesh->sampler.filter;
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                            filter == Filter::Nearest ? GL_NEAREST : filter == Filter::Bilinear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(mesh->sampler.wrap_s));
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(mesh->sampler.wrap_t));
+            glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(mesh->uv_matrix));
+            glUniform2fv(uniform("u_uv_offset"), 1, glm::value_ptr(mesh->uv_offset));
+        }
         const glm::mat4 view_from_model = view * mesh->world_from_model;
         // The inverse transpose of the whole modelview, as shaders_cpu/transforms.h.
         const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(view_from_model)));
@@ -422,6 +551,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glFinish();
     draw_ms_ = ms_since(draw_start);
     check_gl("drawing");

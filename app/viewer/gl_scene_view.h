@@ -32,7 +32,7 @@ public:
 
     const raster::Image<raster::Rgba8>& color() const { return color_; }
     const raster::Image<float>& depth() const { return depth_; }
-    // What the GL side does not draw as the CPU does for these settings (textures, 2D primitives, wireframe, ...);
+    // What the GL side does not draw as the CPU does for these settings (2D primitives, wireframe, ...);
     // empty when it should match.
     const std::string& note() const { return note_; }
     // glFinish-to-glFinish time of the draw, and of the read-back, in milliseconds.
@@ -43,11 +43,16 @@ private:
     struct GpuMesh;
     void upload_scene(const Scene& scene);
     void resize_target(int width, int height);
-    unsigned program(int mode, bool affine);
+    unsigned program(int mode, bool affine, bool textured);
+    // One GL texture per scene texture, made again when the sRGB switch changes (it picks the internal format).
+    void upload_textures(const Scene& scene, bool srgb);
 
     std::uint64_t generation_ = ~std::uint64_t{0};
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
     std::map<int, unsigned> programs_;
+    std::vector<unsigned> textures_;
+    bool textures_srgb_ = false;
+    std::uint64_t textures_generation_ = ~std::uint64_t{0};
     unsigned framebuffer_ = 0, color_buffer_ = 0, depth_buffer_ = 0;
     int target_width_ = 0, target_height_ = 0;
     raster::Image<raster::Rgba8> color_;

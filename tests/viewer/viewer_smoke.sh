@@ -102,6 +102,22 @@ REPLAY
   grep -q "^gl_diff .* coverage_mismatch 0 " diff.out || fail "CPU and GL coverage differ: $(cat diff.out)"
   grep -q "^frames 10 renders 1 " diff.out || fail "with no input, expected one render in 10 frames: $(head -1 diff.out)"
   "$check" mostly-black diff.png 460 240 1280 720 3 || fail "the diff heatmap is not mostly black"
+  # Textures too: a checker plane and cube, bilinear, Phong. GL samples the same texels (at most 2 steps apart: llvmpipe
+  # weighs bilinear taps in 8 bits), so an untextured GL side, 60 steps and more off, fails.
+  cat >textured.json <<'SCENE'
+{"size": [320, 240], "filter": "bilinear", "shading": "phong",
+ "meshes": [{"builtin": "plane", "scale": 8, "translate": [0, -1, 0],
+             "texture": {"checker": 32, "size": 512, "colors": [[0.9, 0.9, 0.9], [0.1, 0.15, 0.4]]}},
+            {"builtin": "cube", "scale": 0.8, "rotate": {"axis": [0, 1, 0], "degrees": 30},
+             "texture": {"checker": 4, "size": 64, "colors": [[0.95, 0.55, 0.1], [0.2, 0.05, 0.0]]}}],
+ "camera": {"eye": [0, 1.2, 4], "target": [0, -0.4, 0]}, "light": {"position": [-3, 4, 3], "space": "world"}}
+SCENE
+  xvfb "$rendu" textured.json --quit-after 4 --vsync off --view-source diff --print-stats >textured.out 2>textured.err ||
+    fail "the diff view of a textured scene did not run: $(cat textured.err)"
+  cat textured.out
+  max=$(awk '/^gl_diff/ { for (i = 1; i < NF; ++i) if ($i == "max") print $(i + 1) }' textured.out)
+  [ -n "$max" ] && [ "$max" -le 2 ] || fail "CPU vs GL on a textured scene: max difference '$max', expected <= 2"
+  grep -q "^gl_diff .* coverage_mismatch 0 " textured.out || fail "CPU and GL coverage differ on the textured scene"
   # (The screenshot comes before the drag: a click in the frame takes the focus off the panel and its title bar.)
   printf '%s\n' "4 screenshot gl.png" "6 drag left 700 400 760 400 6" >gl.replay
   xvfb "$rendu" --quit-after 16 --vsync off --view-source gl --print-stats --replay gl.replay >gl.out 2>gl.err ||
