@@ -25,10 +25,10 @@
 namespace app::viewer {
 namespace {
 
-enum Mode { kUnlit, kFlat, kGouraud, kPhong, kBlinn, kNormals, kDepth };
+enum Mode { kUnlit, kFlat, kGouraud, kPhong, kBlinn, kNormals, kDepth, kOverdraw };
 
-constexpr const char* kModeDefines[] = {"SHADING_UNLIT", "SHADING_FLAT",    "SHADING_GOURAUD", "SHADING_PHONG",
-                                        "SHADING_BLINN", "SHADING_NORMALS", "SHADING_DEPTH"};
+constexpr const char* kModeDefines[] = {"SHADING_UNLIT",   "SHADING_FLAT",  "SHADING_GOURAUD", "SHADING_PHONG",
+                                        "SHADING_BLINN",   "SHADING_NORMALS", "SHADING_DEPTH", "SHADING_OVERDRAW"};
 
 constexpr const char* kLightingGlsl = R"glsl(
 uniform float u_ka, u_kd, u_ks, u_shininess;
@@ -186,6 +186,8 @@ void main() {
     vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, texel * fs_in.color);
 #elif defined(SHADING_NORMALS)
     vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
+#elif defined(SHADING_OVERDRAW)
+    vec3 c = vec3(1.0 / 255.0, 0.0, 0.0);  // one 8-bit step, added by the blend: red counts fragments up to 255
 #elif defined(SHADING_DEPTH)
     float z = 2.0 * gl_FragCoord.z - 1.0;
     float value = (u_depth_abcd.x + u_depth_abcd.y * z) / (u_depth_abcd.z + u_depth_abcd.w * z);
@@ -442,12 +444,14 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     }
     if (settings.view == ViewMode::Normals) mode = kNormals;
     if (settings.view == ViewMode::Depth) mode = kDepth;
-    if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe || settings.view == ViewMode::Overdraw)
-        note_ = "GL draws this view mode shaded: no wireframe or overdraw here. ";
+    const bool overdraw = settings.view == ViewMode::Overdraw;
+    if (overdraw) mode = kOverdraw;
+    if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe)
+        note_ = "GL draws this view mode shaded: no wireframe here. ";
     if (settings.rasterizer == RasterizerKind::Scanline)
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
-    const bool shows_texture = mode != kNormals && mode != kDepth;
+    const bool shows_texture = mode != kNormals && mode != kDepth && mode != kOverdraw;
     if (shows_texture && std::any_of(meshes_.begin(), meshes_.end(), [&](const auto& m) {
             return m->texture >= 0 && (settings.override_filter ? settings.filter : m->sampler.filter) == Filter::Trilinear;
         }))
@@ -505,16 +509,24 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
     glDepthRange(0.0, 1.0);
-    glEnable(GL_DEPTH_TEST);
+    // Overdraw: every fragment counts and no depth is written, as on the CPU with its depth test off.
+    if (overdraw) glDisable(GL_DEPTH_TEST);
+    else glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_DITHER);
-    glDisable(GL_BLEND);
+    if (overdraw) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);  // 8-bit unorm sums saturate at 255, as the CPU's count does
+    } else {
+        glDisable(GL_BLEND);
+    }
     glDisable(GL_MULTISAMPLE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glFrontFace(GL_CCW);
-    if (settings.cull_back) {
+    if (settings.cull_back && !overdraw) {
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
     } else {
@@ -568,6 +580,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
     glEnable(GL_DITHER);
     glUseProgram(0);
     check_gl("reading back");

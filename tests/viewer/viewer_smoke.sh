@@ -118,6 +118,10 @@ SCENE
   max=$(awk '/^gl_diff/ { for (i = 1; i < NF; ++i) if ($i == "max") print $(i + 1) }' textured.out)
   [ -n "$max" ] && [ "$max" -le 2 ] || fail "CPU vs GL on a textured scene: max difference '$max', expected <= 2"
   grep -q "^gl_diff .* coverage_mismatch 0 " textured.out || fail "CPU and GL coverage differ on the textured scene"
+  # Overdraw: GL adds one 8-bit step per fragment with culling and depth test off; the counts must be identical.
+  xvfb "$rendu" --view overdraw --quit-after 4 --vsync off --view-source diff --print-stats >overdraw.out 2>overdraw.err ||
+    fail "the overdraw diff view did not run: $(cat overdraw.err)"
+  grep -q "^gl_diff max 0 " overdraw.out || fail "CPU and GL overdraw counts differ: $(grep gl_diff overdraw.out)"
   # (The screenshot comes before the drag: a click in the frame takes the focus off the panel and its title bar.)
   printf '%s\n' "4 screenshot gl.png" "6 drag left 700 400 760 400 6" >gl.replay
   xvfb "$rendu" --quit-after 16 --vsync off --view-source gl --print-stats --replay gl.replay >gl.out 2>gl.err ||
