@@ -3,6 +3,7 @@
 #include "app/camera.h"
 #include "app/render_textured.h"
 #include "raster/draw.h"
+#include "raster/lines_points.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -91,6 +92,20 @@ shaders::TextureBinding bind_texture(const Scene& scene, const Material& m, cons
     return b;
 }
 
+// A mesh's lines and points, unlit: the vertex colour times the material colour, as UnlitShader. They show in the
+// shaded and wireframe views (the depth, normals and overdraw views are of surfaces).
+raster::DrawStats draw_lines_and_points(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection, const glm::vec3& base_color,
+                                        const raster::DrawState& state, raster::Framebuffer& frame) {
+    const glm::mat4 clip_from_model = projection * view * mesh.world_from_model;
+    const bool has_colors = mesh.colors.size() == mesh.positions.size();
+    std::vector<raster::ColoredClipVertex> vertices(mesh.positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+        vertices[i] = {clip_from_model * glm::vec4(mesh.positions[i], 1.0f), has_colors ? mesh.colors[i] * base_color : base_color};
+    raster::DrawStats stats = raster::draw_lines(vertices, mesh.lines, state.depth_test, frame);
+    stats += raster::draw_points(vertices, mesh.points, state.depth_test, frame);
+    return stats;
+}
+
 }  // namespace
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
@@ -144,6 +159,10 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     raster::DrawStats total;
     const raster::Cull cull = state.cull;
     for (const Mesh& mesh : scene.model.meshes) {
+        const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
+                                 settings.view == ViewMode::ShadedWireframe;
+        if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty()))
+            total += draw_lines_and_points(mesh, view, projection, material_color(scene, mesh), state, frame);
         if (mesh.triangles.empty()) continue;
         // A double-sided material (glTF doubleSided) shows its back faces too.
         const bool double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&

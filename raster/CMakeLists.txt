@@ -3,6 +3,7 @@ add_library(raster
   error.cpp
   bresenham.cpp
   drawer.cpp
+  lines_points.cpp
   texture.cpp
   thread_pool.cpp
 )

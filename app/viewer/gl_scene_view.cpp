@@ -451,6 +451,8 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     if (settings.rasterizer == RasterizerKind::Scanline)
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
+    if (std::any_of(scene.model.meshes.begin(), scene.model.meshes.end(), [](const Mesh& m) { return !m.lines.empty() || !m.points.empty(); }))
+        note_ += "Lines and points are drawn by the CPU only. ";
     const bool shows_texture = mode != kNormals && mode != kDepth && mode != kOverdraw;
     if (shows_texture && std::any_of(meshes_.begin(), meshes_.end(), [&](const auto& m) {
             return m->texture >= 0 && (settings.override_filter ? settings.filter : m->sampler.filter) == Filter::Trilinear;

@@ -517,6 +517,24 @@ TEST(GltfTextures, EveryTexturedModelRendersWithItsTextures) {
     }
 }
 
+// Every .gltf and .glb of the corpus, triangles, lines or points, draws something from a fitted three-quarter view.
+TEST(GltfCorpusRender, EveryModelFileDrawsPixels) {
+    if (std::string(RENDU_SHARED_DIR).empty()) GTEST_SKIP() << "../shared not found";
+    int files = 0;
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(RENDU_SHARED_DIR) / "models" / "gltf")) {
+        if (e.path().extension() != ".gltf" && e.path().extension() != ".glb") continue;
+        SCOPED_TRACE(e.path().string());
+        ++files;
+        app::Scene scene;
+        ASSERT_NO_THROW(scene = model_scene(e.path(), 96));
+        const app::Rgb8Image image = render(scene);
+        int lit = 0;
+        for (std::size_t i = 0; i < image.rgb.size(); i += 3) lit += image.rgb[i] + image.rgb[i + 1] + image.rgb[i + 2] > 0;
+        EXPECT_GT(lit, 20);
+    }
+    EXPECT_GE(files, 30);
+}
+
 TEST(GltfTextures, SomeMatchTheirGoldens) {
     if (std::string(RENDU_SHARED_DIR).empty()) GTEST_SKIP() << "../shared not found";
     for (const char* name : {"BoxTextured", "TextureCoordinateTest", "TextureTransformTest", "TextureSettingsTest", "Duck"}) {

@@ -1,0 +1,100 @@
+#include "raster/lines_points.h"
+
+#include "raster/bresenham.h"
+#include "raster/line_interpolation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace raster {
+namespace {
+
+// Signed distances to the six clip planes, -w <= x, y, z <= w: inside where all are >= 0. Double, so that large
+// finite coordinates do not overflow.
+std::array<double, 6> plane_distances(const glm::vec4& p) {
+    const double x = p.x, y = p.y, z = p.z, w = p.w;
+    return {w + x, w - x, w + y, w - y, w + z, w - z};
+}
+
+struct WindowPoint {
+    glm::ivec2 pixel;
+    float depth;
+};
+
+// The pixel that holds a clipped point, as the half-space rasterizer maps it (y down, NDC +1 on the far edge, which
+// belongs to the last pixel).
+WindowPoint to_window(const glm::dvec4& p, int width, int height) {
+    const double inv_w = 1.0 / p.w;
+    const double x = (p.x * inv_w + 1.0) * 0.5 * width, y = (1.0 - p.y * inv_w) * 0.5 * height;
+    const int px = std::clamp(static_cast<int>(std::floor(x)), 0, width - 1);
+    const int py = std::clamp(static_cast<int>(std::floor(y)), 0, height - 1);
+    return {{px, py}, static_cast<float>(p.z * inv_w * 0.5 + 0.5)};
+}
+
+bool finite(const glm::vec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
+
+// Writes one fragment; returns whether it passed.
+bool plot(Framebuffer& fb, int x, int y, float depth, const Color& color, bool depth_test) {
+    float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
+    if (depth_test && !(depth < stored)) return false;
+    fb.color.row(y)[static_cast<std::size_t>(x)] = to_rgba8(color);
+    if (depth_test) stored = depth;
+    return true;
+}
+
+}  // namespace
+
+DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<const glm::uvec2> lines, bool depth_test,
+                     Framebuffer& fb) {
+    DrawStats stats;
+    const int width = fb.width(), height = fb.height();
+    if (width == 0 || height == 0) return stats;
+    for (const glm::uvec2& line : lines) {
+        if (line.x >= vertices.size() || line.y >= vertices.size()) continue;
+        const ColoredClipVertex& a = vertices[line.x];
+        const ColoredClipVertex& b = vertices[line.y];
+        if (!finite(a.clip) || !finite(b.clip)) continue;
+        // Liang-Barsky: the part of the segment inside every plane is [t0, t1].
+        const std::array<double, 6> da = plane_distances(a.clip), db = plane_distances(b.clip);
+        double t0 = 0.0, t1 = 1.0;
+        bool outside = false;
+        for (int i = 0; i < 6 && !outside; ++i) {
+            if (da[i] < 0.0 && db[i] < 0.0) outside = true;
+            else if (da[i] < 0.0) t0 = std::max(t0, da[i] / (da[i] - db[i]));
+            else if (db[i] < 0.0) t1 = std::min(t1, da[i] / (da[i] - db[i]));
+        }
+        if (outside || t0 > t1) continue;
+        const glm::dvec4 pa(a.clip), pb(b.clip);
+        const glm::dvec4 c0 = pa + t0 * (pb - pa), c1 = pa + t1 * (pb - pa);
+        if (!(c0.w > 0.0) || !(c1.w > 0.0)) continue;  // the segment only grazes the eye
+        const Color color0 = interpolate(a.color, b.color, static_cast<float>(t0));
+        const Color color1 = interpolate(a.color, b.color, static_cast<float>(t1));
+        const WindowPoint w0 = to_window(c0, width, height), w1 = to_window(c1, width, height);
+        const BresenhamWalk walk(w0.pixel, w1.pixel);
+        const LineAlpha alpha(walk.front(), walk.back());
+        for (std::int64_t k = 0; k < walk.size(); ++k) {
+            const glm::ivec2 p = walk.pixel(k);
+            const float s = alpha(p);
+            stats.fragments_shaded += plot(fb, p.x, p.y, interpolate(w0.depth, w1.depth, s), interpolate(color0, color1, s), depth_test);
+        }
+    }
+    return stats;
+}
+
+DrawStats draw_points(std::span<const ColoredClipVertex> vertices, std::span<const std::uint32_t> points, bool depth_test,
+                      Framebuffer& fb) {
+    DrawStats stats;
+    const int width = fb.width(), height = fb.height();
+    if (width == 0 || height == 0) return stats;
+    for (std::uint32_t i : points) {
+        if (i >= vertices.size() || !finite(vertices[i].clip)) continue;
+        const std::array<double, 6> d = plane_distances(vertices[i].clip);
+        if (std::any_of(d.begin(), d.end(), [](double v) { return v < 0.0; }) || !(vertices[i].clip.w > 0.0f)) continue;
+        const WindowPoint w = to_window(glm::dvec4(vertices[i].clip), width, height);
+        stats.fragments_shaded += plot(fb, w.pixel.x, w.pixel.y, w.depth, vertices[i].color, depth_test);
+    }
+    return stats;
+}
+
+}  // namespace raster
