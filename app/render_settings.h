@@ -45,12 +45,19 @@ struct CameraSettings {
     float ortho_height = 2.0f;         // for orthographic projection
 };
 
+// How varyings are interpolated. Each rasterizer has its own: halfspace is perspective-correct, as OpenGL; scanline
+// interpolates in screen space (affine), as the handout does. Either can be forced.
+enum class Interpolation { RasterizersOwn, PerspectiveCorrect, Affine };
+
+struct RenderSettings;
+bool perspective_correct(const RenderSettings& settings);
+
 struct RenderSettings {
     Shading shading = Shading::Phong;
     ViewMode view = ViewMode::Shaded;
     RasterizerKind rasterizer = RasterizerKind::Halfspace;
     bool cull_back = true;
-    bool perspective_correct = true;  // false: screen-space (affine) varyings, as the handout
+    Interpolation interpolation = Interpolation::RasterizersOwn;
     int threads = 0;                  // 0 = one per core
     PhongParams phong;
     LightSettings light;
@@ -61,6 +68,11 @@ struct RenderSettings {
     DepthView depth_view = DepthView::Linear;
     raster::Color wireframe_color{1.0f, 1.0f, 1.0f};
 };
+
+inline bool perspective_correct(const RenderSettings& settings) {
+    if (settings.interpolation == Interpolation::RasterizersOwn) return settings.rasterizer == RasterizerKind::Halfspace;
+    return settings.interpolation == Interpolation::PerspectiveCorrect;
+}
 
 struct FrameStats {
     double ms = 0.0;

@@ -252,7 +252,8 @@ void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
     if (root.has("rasterizer")) s.rasterizer = root.at("rasterizer").choice(rasterizer_names());
     if (root.has("cull")) s.cull_back = root.at("cull").choice(std::map<std::string, bool>{{"back", true}, {"none", false}});
     if (root.has("threads")) s.threads = root.at("threads").integer(0, 256);
-    if (root.has("perspective_correct")) s.perspective_correct = root.at("perspective_correct").boolean();
+    if (root.has("perspective_correct"))
+        s.interpolation = root.at("perspective_correct").boolean() ? Interpolation::PerspectiveCorrect : Interpolation::Affine;
     if (root.has("depth_view"))
         s.depth_view = root.at("depth_view").choice(std::map<std::string, DepthView>{{"linear", DepthView::Linear}, {"handout", DepthView::Handout}});
     if (root.has("wireframe_color")) s.wireframe_color = root.at("wireframe_color").color();

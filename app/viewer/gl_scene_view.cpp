@@ -488,7 +488,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     GLuint p = 0;
     auto uniform = [&p](const char* name) { return glGetUniformLocation(p, name); };
     auto use_program = [&](bool textured) {
-        const GLuint wanted = program(mode, !settings.perspective_correct, textured && shows_texture);
+        const GLuint wanted = program(mode, !perspective_correct(settings), textured && shows_texture);
         if (wanted == p) return;
         p = wanted;
         glUseProgram(p);

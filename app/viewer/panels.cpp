@@ -215,9 +215,16 @@ bool pipeline_panel(RenderSettings& settings, DisplaySettings& display) {
     ImGui::SameLine();
     changed |= enum_radio("scanline (handout)", settings.rasterizer, RasterizerKind::Scanline);
     changed |= ImGui::Checkbox("cull back faces", &settings.cull_back);
+    ImGui::TextUnformatted("interpolation");
     ImGui::SameLine();
-    changed |= ImGui::Checkbox("perspective-correct", &settings.perspective_correct);
-    hint("Off: varyings are interpolated in screen space (affine), as the handout does.");
+    changed |= enum_radio(settings.rasterizer == RasterizerKind::Halfspace ? "rasterizer's (perspective)" : "rasterizer's (affine)",
+                          settings.interpolation, Interpolation::RasterizersOwn);
+    ImGui::SameLine();
+    changed |= enum_radio("perspective-correct", settings.interpolation, Interpolation::PerspectiveCorrect);
+    ImGui::SameLine();
+    changed |= enum_radio("affine", settings.interpolation, Interpolation::Affine);
+    hint("Affine: varyings are interpolated in screen space, as the handout does; the scanline rasterizer's own way.\n"
+         "Perspective-correct: as OpenGL, the half-space rasterizer's own way.");
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     changed |= ImGui::SliderInt("threads", &settings.threads, 0, 2 * cores, settings.threads == 0 ? "one per core" : "%d",
                                 ImGuiSliderFlags_AlwaysClamp);

@@ -151,12 +151,14 @@ Projected project(const app::Scene& scene) {
 }
 
 // Perspective-correct weights of the three vertices at pixel (x, y)'s centre: screen barycentrics divided by w.
-std::array<float, 3> weights_at(const Projected& p, int x, int y) {
+// The pixel centre's barycentric weights: perspective-correct by default, in screen space with `affine`.
+std::array<float, 3> weights_at(const Projected& p, int x, int y, bool affine = false) {
     const glm::vec2 q{static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f};
     auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
     const float area = cross(p.window[1] - p.window[0], p.window[2] - p.window[0]);
     std::array<float, 3> l{cross(p.window[1] - q, p.window[2] - q) / area, cross(p.window[2] - q, p.window[0] - q) / area,
                            cross(p.window[0] - q, p.window[1] - q) / area};
+    if (affine) return l;
     float sum = 0.0f;
     for (int i = 0; i < 3; ++i) sum += (l[i] /= p.w[i]);
     for (float& v : l) v /= sum;
@@ -200,11 +202,20 @@ TEST(ProjectedTriangle, CentroidPixelHasTheInterpolatedColour) {
     const std::array<float, 3> w = weights_at(p, c.x, c.y);
     const glm::vec3 expected = w[0] * mesh.colors[0] + w[1] * mesh.colors[1] + w[2] * mesh.colors[2];
     const float halfspace = byte_error(pixel(render(scene, RasterizerKind::Halfspace), c.x, c.y), expected);
-    const float scanline = byte_error(pixel(render(scene, RasterizerKind::Scanline), c.x, c.y), expected);
+    app::Scene perspective_scanline = scene;
+    perspective_scanline.settings.interpolation = app::Interpolation::PerspectiveCorrect;
+    const float scanline = byte_error(pixel(render(perspective_scanline, RasterizerKind::Scanline), c.x, c.y), expected);
+    // The scanline rasterizer's own interpolation is the handout's, in screen space.
+    const std::array<float, 3> a = weights_at(p, c.x, c.y, true);
+    const glm::vec3 affine_expected = a[0] * mesh.colors[0] + a[1] * mesh.colors[1] + a[2] * mesh.colors[2];
+    const float scanline_affine = byte_error(pixel(render(scene, RasterizerKind::Scanline), c.x, c.y), affine_expected);
     std::cout << "centroid pixel (" << c.x << ", " << c.y << ") expects " << 255.0f * expected.x << " " << 255.0f * expected.y << " "
-              << 255.0f * expected.z << "; error halfspace " << halfspace << ", scanline " << scanline << " bytes\n";
+              << 255.0f * expected.z << "; error halfspace " << halfspace << ", scanline " << scanline << " bytes; scanline "
+              << "(affine, its default) against screen-space weights " << scanline_affine << " bytes\n";
     EXPECT_LE(halfspace, 1.0f);
     EXPECT_LE(scanline, 6.0f);
+    EXPECT_LE(scanline_affine, 6.0f);
+    EXPECT_GT(byte_error(pixel(render(scene, RasterizerKind::Scanline), c.x, c.y), expected), 6.0f);  // and not perspective
     // Perspective-correct weights differ from the plain (1/3, 1/3, 1/3): the vertices lie at different depths.
     EXPECT_GT(std::abs(w[1] - 1.0f / 3.0f), 0.01f);
 }
@@ -359,9 +370,12 @@ TEST(SphereTerms, DiffuseAndSpecularFaceTheLight) {
 // the weights. Measured: 0 bytes beyond it everywhere except the Gouraud sphere's highlight (2 alone, 3 in the sum),
 // where the handout's weights, which are not barycentric, bend the steep vertex-colour plane of a few triangles. The
 // raw difference reaches 14 on the per-fragment highlight, where the exponent 128 makes neighbours differ as much.
+// The two rasterizers with the same interpolation (perspective-correct): the scanline one's own, affine, differs
+// by design on anything not facing the eye.
 TEST(Rasterizers, AgreeInTheInterior) {
     for (const Case& c : kCases) {
-        const app::Scene scene = load(c.scene);
+        app::Scene scene = load(c.scene);
+        scene.settings.interpolation = app::Interpolation::PerspectiveCorrect;
         const app::Rgb8Image h = render(scene, RasterizerKind::Halfspace, c.shading), s = render(scene, RasterizerKind::Scanline, c.shading);
         const std::array<int, 3> background{raster::to_byte(scene.background.r), raster::to_byte(scene.background.g),
                                             raster::to_byte(scene.background.b)};

@@ -177,7 +177,7 @@ FloorCheck check_floor(bool perspective_correct, RasterizerKind r) {
     scene.camera.near_plane = 0.1f;
     scene.camera.far_plane = 100.0f;
     scene.settings.shading = app::Shading::Unlit;
-    scene.settings.perspective_correct = perspective_correct;
+    scene.settings.interpolation = perspective_correct ? app::Interpolation::PerspectiveCorrect : app::Interpolation::Affine;
     scene.settings.rasterizer = r;
     const app::Rgb8Image image = render(scene);
     const float t = std::tan(glm::radians(30.0f));
@@ -422,7 +422,7 @@ TEST_P(HandoutScene, MatchesItsGoldenWithBothRasterizers) {
     expect_golden(render(scene), GetParam() + ".halfspace");
     // The classic path as the handout has it: scanline, screen-space (affine) uv.
     scene.settings.rasterizer = RasterizerKind::Scanline;
-    scene.settings.perspective_correct = false;
+    scene.settings.interpolation = app::Interpolation::Affine;
     expect_golden(render(scene), GetParam() + ".scanline");
 }
 
