@@ -29,6 +29,7 @@ struct MeshContext {
     shaders::Transforms transforms;
     glm::vec3 base_color;
     shaders::LightingUniforms lighting;
+    bool two_sided;
 };
 
 template <class S>
@@ -37,6 +38,7 @@ S make_shader(const MeshContext& m) {
     s.mesh = view_of(m.mesh);
     s.transforms = m.transforms;
     s.base_color = m.base_color;
+    s.two_sided = m.two_sided;
     if constexpr (requires { s.lighting; }) s.lighting = m.lighting;
     return s;
 }
@@ -168,7 +170,8 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         const bool double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&
                                   scene.model.materials[static_cast<std::size_t>(mesh.material)].double_sided;
         state.cull = double_sided ? raster::Cull::None : cull;
-        const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), material_color(scene, mesh), lighting};
+        const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), material_color(scene, mesh), lighting,
+                            double_sided};
         const bool has_colors = mesh.colors.size() == mesh.positions.size();
         switch (settings.view) {
             case ViewMode::Normals: total += draw_mesh(make_shader<shaders::NormalsShader>(m), mesh, state, frame); break;
@@ -191,7 +194,8 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
             default:
                 if (const Material* material = textured_material(scene, mesh)) {
                     std::shared_ptr<const raster::Texture2D> keep;
-                    const TexturedDraw d{mesh, m.transforms, m.base_color, lighting, bind_texture(scene, *material, settings, *cache, keep)};
+                    const TexturedDraw d{mesh, m.transforms, m.base_color, lighting, bind_texture(scene, *material, settings, *cache, keep),
+                                         double_sided};
                     total += draw_textured(d, settings.shading, state, frame);
                     break;
                 }

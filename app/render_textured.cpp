@@ -10,6 +10,7 @@ S make_textured(const TexturedDraw& d) {
     s.transforms = d.transforms;
     s.base_color = d.base_color;
     s.binding = d.binding;
+    s.two_sided = d.two_sided;
     if constexpr (requires { s.lighting; }) s.lighting = d.lighting;
     if constexpr (requires { s.vertex_colors; }) s.vertex_colors = d.mesh.colors.size() == d.mesh.positions.size();
     return s;

@@ -15,6 +15,7 @@ struct TexturedDraw {
     glm::vec3 base_color;
     shaders::LightingUniforms lighting;
     shaders::TextureBinding binding;
+    bool two_sided = false;  // a double-sided material: each side lit with the normal facing it
 };
 
 // The mesh must have one uv per position. Vertex colours, when the mesh has them, multiply the texel.

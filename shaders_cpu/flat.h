@@ -16,9 +16,11 @@ struct FlatShader : MeshShaderBase {
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {pos_clip(pos_view(i)), {}}; }
     Face face(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
         const glm::vec3 p0 = pos_view(i0), p1 = pos_view(i1), p2 = pos_view(i2);
-        const glm::vec3 n = safe_normalize(glm::cross(p1 - p0, p2 - p0));  // counter-clockwise = front = towards +n
+        const glm::vec3 centroid = (p0 + p1 + p2) / 3.0f;
+        // Counter-clockwise = front = towards +n.
+        const glm::vec3 n = towards_eye(safe_normalize(glm::cross(p1 - p0, p2 - p0)), centroid);
         const glm::vec3 albedo_mean = (albedo<A>(i0) + albedo<A>(i1) + albedo<A>(i2)) / 3.0f;
-        return {phong(n, (p0 + p1 + p2) / 3.0f, albedo_mean, lighting)};
+        return {phong(n, centroid, albedo_mean, lighting)};
     }
     glm::vec3 fragment(const Varyings&, const raster::FragmentInput&, const Face& face) const { return face.color; }
 };

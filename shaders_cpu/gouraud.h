@@ -12,7 +12,7 @@ struct GouraudShader : MeshShaderBase {
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
-        return {pos_clip(p), {phong(normal_view(i), p, albedo<A>(i), lighting)}};
+        return {pos_clip(p), {phong(towards_eye(normal_view(i), p), p, albedo<A>(i), lighting)}};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&) const { return in.color; }
 };

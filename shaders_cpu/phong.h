@@ -20,8 +20,8 @@ struct PhongShader : MeshShaderBase {
         if constexpr (A == Albedo::VertexColor) return {pos_clip(p), {normal_view(i), p, albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&) const {
-        const glm::vec3 n = safe_normalize(in.normal_view);
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f) const {
+        const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
         glm::vec3 color = base_color;
         if constexpr (A == Albedo::VertexColor) color = in.color;
         if constexpr (M == Specular::Blinn) return blinn_phong(n, in.pos_view, color, lighting);

@@ -66,7 +66,7 @@ struct TexturedGouraudShader : TexturedShaderBase {
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
-        const SplitLighting l = phong_split(normal_view(i), p, lighting);
+        const SplitLighting l = phong_split(towards_eye(normal_view(i), p), p, lighting);
         const glm::vec3 a = vertex_colors ? albedo<Albedo::VertexColor>(i) : base_color;
         return {pos_clip(p), {l.albedo_scale * a, l.specular, uv(i)}};
     }
@@ -85,7 +85,7 @@ struct TexturedFlatShader : TexturedShaderBase {
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {pos_clip(pos_view(i)), {uv(i)}}; }
     Face face(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
         const glm::vec3 p0 = pos_view(i0), p1 = pos_view(i1), p2 = pos_view(i2);
-        const glm::vec3 n = safe_normalize(glm::cross(p1 - p0, p2 - p0));
+        const glm::vec3 n = towards_eye(safe_normalize(glm::cross(p1 - p0, p2 - p0)), (p0 + p1 + p2) / 3.0f);
         const glm::vec3 albedo_mean = vertex_colors ? (albedo<Albedo::VertexColor>(i0) + albedo<Albedo::VertexColor>(i1) +
                                                        albedo<Albedo::VertexColor>(i2)) / 3.0f
                                                     : base_color;
@@ -111,8 +111,8 @@ struct TexturedPhongShader : TexturedShaderBase {
         if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p, uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
-        const glm::vec3 n = safe_normalize(in.normal_view);
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d) const {
+        const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
         glm::vec3 color = binding.sample(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color *= in.color;
         else color *= base_color;

@@ -34,6 +34,10 @@ constexpr const char* kLightingGlsl = R"glsl(
 uniform float u_ka, u_kd, u_ks, u_shininess;
 uniform vec3 u_light_position_view, u_light_color;
 uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
+uniform int u_two_sided;  // a double-sided material: each side lit with the normal facing it (MeshShaderBase)
+
+// MeshShaderBase::towards_eye: per vertex or face, where the facing is not known, the normal turned to the eye.
+vec3 towards_eye(vec3 n, vec3 pos_view) { return u_two_sided != 0 && dot(n, pos_view) > 0.0 ? -n : n; }
 
 // shaders_cpu/lighting.h: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the
 // origin; the light colour scales the diffuse and specular terms, not the ambient one.
@@ -104,10 +108,10 @@ void main() {
     vs_out.uv = u_uv_offset + u_uv_matrix * a_uv;
 #if defined(SHADING_GOURAUD) && defined(TEXTURED)
     vec3 albedo_scale;
-    handout_lighting_split(vs_out.normal_view, vs_out.pos_view, albedo_scale, vs_out.specular);
+    handout_lighting_split(towards_eye(vs_out.normal_view, vs_out.pos_view), vs_out.pos_view, albedo_scale, vs_out.specular);
     vs_out.color = albedo_scale * albedo;
 #elif defined(SHADING_GOURAUD)
-    vs_out.color = handout_lighting(vs_out.normal_view, vs_out.pos_view, albedo);
+    vs_out.color = handout_lighting(towards_eye(vs_out.normal_view, vs_out.pos_view), vs_out.pos_view, albedo);
 #else
     vs_out.color = albedo;
 #endif
@@ -136,7 +140,7 @@ out Varyings {
 
 void main() {
     vec3 p0 = gs_in[0].pos_view, p1 = gs_in[1].pos_view, p2 = gs_in[2].pos_view;
-    vec3 face_normal = safe_normalize(cross(p1 - p0, p2 - p0));
+    vec3 face_normal = towards_eye(safe_normalize(cross(p1 - p0, p2 - p0)), (p0 + p1 + p2) / 3.0);
     vec3 albedo_mean = (gs_in[0].color + gs_in[1].color + gs_in[2].color) / 3.0;
 #ifdef TEXTURED
     vec3 albedo_scale, face_specular;
@@ -183,7 +187,9 @@ void main() {
 #elif defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
     vec3 c = fs_in.color * texel + fs_in.specular;
 #elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
-    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, texel * fs_in.color);
+    vec3 n = safe_normalize(fs_in.normal_view);
+    if (u_two_sided != 0 && !gl_FrontFacing) n = -n;  // MeshShaderBase::facing
+    vec3 c = handout_lighting(n, fs_in.pos_view, texel * fs_in.color);
 #elif defined(SHADING_NORMALS)
     vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
 #elif defined(SHADING_OVERDRAW)
@@ -273,6 +279,7 @@ struct GlSceneView::GpuMesh {
     glm::mat4 world_from_model{1.0f};
     glm::vec3 base_color{1.0f};
     int texture = -1;                 // index into the scene's textures, -1 = untextured
+    bool double_sided = false;        // drawn without culling, each side lit with the normal facing it
     raster::Sampler sampler;
     glm::mat2 uv_matrix{1.0f};
     glm::vec2 uv_offset{0.0f};
@@ -327,6 +334,8 @@ void GlSceneView::upload_scene(const Scene& scene) {
         auto gpu = std::make_unique<GpuMesh>();
         gpu->world_from_model = mesh.world_from_model;
         gpu->base_color = material_color(scene, mesh);
+        gpu->double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&
+                            scene.model.materials[static_cast<std::size_t>(mesh.material)].double_sided;
         if (const Material* m = textured_material(scene, mesh)) {
             gpu->texture = m->base_color_texture;
             gpu->sampler = m->sampler();
@@ -555,6 +564,10 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
             glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(mesh->uv_matrix));
             glUniform2fv(uniform("u_uv_offset"), 1, glm::value_ptr(mesh->uv_offset));
         }
+        // As render_3d: a double-sided material shows its back faces too.
+        if (settings.cull_back && !overdraw && !mesh->double_sided) glEnable(GL_CULL_FACE);
+        else glDisable(GL_CULL_FACE);
+        glUniform1i(uniform("u_two_sided"), mesh->double_sided ? 1 : 0);
         const glm::mat4 view_from_model = view * mesh->world_from_model;
         // The inverse transpose of the whole modelview, as shaders_cpu/transforms.h.
         const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(view_from_model)));

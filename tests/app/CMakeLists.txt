@@ -5,6 +5,7 @@ add_executable(test_app
   test_asset_scenes.cpp
   test_file_camera_light.cpp
   test_gltf_export.cpp
+  test_two_sided.cpp
 )
 target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
