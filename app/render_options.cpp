@@ -15,13 +15,14 @@
 namespace app {
 namespace {
 
-glm::vec3 parse_triple(const std::string& text, const char* option) {
+// Three comma-separated numbers; `form` names them in the error, e.g. "AZ,EL,DIST".
+glm::vec3 parse_triple(const std::string& text, const char* option, const char* form) {
     std::istringstream in(text);
     glm::vec3 v;
     char c1 = 0, c2 = 0;
     if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || !in.eof() || !std::isfinite(v.x) || !std::isfinite(v.y) ||
         !std::isfinite(v.z))
-        throw UsageError(std::string(option) + ": expected three numbers X,Y,Z, got '" + text + "'");
+        throw UsageError(std::string(option) + ": expected three numbers " + form + ", got '" + text + "'");
     return v;
 }
 
@@ -72,7 +73,7 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
     if (o.cull_back) s.cull_back = *o.cull_back;
     if (o.threads) s.threads = *o.threads;
     if (!o.camera.empty()) {
-        const glm::vec3 v = parse_triple(o.camera, "--camera");
+        const glm::vec3 v = parse_triple(o.camera, "--camera", "AZ,EL,DIST");
         if (v.y < -90.0f || v.y > 90.0f || !(v.z > 0.0f)) throw UsageError("--camera: elevation must be in -90..90 and distance > 0");
         c.look_at_eye.reset();
         c.azimuth_deg = v.x;
@@ -93,7 +94,7 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
     if (!o.light.empty()) {
         s.light.headlight = false;
         s.light.view_space = true;
-        s.light.position = parse_triple(o.light, "--light");
+        s.light.position = parse_triple(o.light, "--light", "X,Y,Z");
     }
     if (o.ka) s.phong.ka = *o.ka;
     if (o.kd) s.phong.kd = *o.kd;

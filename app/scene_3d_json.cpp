@@ -118,7 +118,7 @@ Model triangles_mesh(const Node& n) {
 // One entry of "meshes": a built-in, a file or raw triangles, then the handout's mesh operations in the order they
 // are written here: fit, scale, rotate, translate; then the colour.
 void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
-    n.expect_object({"builtin", "file", "triangles", "fit", "scale", "rotate", "translate", "color", "texture"});
+    n.expect_object({"builtin", "file", "triangles", "normals", "fit", "scale", "rotate", "translate", "color", "texture"});
     if (int{n.has("builtin")} + int{n.has("file")} + int{n.has("triangles")} != 1)
         n.fail("give exactly one of 'builtin', 'file' or 'triangles'");
     Model model;
@@ -128,6 +128,10 @@ void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
         model = load_model(files.find(n.at("file")));
     }
     Mesh mesh = flatten(model);
+    // "normals": recompute them, area-weighted (CONVENTIONS.md) or as the handout's average of unit face normals.
+    if (n.has("normals"))
+        compute_normals(mesh, n.at("normals").choice(std::map<std::string, NormalWeighting>{
+                                  {"area", NormalWeighting::Area}, {"unit_average", NormalWeighting::UnitAverage}}));
     if (n.has("fit") && n.at("fit").boolean()) auto_fit(mesh);
     if (n.has("scale")) {
         const Node s = n.at("scale");

@@ -6,7 +6,10 @@
 #include "app/scene_json.h"
 #include "raster/drawer.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include <filesystem>
 #include <fstream>
@@ -207,3 +210,29 @@ TEST(SceneJson, LoadSceneNamesTheFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two triangles sharing vertex 0, one with eight times the other's area, at right angles to each other: the area
+// weighting leans the shared normal towards the big one, the handout's unit average splits the angle.
+const char* kTwoFacesScene = R"({"meshes": [{"triangles": {
+    "positions": [[0, 0, 0], [4, 0, 0], [0, 4, 0], [0, 0, 1], [0, 1, 0]],
+    "indices": [[0, 1, 2], [0, 4, 3]]}, "normals": "%s"}]})";
+
+glm::vec3 shared_normal(const char* weighting) {
+    char text[512];
+    std::snprintf(text, sizeof text, kTwoFacesScene, weighting);
+    return app::parse_scene(text, "normals.json").model.meshes.at(0).normals.at(0);
+}
+
+}  // namespace
+
+TEST(SceneJson, NormalsKeyRecomputesThemAreaWeightedOrAsTheHandoutsUnitAverage) {
+    // Face normals: +Z (area 8) and +X (area 0.5).
+    const glm::vec3 area = shared_normal("area"), unit = shared_normal("unit_average");
+    const glm::vec3 want_area = glm::normalize(glm::vec3(0.5f, 0.0f, 8.0f));
+    const glm::vec3 want_unit = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));
+    EXPECT_NEAR(glm::length(area - want_area), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(unit - want_unit), 0.0f, 1e-6f);
+    EXPECT_THROW(shared_normal("smooth"), app::InputError);
+}

@@ -380,6 +380,46 @@ TEST(TextureCli, SceneTextureErrorsNameTheFile) {
     EXPECT_TRUE(one_line_naming(f.err, "bad_filter.json")) << f.err;
 }
 
+// Every file of the corpus's bad/ folder through the binary: what the loader rejects exits 1 with one line naming
+// the file and leaves no image, for one frame and for a folder of frames; what it accepts renders.
+TEST(BadModelCli, EveryBadFileFailsOnOneLineOrRenders) {
+    const fs::path bad = fs::path(RENDU_SHARED_DIR) / "models" / "bad";
+    if (!fs::is_directory(bad)) GTEST_SKIP() << bad << " not found";
+    const fs::path dir = output_dir() / "bad_cli";
+    fs::create_directories(dir);
+    int rejected = 0, rendered = 0;
+    for (const auto& e : fs::directory_iterator(bad)) {
+        const std::string ext = e.path().extension().string();
+        if (ext != ".obj" && ext != ".gltf" && ext != ".glb") continue;
+        SCOPED_TRACE(e.path().filename().string());
+        bool loads = true;
+        try {
+            app::load_model(e.path());
+        } catch (const app::InputError&) {
+            loads = false;
+        }
+        const fs::path out = dir / (e.path().filename().string() + ".png"), frames = dir / (e.path().filename().string() + "_frames");
+        fs::remove(out);
+        fs::remove_all(frames);
+        const CliRun one = run_rendu("-q --frames 1 --out '" + out.string() + "' '" + e.path().string() + "'");
+        if (loads) {
+            ++rendered;
+            EXPECT_EQ(one.status, 0) << one.err;
+            EXPECT_TRUE(fs::exists(out));
+            continue;
+        }
+        ++rejected;
+        EXPECT_EQ(one.status, 1);
+        EXPECT_TRUE(one_line_naming(one.err, e.path().filename().string())) << one.err;
+        EXPECT_FALSE(fs::exists(out));
+        const CliRun many = run_rendu("-q --frames 3 --out '" + frames.string() + "' '" + e.path().string() + "'");
+        EXPECT_EQ(many.status, 1);
+        EXPECT_FALSE(fs::exists(frames));
+    }
+    EXPECT_GE(rejected, 20);
+    EXPECT_GE(rendered, 5);
+}
+
 // [SECTION] Goldens
 
 bool updating_goldens() {
