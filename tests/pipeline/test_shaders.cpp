@@ -2,7 +2,10 @@
 #include "raster/draw.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/gouraud.h"
+#include "shaders_cpu/flat.h"
 #include "shaders_cpu/phong.h"
+#include "shaders_cpu/textured.h"
+#include "shaders_cpu/unlit.h"
 
 #include <glm/ext/matrix_transform.hpp>
 
@@ -79,6 +82,69 @@ TEST(Shaders, GouraudVertexStageLightsAndProjects) {
     const auto out = s.vertex(0);
     EXPECT_FLOAT_EQ(out.pos_clip.z, -2.0f);
     EXPECT_NEAR(out.varyings.color.r, 1.6f, 1e-6);  // (0.2 + 0.8) + 0.6
+}
+
+// Each shading's stages called directly, against the formula: unlit passes the albedo, flat lights the face at its
+// centroid with the winding's normal, Phong lights the renormalised interpolated normal, two-sided reverses it on a
+// back face, and the textured shaders multiply the texel in.
+TEST(Shaders, EachShadingsStagesGiveTheFormula) {
+    const std::vector<glm::vec3> pos = {{-1, -1, -3}, {1, -1, -3}, {0, 1, -2}}, normal = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}},
+                                 color = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const auto setup = [&](auto& s) {
+        s.mesh.positions = pos;
+        s.mesh.normals = normal;
+        s.mesh.colors = color;
+        s.transforms = shaders::Transforms::make(glm::mat4(1.0f), glm::mat4(1.0f));
+        s.base_color = glm::vec3(0.5f, 1.0f, 1.0f);
+    };
+    const raster::FragmentInput front{0, 0, 0.5f, true}, back{0, 0, 0.5f, false};
+    const shaders::LightingUniforms u;  // headlight, Ka 0.2, Kd 0.8, Ks 0.6, es 128
+
+    shaders::UnlitShader<shaders::Albedo::VertexColor> unlit;
+    setup(unlit);
+    EXPECT_EQ(unlit.fragment(unlit.vertex(0).varyings, front), glm::vec3(0.5f, 0.0f, 0.0f));  // base x vertex colour
+
+    shaders::FlatShader<shaders::Albedo::VertexColor> flat;
+    setup(flat);
+    const glm::vec3 centroid = (pos[0] + pos[1] + pos[2]) / 3.0f;
+    const glm::vec3 face_n = glm::normalize(glm::cross(pos[1] - pos[0], pos[2] - pos[0]));
+    const glm::vec3 mean_albedo = glm::vec3(0.5f, 1.0f, 1.0f) * (color[0] + color[1] + color[2]) / 3.0f;
+    const glm::vec3 flat_want = shaders::phong(face_n, centroid, mean_albedo, u);
+    const glm::vec3 flat_got = flat.fragment({}, front, flat.face(0, 1, 2));
+    EXPECT_NEAR(glm::length(flat_got - flat_want), 0.0f, 1e-6f);
+
+    shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong> phong;
+    setup(phong);
+    const shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings v{{0.0f, 0.6f, 0.8f * 3.0f}, {0.2f, 0.1f, -2.5f}};
+    const glm::vec3 phong_want = shaders::phong(glm::normalize(v.normal_view), v.pos_view, phong.base_color, u);
+    EXPECT_NEAR(glm::length(phong.fragment(v, front) - phong_want), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(phong.fragment(v, back) - phong_want), 0.0f, 1e-6f);  // one-sided: the normal as given
+    phong.two_sided = true;
+    const glm::vec3 reversed = shaders::phong(-glm::normalize(v.normal_view), v.pos_view, phong.base_color, u);
+    EXPECT_NEAR(glm::length(phong.fragment(v, back) - reversed), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(phong.fragment(v, front) - phong_want), 0.0f, 1e-6f);
+
+    // Textured: a 1 x 1 texture of (0.2, 0.4, 0.6) at every uv.
+    raster::Image<raster::Rgba8> texels(1, 1);
+    texels(0, 0) = raster::Rgba8{51, 102, 153, 255};
+    const raster::Texture2D texture(texels);
+    const std::vector<glm::vec2> uvs = {{0, 0}, {1, 0}, {0, 1}};
+    shaders::TexturedUnlitShader<shaders::Albedo::Texture> textured;
+    setup(textured);
+    textured.mesh.uvs = uvs;
+    textured.binding.texture = &texture;
+    const auto tv = textured.vertex(1).varyings;
+    const raster::Derivatives<shaders::TexturedUnlitShader<shaders::Albedo::Texture>::Varyings> d{};
+    const glm::vec3 texel(0.2f, 0.4f, 0.6f);
+    EXPECT_NEAR(glm::length(textured.fragment(tv, front, d) - texel * textured.base_color), 0.0f, 1e-6f);
+    shaders::TexturedGouraudShader gouraud;
+    setup(gouraud);
+    gouraud.mesh.uvs = uvs;
+    gouraud.binding.texture = &texture;
+    const auto gv = gouraud.vertex(2).varyings;
+    const shaders::SplitLighting split = shaders::phong_split(normal[2], pos[2], u);
+    const glm::vec3 gouraud_want = split.albedo_scale * gouraud.base_color * texel + split.specular;
+    EXPECT_NEAR(glm::length(gouraud.fragment(gv, front, raster::Derivatives<shaders::TexturedGouraudShader::Varyings>{}) - gouraud_want), 0.0f, 1e-6f);
 }
 
 TEST(Shaders, NormalsUseTheInverseTransposeOfModelview) {

@@ -5,10 +5,12 @@
 #include "app/default_scene.h"
 #include "app/error.h"
 #include "app/image_io.h"
+#include "app/mesh_ops.h"
 #include "app/renderer.h"
 #include "app/scene_json.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <string>
 
@@ -555,3 +558,45 @@ TEST(TrianglesKind, KeepsStreamsAndComputesMissingNormals) {
 }
 
 }  // namespace
+
+// [SECTION] Watertightness of the procedural meshes
+
+namespace {
+
+// The overdraw view of the app's own closed meshes from random outside views, both rasterizer thread counts: every
+// pixel is crossed an even number of times (0 or 2 for the convex cube, up to 4 for the torus), so no pixel along a
+// shared edge is missed or drawn twice, seams included (the cube's faces share positions, not indices).
+void expect_even_overdraw(const app::Mesh& mesh, float min_distance, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> angle(0.0f, 6.2831853f), dist(min_distance, min_distance * 2.5f);
+    app::Scene scene;
+    scene.width = 83;
+    scene.height = 59;
+    scene.model.meshes.push_back(mesh);
+    scene.settings.view = app::ViewMode::Overdraw;
+    for (int trial = 0; trial < 30; ++trial) {
+        scene.camera.azimuth_deg = glm::degrees(angle(rng));
+        scene.camera.elevation_deg = glm::degrees(angle(rng)) / 4.5f - 40.0f;
+        scene.camera.distance = dist(rng);
+        scene.camera.target = glm::vec3(0.07f, -0.03f, 0.05f);
+        scene.settings.threads = 1 + trial % 2;
+        raster::Framebuffer frame;
+        app::render_frame(scene, scene.camera, scene.settings, frame);
+        int covered = 0;
+        for (std::size_t i = 0; i < frame.color.size(); ++i) {
+            const int c = frame.color.data()[i].r;
+            ASSERT_EQ(c % 2, 0) << "overdraw " << c << " at pixel " << i << " in trial " << trial;
+            covered += c > 0;
+        }
+        EXPECT_GT(covered, 100);
+    }
+}
+
+}  // namespace
+
+TEST(Watertight, RandomViewsOfTheCubeAndTorusGiveEvenOverdraw) {
+    expect_even_overdraw(app::make_cube(2.0f), 3.0f, 5);
+    app::Mesh torus = app::make_torus(1.0f, 0.25f, 48, 24);
+    app::apply_rotation(torus, {1, 0, 0}, 0.7f);
+    expect_even_overdraw(torus, 2.5f, 7);
+}
