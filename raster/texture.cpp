@@ -191,8 +191,12 @@ glm::vec4 Texture2D::sample(glm::vec2 uv, const Sampler& sampler) const {
 
 glm::vec4 Texture2D::sample_lod(glm::vec2 uv, float lod, const Sampler& sampler) const {
     if (empty()) return glm::vec4(1.0f);
-    if (sampler.filter != TextureFilter::Trilinear || !(lod > 0.0f) || levels_.size() == 1)
-        return sample(uv, sampler);
+    if (sampler.filter != TextureFilter::Trilinear) return sample(uv, sampler);
+    return trilinear(uv, lod, sampler);
+}
+
+glm::vec4 Texture2D::trilinear(glm::vec2 uv, float lod, const Sampler& sampler) const {
+    if (!(lod > 0.0f) || levels_.size() == 1) return bilinear(levels_.front(), uv, sampler);  // magnification
     const float max_level = static_cast<float>(levels_.size() - 1);
     if (lod >= max_level) return bilinear(levels_.back(), uv, sampler);
     const float base = std::floor(lod);

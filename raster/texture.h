@@ -57,6 +57,15 @@ public:
     glm::vec4 sample_grad(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy, const Sampler& sampler) const;
     // log2 of the longest texel-space footprint axis (the OpenGL 4.6 §8.14.1 approximation).
     float lod_from_derivatives(glm::vec2 duv_dx, glm::vec2 duv_dy) const;
+    // sample_grad with the filter fixed at compile time, so that a draw picks it once and no fragment branches on it;
+    // nearest and bilinear ignore the derivatives. Same values as sample_grad with sampler.filter == F.
+    template <TextureFilter F>
+    glm::vec4 sample_as(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy, const Sampler& sampler) const {
+        if (empty()) return glm::vec4(1.0f);
+        if constexpr (F == TextureFilter::Nearest) return nearest(levels_.front(), uv, sampler);
+        else if constexpr (F == TextureFilter::Bilinear) return bilinear(levels_.front(), uv, sampler);
+        else return trilinear(uv, lod_from_derivatives(duv_dx, duv_dy), sampler);
+    }
 
 private:
     struct Level {
@@ -67,6 +76,7 @@ private:
     glm::vec4 decode(Rgba8 t) const;
     glm::vec4 nearest(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
     glm::vec4 bilinear(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
+    glm::vec4 trilinear(glm::vec2 uv, float lod, const Sampler& sampler) const;  // not empty
 
     std::vector<Rgba8> texels_;
     std::vector<Level> levels_;

@@ -20,46 +20,60 @@ inline constexpr bool kVertexColored = A == Albedo::VertexColor || A == Albedo::
 // with the derivatives. A null texture samples as white.
 struct TextureBinding {
     const raster::Texture2D* texture = nullptr;
-    raster::Sampler sampler;
+    raster::Sampler sampler;  // its filter picks the shader's F (app/render_textured.cpp)
     glm::mat2 uv_matrix{1.0f};
     glm::vec2 uv_offset{0.0f};
 
     glm::vec2 transform(glm::vec2 uv) const { return uv_offset + uv_matrix * uv; }
+    template <raster::TextureFilter F>
     glm::vec3 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const {
-        if (texture == nullptr || texture->empty()) return glm::vec3(1.0f);
-        return glm::vec3(texture->sample_grad(uv, duv_dx, duv_dy, sampler));
+        if (texture == nullptr) return glm::vec3(1.0f);
+        return glm::vec3(texture->sample_as<F>(uv, duv_dx, duv_dy, sampler));
     }
 };
 
+// The filter F is a type parameter: only trilinear asks the pipeline for derivatives (a shader that samples nearest
+// or bilinear pays for none), and no fragment branches on the filter.
+template <raster::TextureFilter F>
 struct TexturedShaderBase : MeshShaderBase {
-    static constexpr bool kNeedsDerivatives = true;
+    static constexpr bool kNeedsDerivatives = F == raster::TextureFilter::Trilinear;
     TextureBinding binding;
 
     glm::vec2 uv(std::uint32_t i) const { return binding.transform(mesh.uvs[i]); }
+    glm::vec3 texel(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const { return binding.sample<F>(uv, duv_dx, duv_dy); }
 };
 
+// Without derivatives the pipeline calls fragment() without its last argument: the shaders below default it to zero.
+
 // Unlit: texel * albedo. 2 floats per pixel, 5 with vertex colours.
-template <Albedo A>
-struct TexturedUnlitShader : TexturedShaderBase {
+template <Albedo A, raster::TextureFilter F>
+struct TexturedUnlitShader : TexturedShaderBase<F> {
+    using Base = TexturedShaderBase<F>;
+    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
+        Base::towards_eye, Base::uv;
     struct Plain { glm::vec2 uv; };
     struct Colored { glm::vec2 uv; glm::vec3 color; };
     using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
-        if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), albedo<A>(i)}};
+        if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), this->template albedo<A>(i)}};
         else return {pos_clip(pos_view(i)), {uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
-        const glm::vec3 texel = binding.sample(in.uv, d.ddx.uv, d.ddy.uv);
-        if constexpr (kVertexColored<A>) return texel * in.color;
-        else return texel * base_color;
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
+        const glm::vec3 t = texel(in.uv, d.ddx.uv, d.ddy.uv);
+        if constexpr (kVertexColored<A>) return t * in.color;
+        else return t * base_color;
     }
 };
 
 // Gouraud as the handout writes it, c = (Ka + Kd <n, uL>) texel + Ks <s, t>^es white: the lighting is evaluated per
 // vertex and carried as two colours, the factor of the albedo (vertex albedo folded in) and the specular, plus the uv:
 // 8 floats per pixel. Vertex colours cost nothing more here, so one type serves both (vertex_colors picks).
-struct TexturedGouraudShader : TexturedShaderBase {
+template <raster::TextureFilter F>
+struct TexturedGouraudShader : TexturedShaderBase<F> {
+    using Base = TexturedShaderBase<F>;
+    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
+        Base::towards_eye, Base::uv;
     struct Varyings { glm::vec3 albedo_scale, specular; glm::vec2 uv; };
     LightingUniforms lighting;
     bool vertex_colors = false;
@@ -67,16 +81,20 @@ struct TexturedGouraudShader : TexturedShaderBase {
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
         const SplitLighting l = phong_split(towards_eye(normal_view(i), p), p, lighting);
-        const glm::vec3 a = vertex_colors ? albedo<Albedo::VertexColor>(i) : base_color;
+        const glm::vec3 a = vertex_colors ? this->template albedo<Albedo::VertexColor>(i) : base_color;
         return {pos_clip(p), {l.albedo_scale * a, l.specular, uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d) const {
-        return in.albedo_scale * binding.sample(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
+        return in.albedo_scale * texel(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
     }
 };
 
 // Flat: the face's lighting (face normal at the centroid, as FlatShader) times the texel at each fragment.
-struct TexturedFlatShader : TexturedShaderBase {
+template <raster::TextureFilter F>
+struct TexturedFlatShader : TexturedShaderBase<F> {
+    using Base = TexturedShaderBase<F>;
+    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
+        Base::towards_eye, Base::uv;
     struct Varyings { glm::vec2 uv; };
     struct Face { glm::vec3 albedo_scale, specular; };
     LightingUniforms lighting;
@@ -86,21 +104,24 @@ struct TexturedFlatShader : TexturedShaderBase {
     Face face(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
         const glm::vec3 p0 = pos_view(i0), p1 = pos_view(i1), p2 = pos_view(i2);
         const glm::vec3 n = towards_eye(safe_normalize(glm::cross(p1 - p0, p2 - p0)), (p0 + p1 + p2) / 3.0f);
-        const glm::vec3 albedo_mean = vertex_colors ? (albedo<Albedo::VertexColor>(i0) + albedo<Albedo::VertexColor>(i1) +
-                                                       albedo<Albedo::VertexColor>(i2)) / 3.0f
+        const glm::vec3 albedo_mean = vertex_colors ? (this->template albedo<Albedo::VertexColor>(i0) + this->template albedo<Albedo::VertexColor>(i1) +
+                                                       this->template albedo<Albedo::VertexColor>(i2)) / 3.0f
                                                     : base_color;
         const SplitLighting l = phong_split(n, (p0 + p1 + p2) / 3.0f, lighting);
         return {l.albedo_scale * albedo_mean, l.specular};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const Face& face,
-                       const raster::Derivatives<Varyings>& d) const {
-        return face.albedo_scale * binding.sample(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
+                       const raster::Derivatives<Varyings>& d = {}) const {
+        return face.albedo_scale * texel(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
     }
 };
 
 // Phong / Blinn-Phong per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
-template <Albedo A, Specular M>
-struct TexturedPhongShader : TexturedShaderBase {
+template <Albedo A, Specular M, raster::TextureFilter F>
+struct TexturedPhongShader : TexturedShaderBase<F> {
+    using Base = TexturedShaderBase<F>;
+    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
+        Base::towards_eye, Base::uv;
     struct Plain { glm::vec3 normal_view, pos_view; glm::vec2 uv; };
     struct Colored { glm::vec3 normal_view, pos_view; glm::vec2 uv; glm::vec3 color; };
     using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
@@ -108,12 +129,12 @@ struct TexturedPhongShader : TexturedShaderBase {
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
-        if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), albedo<A>(i)}};
+        if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), this->template albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p, uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d) const {
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
         const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
-        glm::vec3 color = binding.sample(in.uv, d.ddx.uv, d.ddy.uv);
+        glm::vec3 color = texel(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color *= in.color;
         else color *= base_color;
         if constexpr (M == Specular::Blinn) return blinn_phong(n, in.pos_view, color, lighting);
