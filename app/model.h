@@ -7,6 +7,7 @@
 #include "raster/image.h"
 #include "raster/texture.h"
 
+#include <glm/mat2x2.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -60,6 +61,11 @@ struct Material {
     float uv_rotation = 0.0f;
 
     bool has_uv_transform() const { return uv_offset != glm::vec2(0.0f) || uv_scale != glm::vec2(1.0f) || uv_rotation != 0.0f; }
+    // The linear part of transform_uv, R(rotation) diag(scale) (glm is column-major).
+    glm::mat2 uv_matrix() const {
+        const float c = std::cos(uv_rotation), s = std::sin(uv_rotation);
+        return glm::mat2(c * uv_scale.x, s * uv_scale.x, -s * uv_scale.y, c * uv_scale.y);
+    }
     glm::vec2 transform_uv(glm::vec2 uv) const {
         const glm::vec2 s = uv_scale * uv;
         const float c = std::cos(uv_rotation), n = std::sin(uv_rotation);
@@ -97,6 +103,26 @@ struct Model {
     std::vector<CameraDesc> cameras;
     std::vector<LightDesc> lights;
     std::vector<std::string> warnings;
+
+    // The mesh's material, or null for the default (white, one-sided, untextured).
+    const Material* material_of(const Mesh& mesh) const {
+        return mesh.material >= 0 && mesh.material < static_cast<int>(materials.size()) ? &materials[static_cast<std::size_t>(mesh.material)]
+                                                                                       : nullptr;
+    }
+    raster::Color base_color_of(const Mesh& mesh) const {
+        const Material* m = material_of(mesh);
+        return m ? m->base_color : raster::Color(1.0f);
+    }
+    bool double_sided(const Mesh& mesh) const {
+        const Material* m = material_of(mesh);
+        return m && m->double_sided;
+    }
+    // The material when it maps a base colour texture and the mesh has uvs to map it with; null otherwise.
+    const Material* textured_material(const Mesh& mesh) const {
+        const Material* m = material_of(mesh);
+        if (!m || mesh.uvs.size() != mesh.positions.size()) return nullptr;
+        return m->base_color_texture >= 0 && m->base_color_texture < static_cast<int>(textures.size()) ? m : nullptr;
+    }
 };
 
 }  // namespace app

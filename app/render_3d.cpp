@@ -63,21 +63,6 @@ raster::DrawStats draw_shaded(const MeshContext& m, const RenderSettings& settin
     return draw_mesh(make_shader<PhongShader<A, Specular::Phong>>(m), m.mesh, state, frame);
 }
 
-glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
-    if (mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()))
-        return scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color;
-    return glm::vec3(1.0f);
-}
-
-// The material of a mesh that has a base colour texture and uvs to map it with; null otherwise.
-const Material* textured_material(const Scene& scene, const Mesh& mesh) {
-    if (mesh.uvs.size() != mesh.positions.size() || mesh.material < 0 || mesh.material >= static_cast<int>(scene.model.materials.size()))
-        return nullptr;
-    const Material& m = scene.model.materials[static_cast<std::size_t>(mesh.material)];
-    if (m.base_color_texture < 0 || m.base_color_texture >= static_cast<int>(scene.model.textures.size())) return nullptr;
-    return &m;
-}
-
 // `keep` holds the cached texture for the draw, so that the cache may drop it meanwhile.
 shaders::TextureBinding bind_texture(const Scene& scene, const Material& m, const RenderSettings& settings, TextureCache& cache,
                                      std::shared_ptr<const raster::Texture2D>& keep) {
@@ -87,9 +72,7 @@ shaders::TextureBinding bind_texture(const Scene& scene, const Material& m, cons
     b.texture = keep.get();
     b.sampler = m.sampler();
     if (settings.override_filter) b.sampler.filter = settings.filter;
-    // uv' = offset + R(rotation) diag(scale) uv, as Material::transform_uv; glm matrices are column-major.
-    const float c = std::cos(m.uv_rotation), s = std::sin(m.uv_rotation);
-    b.uv_matrix = glm::mat2(c * m.uv_scale.x, s * m.uv_scale.x, -s * m.uv_scale.y, c * m.uv_scale.y);
+    b.uv_matrix = m.uv_matrix();  // uv' = offset + R(rotation) diag(scale) uv, as Material::transform_uv
     b.uv_offset = m.uv_offset;
     return b;
 }
@@ -164,13 +147,12 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
                                  settings.view == ViewMode::ShadedWireframe;
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty()))
-            total += draw_lines_and_points(mesh, view, projection, material_color(scene, mesh), state, frame);
+            total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, frame);
         if (mesh.triangles.empty()) continue;
         // A double-sided material (glTF doubleSided) shows its back faces too.
-        const bool double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&
-                                  scene.model.materials[static_cast<std::size_t>(mesh.material)].double_sided;
+        const bool double_sided = scene.model.double_sided(mesh);
         state.cull = double_sided ? raster::Cull::None : cull;
-        const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), material_color(scene, mesh), lighting,
+        const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), scene.model.base_color_of(mesh), lighting,
                             double_sided};
         const bool has_colors = mesh.colors.size() == mesh.positions.size();
         switch (settings.view) {
@@ -192,7 +174,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
                 break;
             }
             default:
-                if (const Material* material = textured_material(scene, mesh)) {
+                if (const Material* material = scene.model.textured_material(mesh)) {
                     std::shared_ptr<const raster::Texture2D> keep;
                     const TexturedDraw d{mesh, m.transforms, m.base_color, lighting, bind_texture(scene, *material, settings, *cache, keep),
                                          double_sided};

@@ -44,42 +44,53 @@ inline float specular_power(float s, float es) {
     return exponent < -126.0f ? 0.0f : std::exp2(exponent);
 }
 
+enum class Specular { Phong, Blinn };
+
+// The three weighted terms at a point: Ka, Kd <n, uL> and Ks <s, t>^es (Blinn: Ks <n, h>^es), each times its mask.
 // n must be unit length; pos_view is the shaded point in view space.
+struct WeightedTerms {
+    float ambient, diffuse, specular;
+};
+
+template <Specular M>
+WeightedTerms lighting_terms(const glm::vec3& n, const glm::vec3& pos_view, const LightingUniforms& u) {
+    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
+    const glm::vec3 to_eye = glm::normalize(-pos_view);
+    float specular_base;
+    if constexpr (M == Specular::Blinn) {
+        specular_base = clamped_dot(n, glm::normalize(to_light + to_eye));
+    } else {
+        const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
+        specular_base = clamped_dot(mirrored, to_eye);
+    }
+    return {u.terms.ambient * u.material.ka, u.terms.diffuse * u.material.kd * clamped_dot(n, to_light),
+            u.terms.specular * u.material.ks * specular_power(specular_base, u.material.shininess)};
+}
+
+// c = Ka c + Kd <n, uL> light c + Ks <s, t>^es light.
+template <Specular M = Specular::Phong>
+glm::vec3 lit(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
+    const WeightedTerms t = lighting_terms<M>(n, pos_view, u);
+    return t.ambient * albedo + t.diffuse * u.light.color * albedo + t.specular * u.light.color;
+}
+
 inline glm::vec3 phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
-    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
-    const glm::vec3 to_eye = glm::normalize(-pos_view);
-    const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
-    const float ambient = u.terms.ambient * u.material.ka;
-    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(mirrored, to_eye), u.material.shininess);
-    return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
+    return lit<Specular::Phong>(n, pos_view, albedo, u);
 }
-
 inline glm::vec3 blinn_phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
-    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
-    const glm::vec3 to_eye = glm::normalize(-pos_view);
-    const glm::vec3 halfway = glm::normalize(to_light + to_eye);
-    const float ambient = u.terms.ambient * u.material.ka;
-    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(n, halfway), u.material.shininess);
-    return ambient * albedo + diffuse * u.light.color * albedo + specular * u.light.color;
+    return lit<Specular::Blinn>(n, pos_view, albedo, u);
 }
 
-// The same two models split for a texture that is fetched later (textured Gouraud and flat shading): the colour is
-// albedo_scale * albedo + specular, term for term what phong() / blinn_phong() return.
+// The same model split for a texture that is fetched later (textured Gouraud and flat shading): the colour is
+// albedo_scale * albedo + specular.
 struct SplitLighting {
     glm::vec3 albedo_scale;  // (Ka + Kd <n, uL> light) per channel
     glm::vec3 specular;      // Ks <s, t>^es light
 };
 
 inline SplitLighting phong_split(const glm::vec3& n, const glm::vec3& pos_view, const LightingUniforms& u) {
-    const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);
-    const glm::vec3 to_eye = glm::normalize(-pos_view);
-    const glm::vec3 mirrored = 2.0f * glm::dot(n, to_light) * n - to_light;
-    const float ambient = u.terms.ambient * u.material.ka;
-    const float diffuse = u.terms.diffuse * u.material.kd * clamped_dot(n, to_light);
-    const float specular = u.terms.specular * u.material.ks * specular_power(clamped_dot(mirrored, to_eye), u.material.shininess);
-    return {ambient + diffuse * u.light.color, specular * u.light.color};
+    const WeightedTerms t = lighting_terms<Specular::Phong>(n, pos_view, u);
+    return {t.ambient + t.diffuse * u.light.color, t.specular * u.light.color};
 }
 
 // A zero vector (a degenerate normal) stays zero instead of becoming NaN.

@@ -6,8 +6,6 @@
 
 namespace shaders {
 
-enum class Specular { Phong, Blinn };
-
 template <Albedo A, Specular M>
 struct PhongShader : MeshShaderBase {
     struct Plain { glm::vec3 normal_view, pos_view; };
@@ -24,8 +22,7 @@ struct PhongShader : MeshShaderBase {
         const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
         glm::vec3 color = base_color;
         if constexpr (A == Albedo::VertexColor) color = in.color;
-        if constexpr (M == Specular::Blinn) return blinn_phong(n, in.pos_view, color, lighting);
-        else return phong(n, in.pos_view, color, lighting);
+        return lit<M>(n, in.pos_view, color, lighting);
     }
 };
 

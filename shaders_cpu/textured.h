@@ -137,8 +137,7 @@ struct TexturedPhongShader : TexturedShaderBase<F> {
         glm::vec3 color = texel(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color *= in.color;
         else color *= base_color;
-        if constexpr (M == Specular::Blinn) return blinn_phong(n, in.pos_view, color, lighting);
-        else return phong(n, in.pos_view, color, lighting);
+        return lit<M>(n, in.pos_view, color, lighting);
     }
 };
 

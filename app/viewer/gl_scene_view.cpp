@@ -243,20 +243,6 @@ std::vector<glm::vec3> area_weighted_normals(const Mesh& mesh) {
     return normals;
 }
 
-// As render_3d: the material's colour, and the material when the CPU maps a texture on this mesh.
-glm::vec3 material_color(const Scene& scene, const Mesh& mesh) {
-    if (mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()))
-        return scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color;
-    return glm::vec3(1.0f);
-}
-const Material* textured_material(const Scene& scene, const Mesh& mesh) {
-    if (mesh.uvs.size() != mesh.positions.size() || mesh.material < 0 || mesh.material >= static_cast<int>(scene.model.materials.size()))
-        return nullptr;
-    const Material& m = scene.model.materials[static_cast<std::size_t>(mesh.material)];
-    if (m.base_color_texture < 0 || m.base_color_texture >= static_cast<int>(scene.model.textures.size())) return nullptr;
-    return &m;
-}
-
 GLint gl_wrap(Wrap wrap) {
     switch (wrap) {
         case Wrap::Repeat: return GL_REPEAT;
@@ -333,15 +319,13 @@ void GlSceneView::upload_scene(const Scene& scene) {
         if (mesh.triangles.empty()) continue;
         auto gpu = std::make_unique<GpuMesh>();
         gpu->world_from_model = mesh.world_from_model;
-        gpu->base_color = material_color(scene, mesh);
-        gpu->double_sided = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size()) &&
-                            scene.model.materials[static_cast<std::size_t>(mesh.material)].double_sided;
-        if (const Material* m = textured_material(scene, mesh)) {
+        // As render_3d: the material's colour and sidedness, and its texture where the CPU maps one.
+        gpu->base_color = scene.model.base_color_of(mesh);
+        gpu->double_sided = scene.model.double_sided(mesh);
+        if (const Material* m = scene.model.textured_material(mesh)) {
             gpu->texture = m->base_color_texture;
             gpu->sampler = m->sampler();
-            // uv' = offset + R(rotation) diag(scale) uv, as render_3d's bind_texture.
-            const float c = std::cos(m->uv_rotation), s = std::sin(m->uv_rotation);
-            gpu->uv_matrix = glm::mat2(c * m->uv_scale.x, s * m->uv_scale.x, -s * m->uv_scale.y, c * m->uv_scale.y);
+            gpu->uv_matrix = m->uv_matrix();
             gpu->uv_offset = m->uv_offset;
         }
         const std::size_t n = mesh.positions.size();

@@ -52,9 +52,7 @@ std::optional<PickedTriangle> pick_3d_triangle(const Scene& scene, const CameraS
             window[i] = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, z * inv_w * 0.5 + 0.5};
             usable[i] = true;
         }
-        const glm::vec3 base = mesh.material >= 0 && mesh.material < static_cast<int>(scene.model.materials.size())
-                                   ? scene.model.materials[static_cast<std::size_t>(mesh.material)].base_color
-                                   : glm::vec3(1.0f);
+        const glm::vec3 base = scene.model.base_color_of(mesh);
         const bool colored = mesh.colors.size() == mesh.positions.size();
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
             const glm::uvec3 tri = mesh.triangles[t];
