@@ -30,6 +30,11 @@ raster::Rgba8 diff_color(int d) {
     return {mix(0), mix(1), mix(2), 255};
 }
 
+void overdraw_heat(const raster::Image<raster::Rgba8>& counts, raster::Image<raster::Rgba8>& heat) {
+    heat.resize(counts.width(), counts.height());
+    for (std::size_t i = 0; i < counts.size(); ++i) heat.data()[i] = diff_color(std::min(255, 32 * counts.data()[i].r));
+}
+
 FrameDiff compare_frames(const raster::Image<raster::Rgba8>& cpu, const raster::Image<raster::Rgba8>& gl,
                          const raster::Image<float>* cpu_depth, const raster::Image<float>* gl_depth,
                          raster::Image<raster::Rgba8>* heatmap) {

@@ -30,4 +30,8 @@ FrameDiff compare_frames(const raster::Image<raster::Rgba8>& cpu, const raster::
 // yellow (64) and red (255), on a log scale so that rounding noise and real errors are told apart at a glance.
 raster::Rgba8 diff_color(int max_channel_difference);
 
+// The overdraw view as the viewer shows it: its red channel counts fragments (1 to 4 would look black), so each count
+// gets a colour of the same ramp, count x 32: 1 green, 2 yellow, 4 orange, 8 and more red. 0 stays black.
+void overdraw_heat(const raster::Image<raster::Rgba8>& counts, raster::Image<raster::Rgba8>& heat);
+
 }  // namespace app::viewer

@@ -181,6 +181,8 @@ bool view_panel(RenderSettings& settings, DisplaySettings& display) {
     changed |= enum_radio("overdraw", settings.view, ViewMode::Overdraw);
     if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe)
         changed |= ImGui::ColorEdit3("wire colour", &settings.wireframe_color.r);
+    if (settings.view == ViewMode::Overdraw)
+        ImGui::TextDisabled("fragments per pixel: green 1, yellow 2, orange 4, red 8+\n(a saved frame keeps the count in red)");
     if (settings.view == ViewMode::Depth) {
         ImGui::TextUnformatted("depth as");
         ImGui::SameLine();

@@ -216,6 +216,7 @@ private:
     GlSceneView gl_view_;
     GlCompareReport gl_report_;
     raster::Image<raster::Rgba8> heatmap_;
+    raster::Image<raster::Rgba8> overdraw_heat_;  // the overdraw view's counts in colour, for the screen only
     std::uint64_t scene_generation_ = 0;     // bumped on every load: the GL view re-uploads its meshes
     bool dirty_ = true;                       // something the frame depends on changed since it was rendered
     bool last_canvas_ = false;
@@ -485,6 +486,10 @@ void Viewer::render(bool canvas) {
             gl_report_.error = std::string("no OpenGL view: ") + e.what();
             if (!options_.quiet) std::fprintf(stderr, "rendu: %s\n", gl_report_.error.c_str());
         }
+    }
+    if (settings_.view == ViewMode::Overdraw && shown != &heatmap_) {
+        overdraw_heat(*shown, overdraw_heat_);
+        shown = &overdraw_heat_;
     }
     presenter_.upload(*shown);
     report_.upload_ms = presenter_.upload_ms();

@@ -295,4 +295,18 @@ TEST(FrameDiff, CountsDifferencesAndComputesPsnr) {
     EXPECT_FALSE(compare_frames(cpu, raster::Image<raster::Rgba8>(2, 2), nullptr, nullptr, nullptr).valid);
 }
 
+TEST(OverdrawHeat, EachCountGetsItsOwnColourAndZeroStaysBlack) {
+    raster::Image<raster::Rgba8> counts(5, 1), heat;
+    const std::uint8_t c[] = {0, 1, 2, 4, 200};
+    for (int x = 0; x < 5; ++x) counts(x, 0) = {c[x], 0, 0, 255};
+    overdraw_heat(counts, heat);
+    ASSERT_EQ(heat.width(), 5);
+    EXPECT_EQ(heat(0, 0), (raster::Rgba8{0, 0, 0, 255}));
+    for (int x = 1; x < 5; ++x) {
+        EXPECT_EQ(heat(x, 0), diff_color(std::min(255, 32 * c[x])));
+        EXPECT_NE(heat(x, 0), heat(x - 1, 0));
+    }
+    EXPECT_EQ(heat(4, 0), (raster::Rgba8{255, 0, 0, 255}));
+}
+
 }  // namespace
