@@ -24,6 +24,7 @@ if ((run)); then
   # Tests stay configured because bench_vs_llvmpipe links tests/glref's library; only the benchmarks are built.
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_VIEWER=OFF -DRENDU_TESTS=ON -DRENDU_BENCH=ON >/dev/null
   targets=(bench_pipeline)
+  ninja -C "$build" error_vs_time
   if ninja -C "$build" -t targets all | grep -q '^bench_vs_llvmpipe:'; then targets+=(bench_vs_llvmpipe); fi
   ninja -C "$build" "${targets[@]}"
 
@@ -44,6 +45,10 @@ if ((run)); then
       --benchmark_display_aggregates_only=true \
       --benchmark_out="$out/$target.json" --benchmark_out_format=json "$@"
   done
+  echo "== error_vs_time" >&2
+  frames=15
+  ((repetitions == 1)) && frames=3
+  "$build/bench/error_vs_time" --frames "$frames" >"$out/error_vs_time.md"
   echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$out/run.txt"
 fi
 
@@ -108,4 +113,8 @@ if vs:
         same = "yes" if b["px_rendu"] == b["px_llvmpipe"] else f"no ({b['px_rendu']:.0f} vs {b['px_llvmpipe']:.0f})"
         print(f"| {scene} | {size} | {shading} | {b['triangles']:.0f} | {b['rendu_ms']:.2f} | {b['llvmpipe_ms']:.2f} | "
               f"{b['ratio']:.2f} | {same} |")
+error_tables = os.path.join(out, "error_vs_time.md")
+if os.path.exists(error_tables):
+    print("\n### Image error against run time (error_vs_time)")
+    print(open(error_tables).read().rstrip())
 EOF
