@@ -600,3 +600,75 @@ TEST(Watertight, RandomViewsOfTheCubeAndTorusGiveEvenOverdraw) {
     app::apply_rotation(torus, {1, 0, 0}, 0.7f);
     expect_even_overdraw(torus, 2.5f, 7);
 }
+
+// [SECTION] Extreme cameras
+
+namespace {
+
+struct Rendered {
+    app::Rgb8Image image;
+    app::FrameStats stats;
+};
+
+Rendered render_with(app::CameraSettings camera) {
+    app::Scene scene = app::default_scene();
+    scene.width = 320;
+    scene.height = 180;
+    raster::Framebuffer frame;
+    Rendered r;
+    r.stats = app::render_frame(scene, camera, scene.settings, frame);
+    r.image = app::to_rgb8(frame.color);
+    return r;
+}
+
+double fraction_off(const app::Rgb8Image& a, const app::Rgb8Image& b) {
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        int d = 0;
+        for (std::size_t c = 0; c < 3; ++c) d = std::max(d, std::abs(int{a.rgb[i + c]} - int{b.rgb[i + c]}));
+        off += d > 1;
+    }
+    return static_cast<double>(off) / static_cast<double>(a.rgb.size() / 3);
+}
+
+}  // namespace
+
+// Stiff depth ranges, extreme fields of view and distances, straight up and down: every triangle is still accounted
+// for, nothing crashes, and a near plane 10^5 times closer with a far plane at 10^30 (a depth range of 10^36, where
+// float window depth keeps only a few steps between the objects) still draws nearly the same picture.
+TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
+    const app::CameraSettings base = app::default_scene().camera;
+    const Rendered reference = render_with(base);
+    // Each triangle is drawn, culled or dropped by the clipper, and the dropped ones are among those clipped.
+    auto consistent = [](const app::FrameStats& s) {
+        ASSERT_LE(s.triangles_drawn + s.triangles_culled, s.triangles_in);
+        EXPECT_LE(s.triangles_in - s.triangles_drawn - s.triangles_culled, s.triangles_clipped);
+    };
+    app::CameraSettings stiff = base;
+    stiff.near_plane = 1e-6f;
+    stiff.far_plane = 1e30f;
+    const Rendered s = render_with(stiff);
+    consistent(s.stats);
+    EXPECT_LT(fraction_off(reference.image, s.image), 0.01);
+
+    for (float fov : {0.01f, 179.0f}) {
+        app::CameraSettings c = base;
+        c.fov_deg = fov;
+        consistent(render_with(c).stats);
+    }
+    app::CameraSettings far_away = base;
+    far_away.distance = 1e6f;
+    far_away.far_plane = 1e9f;
+    EXPECT_EQ(render_with(far_away).stats.fragments_shaded, 0u);  // the scene is far below a pixel there
+    for (float elevation : {-90.0f, 90.0f}) {
+        app::CameraSettings pole = base;
+        pole.elevation_deg = elevation;
+        EXPECT_GT(render_with(pole).stats.fragments_shaded, 1000u);
+    }
+    for (float height : {1e-6f, 1e6f}) {
+        app::CameraSettings ortho = base;
+        ortho.perspective = false;
+        ortho.ortho_height = height;
+        consistent(render_with(ortho).stats);
+    }
+}
