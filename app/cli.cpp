@@ -59,7 +59,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "Folder where a scene's relative file paths are looked up when they are not beside it (repeatable; "
                    "RENDU_DATA, a ':'-separated list, is searched after), e.g. the handout's seed data for "
                    "assets/scenes/handout_dino.json")
-        ->check(CLI::ExistingDirectory)->take_all();
+        ->check(CLI::ExistingDirectory)->take_all()->allow_extra_args(false);  // one folder per --data: SCENE may follow
     cli.add_option("--export-gltf", o.export_gltf,
                    "Write the scene's meshes, materials, camera and light as glTF 2.0 (.glb, or .gltf with embedded "
                    "buffers) with tinygltf's writer, and render nothing")

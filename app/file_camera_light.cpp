@@ -6,6 +6,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace app {
 namespace {
@@ -40,7 +41,7 @@ CameraSettings camera_from_file(const CameraDesc& c, const Model& model) {
         s.fov_deg = std::clamp(glm::degrees(c.yfov), 0.01f, 179.0f);
         s.far_plane = c.zfar > c.znear ? c.zfar : c.znear * 1e6f;
     } else {
-        s.ortho_height = 2.0f * c.ymag;
+        s.ortho_height = 2.0f * std::abs(c.ymag);  // a negative ymag (the spec's SHOULD NOT) would turn the view over
         s.far_plane = std::max(c.zfar, c.znear * 1.001f);
     }
     return s;

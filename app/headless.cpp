@@ -112,7 +112,7 @@ std::vector<std::string> run_headless(const Options& options) {
         if (show_progress) std::fprintf(stderr, "\rrendu: frame %d/%d", i + 1, options.frames);
     }
     if (show_progress) std::fprintf(stderr, "\n");
-    if (options.render.stats) {
+    if (options.render.stats || scene.print_stats) {
         std::vector<double> sorted = frame_ms;
         std::sort(sorted.begin(), sorted.end());
         std::printf("{\"frames\": %d, \"width\": %d, \"height\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"triangles_in\": %llu, "

@@ -49,9 +49,6 @@ struct CameraSettings {
 // interpolates in screen space (affine), as the handout does. Either can be forced.
 enum class Interpolation { RasterizersOwn, PerspectiveCorrect, Affine };
 
-struct RenderSettings;
-bool perspective_correct(const RenderSettings& settings);
-
 struct RenderSettings {
     Shading shading = Shading::Phong;
     ViewMode view = ViewMode::Shaded;

@@ -48,6 +48,7 @@ struct Scene {
     Model model;                    // 3D content; empty for a 2D scene
     CameraSettings camera;
     RenderSettings settings;
+    bool print_stats = false;       // scene key "stats" (--stats): one JSON line of frame statistics after headless frames
     // The model's textures with their mip chains, built on first use; copies of the scene share it.
     std::shared_ptr<TextureCache> textures = std::make_shared<TextureCache>();
 

@@ -266,6 +266,7 @@ void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
         s.override_filter = true;
     }
     if (root.has("srgb")) s.srgb = root.at("srgb").boolean();
+    if (root.has("stats")) scene.print_stats = root.at("stats").boolean();
 }
 
 }  // namespace app

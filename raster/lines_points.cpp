@@ -2,6 +2,7 @@
 
 #include "raster/bresenham.h"
 #include "raster/line_interpolation.h"
+#include "raster/triangle_setup.h"
 
 #include <algorithm>
 #include <array>
@@ -22,13 +23,13 @@ struct WindowPoint {
     float depth;
 };
 
-// The pixel that holds a clipped point, as the half-space rasterizer maps it (y down, NDC +1 on the far edge, which
-// belongs to the last pixel).
+// The pixel that holds a clipped point, as the half-space rasterizer maps and snaps a vertex (y down, 8 sub-pixel
+// bits, the pixel a wireframe edge starts from); NDC +1 on the far edge belongs to the last pixel.
 WindowPoint to_window(const glm::dvec4& p, int width, int height) {
     const double inv_w = 1.0 / p.w;
     const double x = (p.x * inv_w + 1.0) * 0.5 * width, y = (1.0 - p.y * inv_w) * 0.5 * height;
-    const int px = std::clamp(static_cast<int>(std::floor(x)), 0, width - 1);
-    const int py = std::clamp(static_cast<int>(std::floor(y)), 0, height - 1);
+    const int px = std::clamp(static_cast<int>(snap(x) >> kSubpixelBits), 0, width - 1);
+    const int py = std::clamp(static_cast<int>(snap(y) >> kSubpixelBits), 0, height - 1);
     return {{px, py}, static_cast<float>(p.z * inv_w * 0.5 + 0.5)};
 }
 
@@ -68,6 +69,9 @@ DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<cons
         const glm::dvec4 pa(a.clip), pb(b.clip);
         const glm::dvec4 c0 = pa + t0 * (pb - pa), c1 = pa + t1 * (pb - pa);
         if (!(c0.w > 0.0) || !(c1.w > 0.0)) continue;  // the segment only grazes the eye
+        // The colours at the visible ends (in clip space), then along the line by the handout's line weights, in
+        // screen space as its lines are: OpenGL would interpolate perspective-correctly, which differs only on lines
+        // that recede steeply.
         const Color color0 = interpolate(a.color, b.color, static_cast<float>(t0));
         const Color color1 = interpolate(a.color, b.color, static_cast<float>(t1));
         const WindowPoint w0 = to_window(c0, width, height), w1 = to_window(c1, width, height);

@@ -1,7 +1,7 @@
 // Lines and points (glTF LINES and POINTS, OBJ `l` and `p`), one pixel wide: clipped in homogeneous space (so that
 // nothing behind the eye is drawn and no coordinate overflows), then the handout's Bresenham between the pixels that
-// hold the two ends, colour and depth interpolated by its line weights; a point is the pixel that holds it. Both pass
-// the less-than depth test and write depth.
+// hold the two ends (snapped as triangle vertices are), colour and depth interpolated by its line weights in screen
+// space; a point is the pixel that holds it. Both pass the less-than depth test and write depth.
 #pragma once
 
 #include "raster/color.h"

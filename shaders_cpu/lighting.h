@@ -47,11 +47,11 @@ inline float specular_power(float s, float es) {
 enum class Specular { Phong, Blinn };
 
 // The three weighted terms at a point: Ka, Kd <n, uL> and Ks <s, t>^es (Blinn: Ks <n, h>^es), each times its mask.
-// n must be unit length; pos_view is the shaded point in view space.
 struct WeightedTerms {
     float ambient, diffuse, specular;
 };
 
+// n must be unit length (or zero); pos_view is the shaded point in view space.
 template <Specular M>
 WeightedTerms lighting_terms(const glm::vec3& n, const glm::vec3& pos_view, const LightingUniforms& u) {
     const glm::vec3 to_light = glm::normalize(u.light.position_view - pos_view);

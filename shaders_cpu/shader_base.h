@@ -23,9 +23,12 @@ struct MeshShaderBase {
     glm::vec3 normal_view(std::uint32_t i) const { return safe_normalize(transforms.normal_view_from_model * mesh.normals[i]); }
     // Per fragment: the normal reversed on a two-sided back face (glTF's rule).
     glm::vec3 facing(const glm::vec3& n, bool front_facing) const { return two_sided && !front_facing ? -n : n; }
-    // Per vertex or per face, where the rasterizer's facing is not known yet: the normal turned towards the eye.
+    // Per vertex or per face, where the rasterizer's facing is not known yet: the normal turned towards the eye. The
+    // eye ray runs from the origin through pos_view in perspective, along -Z in an orthographic view (whose clip w
+    // does not depend on z).
     glm::vec3 towards_eye(const glm::vec3& n, const glm::vec3& pos_view) const {
-        return two_sided && glm::dot(n, pos_view) > 0.0f ? -n : n;
+        const glm::vec3 ray = transforms.clip_from_view[2][3] != 0.0f ? pos_view : glm::vec3(0.0f, 0.0f, -1.0f);
+        return two_sided && glm::dot(n, ray) > 0.0f ? -n : n;
     }
     template <Albedo A>
     glm::vec3 albedo(std::uint32_t i) const {

@@ -34,7 +34,7 @@ int add_accessor(tinygltf::Model& g, const std::vector<T>& values, int component
     accessor.bufferView = static_cast<int>(g.bufferViews.size()) - 1;
     accessor.componentType = component_type;
     accessor.type = type;
-    accessor.count = values.size() * sizeof(T) / (sizeof(float) * static_cast<std::size_t>(tinygltf::GetNumComponentsInType(type)));
+    accessor.count = values.size();  // one element per value: T is the accessor's whole element type
     if constexpr (!std::is_integral_v<T>) {
         if (with_bounds) {  // POSITION needs min and max
             constexpr int n = static_cast<int>(sizeof(T) / sizeof(float));
@@ -81,27 +81,30 @@ GltfExport export_gltf(const Model& model, const CameraSettings& camera, const L
     for (const Mesh& mesh : model.meshes) {
         if (!mesh.lines.empty() || !mesh.points.empty())
             out.warnings.push_back("mesh '" + mesh.name + "': its lines and points are left out");
-        if (mesh.triangles.empty()) continue;
+        // As the pipeline reads a mesh: a stream counts only with one value per position, an index only in range.
+        const std::size_t n = mesh.positions.size();
+        std::vector<std::uint32_t> indices;
+        indices.reserve(mesh.triangles.size() * 3);
+        for (const glm::uvec3& t : mesh.triangles)
+            if (t.x < n && t.y < n && t.z < n) indices.insert(indices.end(), {t.x, t.y, t.z});
+        if (indices.empty()) continue;
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_TRIANGLES;
-        primitive.material = mesh.material;
+        primitive.material = model.material_of(mesh) ? mesh.material : -1;
         primitive.attributes["POSITION"] =
             add_accessor(g, mesh.positions, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-        if (!mesh.normals.empty())
+        if (mesh.normals.size() == n)
             primitive.attributes["NORMAL"] =
                 add_accessor(g, mesh.normals, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-        if (!mesh.colors.empty())
+        if (mesh.colors.size() == n)
             primitive.attributes["COLOR_0"] =
                 add_accessor(g, mesh.colors, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-        if (!mesh.uvs.empty()) {
+        if (mesh.uvs.size() == n) {
             std::vector<glm::vec2> flipped(mesh.uvs);
             for (glm::vec2& uv : flipped) uv.y = 1.0f - uv.y;  // rendu's v is up, glTF's down
             primitive.attributes["TEXCOORD_0"] =
                 add_accessor(g, flipped, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER);
         }
-        std::vector<std::uint32_t> indices;
-        indices.reserve(mesh.triangles.size() * 3);
-        for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
         primitive.indices = add_accessor(g, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                          TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
         tinygltf::Mesh m;

@@ -35,9 +35,14 @@ uniform float u_ka, u_kd, u_ks, u_shininess;
 uniform vec3 u_light_position_view, u_light_color;
 uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
 uniform int u_two_sided;  // a double-sided material: each side lit with the normal facing it (MeshShaderBase)
+uniform mat4 u_clip_from_view;
 
-// MeshShaderBase::towards_eye: per vertex or face, where the facing is not known, the normal turned to the eye.
-vec3 towards_eye(vec3 n, vec3 pos_view) { return u_two_sided != 0 && dot(n, pos_view) > 0.0 ? -n : n; }
+// MeshShaderBase::towards_eye: per vertex or face, where the facing is not known, the normal turned to the eye, whose
+// ray runs from the origin (perspective) or along -Z (orthographic: clip w does not depend on z).
+vec3 towards_eye(vec3 n, vec3 pos_view) {
+    vec3 ray = u_clip_from_view[2][3] != 0.0 ? pos_view : vec3(0.0, 0.0, -1.0);
+    return u_two_sided != 0 && dot(n, ray) > 0.0 ? -n : n;
+}
 
 // shaders_cpu/lighting.h: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the
 // origin; the light colour scales the diffuse and specular terms, not the ambient one.
@@ -50,7 +55,8 @@ void handout_terms(vec3 n, vec3 pos_view, out float diffuse, out float specular)
 #else
     float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
 #endif
-    specular = pow(specular_base, u_shininess);
+    // shaders_cpu's specular_power: GLSL leaves pow(0, es) undefined.
+    specular = specular_base > 0.0 ? pow(specular_base, u_shininess) : (u_shininess > 0.0 ? 0.0 : 1.0);
 }
 
 vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
@@ -86,7 +92,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_color;
 layout(location = 3) in vec2 a_uv;
-uniform mat4 u_clip_from_view, u_view_from_model;
+uniform mat4 u_view_from_model;
 uniform mat3 u_normal_view_from_model;
 uniform vec3 u_base_color;
 uniform mat2 u_uv_matrix;  // the material's texture transform, as TextureBinding::transform

@@ -97,7 +97,10 @@ TEST(FileCamera, CamerasGltfOrthographicCoversTheAnalyticRectangle) {
     };
     int top = -1, bottom = -1;
     for (int y = 0; y < 200; ++y)
-        if (row_width(y) > 0) (top < 0 ? top : bottom) = y, bottom = y;
+        if (row_width(y) > 0) {
+            if (top < 0) top = y;
+            bottom = y;
+        }
     ASSERT_GT(bottom, top + 10);
     EXPECT_LT(row_width(top + 2), row_width(bottom - 2));
 }

@@ -62,7 +62,8 @@ vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
 #else
     float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
 #endif
-    float specular = pow(specular_base, u_shininess);
+    // shaders_cpu's specular_power: GLSL leaves pow(0, es) undefined.
+    float specular = specular_base > 0.0 ? pow(specular_base, u_shininess) : (u_shininess > 0.0 ? 0.0 : 1.0);
     return u_terms.x * u_ka * albedo + u_terms.y * u_kd * diffuse * u_light_color * albedo
          + u_terms.z * u_ks * specular * u_light_color;
 }

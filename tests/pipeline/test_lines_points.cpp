@@ -73,7 +73,7 @@ TEST(Lines, CrossingTheEyePlaneDrawOnlyTheVisiblePart) {
     raster::Framebuffer extreme = frame(40, 40);
     const std::vector<ColoredClipVertex> huge = {{{-3e38f, 0.0f, 0.0f, 1.0f}, {1, 1, 1}}, {{3e38f, 0.0f, 0.0f, 1.0f}, {1, 1, 1}}};
     raster::draw_lines(huge, std::vector<glm::uvec2>{{0, 1}}, true, extreme);
-    for (const auto& [x, y] : lit(extreme)) EXPECT_EQ(y, 20);
+    for (const auto& [x, y] : lit(extreme)) EXPECT_EQ(y, 20);  // (possibly none: the ends may round to one point)
 }
 
 TEST(Lines, TheDepthTestHidesWhatIsBehind) {

@@ -124,6 +124,16 @@ TEST(Shaders, EachShadingsStagesGiveTheFormula) {
     EXPECT_NEAR(glm::length(phong.fragment(v, back) - reversed), 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(phong.fragment(v, front) - phong_want), 0.0f, 1e-6f);
 
+    // A zero normal (degenerate input) stays zero, not NaN: no diffuse, and the mirror of the light is -uL, which the
+    // headlight puts opposite the eye: the ambient term alone.
+    const shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings zero{{0, 0, 0}, {0.2f, 0.1f, -2.5f}};
+    EXPECT_EQ(phong.fragment(zero, front), 0.2f * phong.base_color);
+    shaders::GouraudShader<shaders::Albedo::Uniform> gouraud_zero;
+    setup(gouraud_zero);
+    const std::vector<glm::vec3> zero_normals(3, glm::vec3(0.0f));
+    gouraud_zero.mesh.normals = zero_normals;
+    EXPECT_EQ(gouraud_zero.vertex(0).varyings.color, 0.2f * gouraud_zero.base_color);
+
     // Textured: a 1 x 1 texture of (0.2, 0.4, 0.6) at every uv.
     raster::Image<raster::Rgba8> texels(1, 1);
     texels(0, 0) = raster::Rgba8{51, 102, 153, 255};

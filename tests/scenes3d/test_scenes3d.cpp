@@ -651,11 +651,17 @@ TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
     consistent(s.stats);
     EXPECT_LT(fraction_off(reference.image, s.image), 0.01);
 
-    for (float fov : {0.01f, 179.0f}) {
-        app::CameraSettings c = base;
-        c.fov_deg = fov;
-        consistent(render_with(c).stats);
-    }
+    // A 0.01 degree view at the target sees the torus's tube fill the frame; at 179 degrees the scene is a speck in
+    // the middle, still drawn.
+    app::CameraSettings narrow = base, wide = base;
+    narrow.fov_deg = 0.01f;
+    wide.fov_deg = 179.0f;
+    const Rendered n = render_with(narrow), w = render_with(wide);
+    consistent(n.stats);
+    consistent(w.stats);
+    EXPECT_EQ(n.stats.fragments_shaded, 320u * 180u);
+    EXPECT_GT(w.stats.fragments_shaded, 0u);
+    EXPECT_LT(w.stats.fragments_shaded, 100u);
     app::CameraSettings far_away = base;
     far_away.distance = 1e6f;
     far_away.far_plane = 1e9f;
@@ -665,10 +671,14 @@ TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
         pole.elevation_deg = elevation;
         EXPECT_GT(render_with(pole).stats.fragments_shaded, 1000u);
     }
-    for (float height : {1e-6f, 1e6f}) {
-        app::CameraSettings ortho = base;
-        ortho.perspective = false;
-        ortho.ortho_height = height;
-        consistent(render_with(ortho).stats);
-    }
+    // Orthographic, 10^-6 high: the frame is inside what covers the target; 10^6 high: the scene is below a pixel.
+    app::CameraSettings tiny = base, huge = base;
+    tiny.perspective = huge.perspective = false;
+    tiny.ortho_height = 1e-6f;
+    huge.ortho_height = 1e6f;
+    const Rendered t = render_with(tiny), h = render_with(huge);
+    consistent(t.stats);
+    consistent(h.stats);
+    EXPECT_EQ(t.stats.fragments_shaded, 320u * 180u);
+    EXPECT_LE(h.stats.fragments_shaded, 4u);
 }

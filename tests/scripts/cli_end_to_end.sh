@@ -64,6 +64,20 @@ grep -q -- "--shading: 'glossy' is not one of blinn|flat|gouraud|phong|unlit" ba
 "$rendu" -q --export-gltf exported.glb >/dev/null 2>export.err || fail "--export-gltf exported.glb failed: $(cat export.err)"
 [ "$(head -c 4 exported.glb)" = glTF ] || fail "exported.glb is not a binary glTF"
 
+# --stats, or the scene key "stats": one JSON line on stdout after the frames, with every counter.
+printf '{"size": [48, 32], "meshes": [{"builtin": "sphere"}], "camera": {"orbit": [0, 0, 4]}}\n' >sphere.json
+printf '{"size": [48, 32], "meshes": [{"builtin": "sphere"}], "camera": {"orbit": [0, 0, 4]}, "stats": true}\n' >sphere_stats.json
+"$rendu" -q --frames 2 --out stats_frames sphere.json --stats >stats.out 2>stats.err || fail "--stats failed: $(cat stats.err)"
+"$rendu" -q --frames 2 --out stats_frames2 sphere_stats.json >stats_key.out 2>&1 || fail "\"stats\": true failed"
+for out in stats.out stats_key.out; do
+  [ "$(lines $out)" = 1 ] || fail "$out: expected one line, got $(cat $out)"
+  for key in frames width height ms_median ms_min triangles_in triangles_clipped triangles_culled triangles_drawn fragments_shaded; do
+    grep -q "\"$key\": [0-9.]*" $out || fail "$out has no $key: $(cat $out)"
+  done
+  grep -q '"frames": 2, "width": 48, "height": 32' $out || fail "$out: $(cat $out)"
+  grep -q '"triangles_in": 3968' $out || fail "$out: the built-in sphere has 3968 triangles: $(cat $out)"
+done
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?
