@@ -78,6 +78,17 @@ for out in stats.out stats_key.out; do
   grep -q '"triangles_in": 3968' $out || fail "$out: the built-in sphere has 3968 triangles: $(cat $out)"
 done
 
+# --data: a scene's relative file is looked up there when it is not beside the scene; SCENE may follow the option.
+mkdir -p data_folder
+printf 'v -1 -1 -2\nv 1 -1 -2\nv 0 1 -2\nf 1 2 3\n' >data_folder/tri.obj
+printf '{"size": [16, 16], "meshes": [{"file": "tri.obj"}], "camera": {"eye": [0, 0, 0], "target": [0, 0, -1]}}\n' >needs_data.json
+"$rendu" -q --frames 1 --out with_data.png --data data_folder needs_data.json 2>data.err || fail "--data DIR SCENE failed: $(cat data.err)"
+[ -s with_data.png ] || fail "--data DIR SCENE wrote no image"
+"$rendu" -q --frames 1 --out without_data.png needs_data.json 2>no_data.err
+[ $? -eq 1 ] || fail "a scene whose file is nowhere did not exit 1"
+grep -q "needs_data.json: meshes\[0\].file: 'tri.obj' not found beside the scene" no_data.err || fail "no_data: $(cat no_data.err)"
+[ ! -e without_data.png ] || fail "a scene whose file is nowhere left an image"
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?
