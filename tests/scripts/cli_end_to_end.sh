@@ -89,6 +89,22 @@ printf '{"size": [16, 16], "meshes": [{"file": "tri.obj"}], "camera": {"eye": [0
 grep -q "needs_data.json: meshes\[0\].file: 'tri.obj' not found beside the scene" no_data.err || fail "no_data: $(cat no_data.err)"
 [ ! -e without_data.png ] || fail "a scene whose file is nowhere left an image"
 
+# A crash (here a SIGSEGV sent to a long run) writes the stack to a log file and names it on stderr, as the handout's
+# backtrace_log.txt does; the exit status is 128 + the signal.
+mkdir -p crash_tmp
+TMPDIR="$PWD/crash_tmp" "$rendu" -q --frames 5000 --out crash_frames sphere.json 2>crash.err &
+crash_pid=$!
+sleep 0.5
+kill -SEGV "$crash_pid" 2>/dev/null
+wait "$crash_pid"
+rc=$?
+[ $rc -eq 139 ] || fail "a SIGSEGV exited $rc, expected 139"
+grep -q "^rendu: crashed (Segmentation fault); stack trace in $PWD/crash_tmp/rendu-backtrace-$crash_pid.txt$" crash.err ||
+  fail "the crash message does not name the log: $(cat crash.err)"
+log="crash_tmp/rendu-backtrace-$crash_pid.txt"
+grep -q "^fatal signal: Segmentation fault" "$log" 2>/dev/null || fail "the crash log does not say the signal"
+[ "$(wc -l <"$log" 2>/dev/null || echo 0)" -ge 3 ] || fail "the crash log holds no stack: $(cat "$log" 2>/dev/null)"
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?
