@@ -40,6 +40,9 @@ inline float clamped_dot(const glm::vec3& a, const glm::vec3& b) { return std::c
 // term worth nothing.
 inline float specular_power(float s, float es) {
     if (!(s > 0.0f)) return es > 0.0f ? 0.0f : 1.0f;  // pow(0, es), pow(0, 0) = 1
+    // log2 s <= (s - 1) / ln 2: below that bound the power surely underflows, and log2 need not be called (most of a
+    // shiny surface, whose highlight is small).
+    if (es * (s - 1.0f) < -126.0f * 0.69314718f) return 0.0f;
     const float exponent = es * std::log2(s);
     return exponent < -126.0f ? 0.0f : std::exp2(exponent);
 }
