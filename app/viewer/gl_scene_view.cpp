@@ -25,10 +25,10 @@
 namespace app::viewer {
 namespace {
 
-enum Mode { kUnlit, kFlat, kGouraud, kPhong, kBlinn, kNormals, kDepth, kOverdraw };
+enum Mode { kUnlit, kFlat, kGouraud, kPhong, kBlinn, kNormals, kDepth, kOverdraw, kWire };
 
-constexpr const char* kModeDefines[] = {"SHADING_UNLIT",   "SHADING_FLAT",  "SHADING_GOURAUD", "SHADING_PHONG",
-                                        "SHADING_BLINN",   "SHADING_NORMALS", "SHADING_DEPTH", "SHADING_OVERDRAW"};
+constexpr const char* kModeDefines[] = {"SHADING_UNLIT",   "SHADING_FLAT",  "SHADING_GOURAUD", "SHADING_PHONG",  "SHADING_BLINN",
+                                        "SHADING_NORMALS", "SHADING_DEPTH", "SHADING_OVERDRAW", "SHADING_WIRE"};
 
 constexpr const char* kLightingGlsl = R"glsl(
 uniform float u_ka, u_kd, u_ks, u_shininess;
@@ -180,6 +180,7 @@ in Varyings {
 uniform vec4 u_depth_abcd;  // DepthShader: distance = (a + b z) / (c + d z) of NDC z
 uniform vec2 u_depth_range; // gray = (distance - lo) / (hi - lo)
 uniform sampler2D u_texture;  // rows uploaded bottom first, so that v = 0 is the bottom row, as on the CPU
+uniform vec3 u_wire_color;
 layout(location = 0) out vec4 o_color;
 
 void main() {
@@ -198,6 +199,8 @@ void main() {
     vec3 c = handout_lighting(n, fs_in.pos_view, texel * fs_in.color);
 #elif defined(SHADING_NORMALS)
     vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
+#elif defined(SHADING_WIRE)
+    vec3 c = u_wire_color;
 #elif defined(SHADING_OVERDRAW)
     vec3 c = vec3(1.0 / 255.0, 0.0, 0.0);  // one 8-bit step, added by the blend: red counts fragments up to 255
 #elif defined(SHADING_DEPTH)
@@ -445,8 +448,10 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     if (settings.view == ViewMode::Depth) mode = kDepth;
     const bool overdraw = settings.view == ViewMode::Overdraw;
     if (overdraw) mode = kOverdraw;
-    if (settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe)
-        note_ = "GL draws this view mode shaded: no wireframe here. ";
+    const bool wire_only = settings.view == ViewMode::Wireframe, wire_over = settings.view == ViewMode::ShadedWireframe;
+    if (wire_only || wire_over)
+        note_ = "GL draws its own lines (the diamond-exit rule, not Bresenham between the vertices' pixels): edges may "
+                "differ by a pixel at their ends and where they step. ";
     if (settings.rasterizer == RasterizerKind::Scanline)
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
@@ -486,8 +491,8 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     // The frame's uniforms, set each time a mesh needs the other program (textured or not).
     GLuint p = 0;
     auto uniform = [&p](const char* name) { return glGetUniformLocation(p, name); };
-    auto use_program = [&](bool textured) {
-        const GLuint wanted = program(mode, !perspective_correct(settings), textured && shows_texture);
+    auto use_program = [&](int pass_mode, bool textured) {
+        const GLuint wanted = program(pass_mode, !perspective_correct(settings), textured && shows_texture && pass_mode != kWire);
         if (wanted == p) return;
         p = wanted;
         glUseProgram(p);
@@ -503,6 +508,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         glUniform4fv(uniform("u_depth_abcd"), 1, glm::value_ptr(depth_abcd));
         glUniform2fv(uniform("u_depth_range"), 1, glm::value_ptr(depth_range));
         glUniform1i(uniform("u_texture"), 0);
+        glUniform3f(uniform("u_wire_color"), settings.wireframe_color.r, settings.wireframe_color.g, settings.wireframe_color.b);
     };
 
     // The reference recipe's state (docs/gl_reference.md): LESS, depth cleared to 1, no dither, blend or MSAA, CCW front.
@@ -540,32 +546,51 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     const auto draw_start = std::chrono::steady_clock::now();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glActiveTexture(GL_TEXTURE0);
-    for (const auto& mesh : meshes_) {
-        const bool textured = mesh->texture >= 0 && textures_[static_cast<std::size_t>(mesh->texture)] != 0;
-        use_program(textured);
-        if (textured && shows_texture) {
-            glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(mesh->texture)]);
-            const Filter filter = settings.override_filter ? settings.filter : mesh->sampler.filter;
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                            filter == Filter::Nearest ? GL_NEAREST : filter == Filter::Bilinear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(mesh->sampler.wrap_s));
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(mesh->sampler.wrap_t));
-            glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(mesh->uv_matrix));
-            glUniform2fv(uniform("u_uv_offset"), 1, glm::value_ptr(mesh->uv_offset));
+    // One pass over the meshes: shaded, or the edges of the triangles that pass culling (render_3d's wireframe).
+    auto draw_meshes = [&](int pass_mode) {
+        for (const auto& mesh : meshes_) {
+            const bool textured = mesh->texture >= 0 && textures_[static_cast<std::size_t>(mesh->texture)] != 0;
+            use_program(pass_mode, textured);
+            if (textured && shows_texture && pass_mode != kWire) {
+                glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(mesh->texture)]);
+                const Filter filter = settings.override_filter ? settings.filter : mesh->sampler.filter;
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                                filter == Filter::Nearest ? GL_NEAREST : filter == Filter::Bilinear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(mesh->sampler.wrap_s));
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(mesh->sampler.wrap_t));
+                glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(mesh->uv_matrix));
+                glUniform2fv(uniform("u_uv_offset"), 1, glm::value_ptr(mesh->uv_offset));
+            }
+            // As render_3d: a double-sided material shows its back faces too.
+            if (settings.cull_back && !overdraw && !mesh->double_sided) glEnable(GL_CULL_FACE);
+            else glDisable(GL_CULL_FACE);
+            glUniform1i(uniform("u_two_sided"), mesh->double_sided ? 1 : 0);
+            const glm::mat4 view_from_model = view * mesh->world_from_model;
+            // The inverse transpose of the whole modelview, as shaders_cpu/transforms.h.
+            const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(view_from_model)));
+            glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(view_from_model));
+            glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));
+            glUniform3fv(uniform("u_base_color"), 1, glm::value_ptr(mesh->base_color));
+            glBindVertexArray(mesh->vertex_array);
+            glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
         }
-        // As render_3d: a double-sided material shows its back faces too.
-        if (settings.cull_back && !overdraw && !mesh->double_sided) glEnable(GL_CULL_FACE);
-        else glDisable(GL_CULL_FACE);
-        glUniform1i(uniform("u_two_sided"), mesh->double_sided ? 1 : 0);
-        const glm::mat4 view_from_model = view * mesh->world_from_model;
-        // The inverse transpose of the whole modelview, as shaders_cpu/transforms.h.
-        const glm::mat3 normal_view_from_model = glm::mat3(glm::transpose(glm::inverse(view_from_model)));
-        glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(view_from_model));
-        glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));
-        glUniform3fv(uniform("u_base_color"), 1, glm::value_ptr(mesh->base_color));
-        glBindVertexArray(mesh->vertex_array);
-        glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
+    };
+    if (!wire_only) draw_meshes(mode);
+    if (wire_only || wire_over) {
+        // Alone: over the background with no depth test. Over the shading: where the edge is not behind the surface,
+        // which a small depth offset stands for (the CPU allows a small depth tolerance).
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        if (wire_only) glDisable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        draw_meshes(kWire);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
     }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
