@@ -270,7 +270,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 struct GlSceneView::GpuMesh {
     GLuint vertex_array = 0, index_buffer = 0;
     std::array<GLuint, 4> buffers{};  // positions, normals, colours, uvs
-    GLsizei index_count = 0;
+    GLsizei index_count = 0;          // triangle indices, first in the index buffer
+    GLsizei line_index_count = 0, point_index_count = 0;  // then the lines' and the points', in that order
     glm::mat4 world_from_model{1.0f};
     glm::vec3 base_color{1.0f};
     int texture = -1;                 // index into the scene's textures, -1 = untextured
@@ -325,7 +326,7 @@ unsigned GlSceneView::program(int mode, bool affine, bool textured) {
 void GlSceneView::upload_scene(const Scene& scene) {
     meshes_.clear();
     for (const Mesh& mesh : scene.model.meshes) {
-        if (mesh.triangles.empty()) continue;
+        if (mesh.triangles.empty() && mesh.lines.empty() && mesh.points.empty()) continue;
         auto gpu = std::make_unique<GpuMesh>();
         gpu->world_from_model = mesh.world_from_model;
         // As render_3d: the material's colour and sidedness, and its texture where the CPU maps one.
@@ -362,10 +363,16 @@ void GlSceneView::upload_scene(const Scene& scene) {
         indices.reserve(mesh.triangles.size() * 3);
         for (const glm::uvec3& t : mesh.triangles)
             if (t.x < n && t.y < n && t.z < n) indices.insert(indices.end(), {t.x, t.y, t.z});
+        gpu->index_count = static_cast<GLsizei>(indices.size());
+        for (const glm::uvec2& l : mesh.lines)
+            if (l.x < n && l.y < n) indices.insert(indices.end(), {l.x, l.y});
+        gpu->line_index_count = static_cast<GLsizei>(indices.size()) - gpu->index_count;
+        for (std::uint32_t p : mesh.points)
+            if (p < n) indices.push_back(p);
+        gpu->point_index_count = static_cast<GLsizei>(indices.size()) - gpu->index_count - gpu->line_index_count;
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->index_buffer);  // recorded in the vertex array
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                      GL_STATIC_DRAW);
-        gpu->index_count = static_cast<GLsizei>(indices.size());
         glBindVertexArray(0);
         meshes_.push_back(std::move(gpu));
     }
@@ -456,7 +463,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
     if (std::any_of(scene.model.meshes.begin(), scene.model.meshes.end(), [](const Mesh& m) { return !m.lines.empty() || !m.points.empty(); }))
-        note_ += "Lines and points are drawn by the CPU only. ";
+        note_ += "Lines: GL's own line rule (diamond exit), not Bresenham: a pixel off at the ends and where they step. ";
     const bool shows_texture = mode != kNormals && mode != kDepth && mode != kOverdraw;
     if (shows_texture && std::any_of(meshes_.begin(), meshes_.end(), [&](const auto& m) {
             return m->texture >= 0 && (settings.override_filter ? settings.filter : m->sampler.filter) == Filter::Trilinear;
@@ -491,8 +498,8 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     // The frame's uniforms, set each time a mesh needs the other program (textured or not).
     GLuint p = 0;
     auto uniform = [&p](const char* name) { return glGetUniformLocation(p, name); };
-    auto use_program = [&](int pass_mode, bool textured) {
-        const GLuint wanted = program(pass_mode, !perspective_correct(settings), textured && shows_texture && pass_mode != kWire);
+    auto use_program = [&](int pass_mode, bool textured, bool affine) {
+        const GLuint wanted = program(pass_mode, affine, textured && shows_texture && pass_mode != kWire);
         if (wanted == p) return;
         p = wanted;
         glUseProgram(p);
@@ -550,7 +557,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     auto draw_meshes = [&](int pass_mode) {
         for (const auto& mesh : meshes_) {
             const bool textured = mesh->texture >= 0 && textures_[static_cast<std::size_t>(mesh->texture)] != 0;
-            use_program(pass_mode, textured);
+            use_program(pass_mode, textured, !perspective_correct(settings));
             if (textured && shows_texture && pass_mode != kWire) {
                 glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(mesh->texture)]);
                 const Filter filter = settings.override_filter ? settings.filter : mesh->sampler.filter;
@@ -573,7 +580,7 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
             glUniformMatrix3fv(uniform("u_normal_view_from_model"), 1, GL_FALSE, glm::value_ptr(normal_view_from_model));
             glUniform3fv(uniform("u_base_color"), 1, glm::value_ptr(mesh->base_color));
             glBindVertexArray(mesh->vertex_array);
-            glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
+            if (mesh->index_count > 0) glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
         }
     };
     if (!wire_only) draw_meshes(mode);
@@ -591,6 +598,23 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
+    }
+    if (settings.view == ViewMode::Shaded || wire_only || wire_over) {
+        // A mesh's lines and points, unlit and depth-tested as render_3d draws them, their colour affine along a line.
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        use_program(kUnlit, false, true);
+        glPointSize(1.0f);
+        for (const auto& mesh : meshes_) {
+            if (mesh->line_index_count == 0 && mesh->point_index_count == 0) continue;
+            glUniformMatrix4fv(uniform("u_view_from_model"), 1, GL_FALSE, glm::value_ptr(view * mesh->world_from_model));
+            glUniform3fv(uniform("u_base_color"), 1, glm::value_ptr(mesh->base_color));
+            glBindVertexArray(mesh->vertex_array);
+            const auto offset = [](GLsizei first) { return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)); };
+            if (mesh->line_index_count > 0) glDrawElements(GL_LINES, mesh->line_index_count, GL_UNSIGNED_INT, offset(mesh->index_count));
+            if (mesh->point_index_count > 0)
+                glDrawElements(GL_POINTS, mesh->point_index_count, GL_UNSIGNED_INT, offset(mesh->index_count + mesh->line_index_count));
+        }
     }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
