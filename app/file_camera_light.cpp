@@ -18,22 +18,19 @@ std::pair<glm::vec3, float> centre_and_radius(const Model& model) {
     return {b.center(), std::max(0.5f * glm::length(b.extent()), 1e-6f)};
 }
 
-}  // namespace
 
-CameraSettings camera_from_file(const CameraDesc& c, const Model& model) {
+// What camera_from_file takes from the file alone: the eye, the up vector and the lens, and the unit `forward` down
+// the camera's -Z (the target is left unset).
+CameraSettings pose_from_file(const CameraDesc& c, glm::vec3& forward) {
     const glm::vec3 eye = glm::vec3(c.world_from_camera * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    glm::vec3 forward = glm::vec3(c.world_from_camera * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
+    forward = glm::vec3(c.world_from_camera * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
     glm::vec3 up = glm::vec3(c.world_from_camera * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
     if (!(glm::length(forward) > 0.0f)) forward = glm::vec3(0.0f, 0.0f, -1.0f);
     if (!(glm::length(up) > 0.0f)) up = glm::vec3(0.0f, 1.0f, 0.0f);
     forward = glm::normalize(forward);
 
-    const auto [centre, radius] = centre_and_radius(model);
-    const float along = glm::dot(centre - eye, forward);
-
     CameraSettings s;
     s.look_at_eye = eye;
-    s.target = eye + std::max(along, radius * 1e-3f) * forward;
     s.up = glm::normalize(up);
     s.perspective = c.perspective;
     s.near_plane = c.znear;
@@ -45,6 +42,25 @@ CameraSettings camera_from_file(const CameraDesc& c, const Model& model) {
         s.far_plane = std::max(c.zfar, c.znear * 1.001f);
     }
     return s;
+}
+
+}  // namespace
+
+CameraSettings camera_from_file(const CameraDesc& c, const Model& model) {
+    glm::vec3 forward;
+    CameraSettings s = pose_from_file(c, forward);
+    const glm::vec3 eye = *s.look_at_eye;
+    const auto [centre, radius] = centre_and_radius(model);
+    s.target = eye + std::max(glm::dot(centre - eye, forward), radius * 1e-3f) * forward;
+    return s;
+}
+
+bool looks_through(const CameraSettings& camera, const CameraDesc& c) {
+    glm::vec3 forward;
+    const CameraSettings p = pose_from_file(c, forward);
+    return camera.look_at_eye == p.look_at_eye && camera.up == p.up && camera.perspective == p.perspective &&
+           camera.fov_deg == p.fov_deg && camera.ortho_height == p.ortho_height && camera.near_plane == p.near_plane &&
+           camera.far_plane == p.far_plane;
 }
 
 LightSettings light_from_file(const LightDesc& l, const Model& model, std::string& note) {

@@ -12,6 +12,9 @@ namespace app {
 // axis nearest the model's centre (so that orbiting it from the viewer turns about the model); the image keeps its
 // own aspect ratio. A glTF perspective camera without zfar (infinite) gets far = 1e6 near.
 CameraSettings camera_from_file(const CameraDesc& camera, const Model& model);
+// Whether `camera` is still camera_from_file(c, ...) as to eye, up and lens (the viewer's "file camera" label; no
+// model scan, so it can run every frame).
+bool looks_through(const CameraSettings& camera, const CameraDesc& c);
 
 // rendu's one point light from a file light, in world space. A point or spot light sits at its position (a spot's
 // cone is not modelled); a directional light becomes a point 1e5 model radii away against its direction, whose rays

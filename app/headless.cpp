@@ -53,15 +53,16 @@ std::vector<fs::path> data_dirs(const Options& options) {
 Scene load_input(const Options& options) {
     Scene scene;
     bool fit = false;
+    const bool bare_model = !options.input.empty() && is_model_file(options.input);
     if (options.input.empty()) scene = default_scene();
-    else if (is_model_file(options.input)) {
+    else if (bare_model) {
         scene.name = options.input;
         scene.model = load_model(options.input);
         fit = true;  // a bare model comes in any size: frame it
     } else scene = load_scene(options.input, data_dirs(options));
     if (options.render.fit) fit = *options.render.fit;
     if (fit) auto_fit(scene.model);  // moves the file's cameras and lights with the geometry
-    if (is_model_file(options.input))
+    if (bare_model)
         if (const std::string w = use_file_light(scene.model, scene.settings.light); !w.empty()) scene.model.warnings.push_back(w);
     if (options.size) std::tie(scene.width, scene.height) = *options.size;
     apply_overrides(options.render, scene);

@@ -143,9 +143,9 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     raster::DrawStats total;
     const raster::Cull cull = state.cull;
+    const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
+                             settings.view == ViewMode::ShadedWireframe;
     for (const Mesh& mesh : scene.model.meshes) {
-        const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
-                                 settings.view == ViewMode::ShadedWireframe;
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty()))
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, frame);
         if (mesh.triangles.empty()) continue;

@@ -116,7 +116,7 @@ Model triangles_mesh(const Node& n) {
 }
 
 // One entry of "meshes": a built-in, a file or raw triangles, then the handout's mesh operations in the order they
-// are written here: fit, scale, rotate, translate; then the colour.
+// are written here: normals, fit, scale, rotate, translate; then the colour.
 void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
     n.expect_object({"builtin", "file", "triangles", "normals", "fit", "scale", "rotate", "translate", "color", "texture"});
     if (int{n.has("builtin")} + int{n.has("file")} + int{n.has("triangles")} != 1)

@@ -32,35 +32,32 @@ struct TextureBinding {
     }
 };
 
-// The filter F is a type parameter: only trilinear asks the pipeline for derivatives (a shader that samples nearest
-// or bilinear pays for none), and no fragment branches on the filter.
-template <raster::TextureFilter F>
 struct TexturedShaderBase : MeshShaderBase {
-    static constexpr bool kNeedsDerivatives = F == raster::TextureFilter::Trilinear;
     TextureBinding binding;
 
     glm::vec2 uv(std::uint32_t i) const { return binding.transform(mesh.uvs[i]); }
-    glm::vec3 texel(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const { return binding.sample<F>(uv, duv_dx, duv_dy); }
 };
 
-// Without derivatives the pipeline calls fragment() without its last argument: the shaders below default it to zero.
+// Each textured shader takes the filter F as a type parameter: only trilinear asks the pipeline for derivatives (a
+// shader that samples nearest or bilinear pays for none), and no fragment branches on the filter. Without
+// derivatives the pipeline calls fragment() without its last argument: the shaders below default it to zero.
+template <raster::TextureFilter F>
+inline constexpr bool kFilterNeedsDerivatives = F == raster::TextureFilter::Trilinear;
 
 // Unlit: texel * albedo. 2 floats per pixel, 5 with vertex colours.
 template <Albedo A, raster::TextureFilter F>
-struct TexturedUnlitShader : TexturedShaderBase<F> {
-    using Base = TexturedShaderBase<F>;
-    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
-        Base::towards_eye, Base::uv;
+struct TexturedUnlitShader : TexturedShaderBase {
+    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
     struct Plain { glm::vec2 uv; };
     struct Colored { glm::vec2 uv; glm::vec3 color; };
     using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
-        if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), this->template albedo<A>(i)}};
+        if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), albedo<A>(i)}};
         else return {pos_clip(pos_view(i)), {uv(i)}};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
-        const glm::vec3 t = texel(in.uv, d.ddx.uv, d.ddy.uv);
+        const glm::vec3 t = binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) return t * in.color;
         else return t * base_color;
     }
@@ -70,10 +67,8 @@ struct TexturedUnlitShader : TexturedShaderBase<F> {
 // vertex and carried as two colours, the factor of the albedo (vertex albedo folded in) and the specular, plus the uv:
 // 8 floats per pixel. Vertex colours cost nothing more here, so one type serves both (vertex_colors picks).
 template <raster::TextureFilter F>
-struct TexturedGouraudShader : TexturedShaderBase<F> {
-    using Base = TexturedShaderBase<F>;
-    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
-        Base::towards_eye, Base::uv;
+struct TexturedGouraudShader : TexturedShaderBase {
+    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
     struct Varyings { glm::vec3 albedo_scale, specular; glm::vec2 uv; };
     LightingUniforms lighting;
     bool vertex_colors = false;
@@ -81,20 +76,18 @@ struct TexturedGouraudShader : TexturedShaderBase<F> {
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
         const SplitLighting l = phong_split(towards_eye(normal_view(i), p), p, lighting);
-        const glm::vec3 a = vertex_colors ? this->template albedo<Albedo::VertexColor>(i) : base_color;
+        const glm::vec3 a = vertex_colors ? albedo<Albedo::VertexColor>(i) : base_color;
         return {pos_clip(p), {l.albedo_scale * a, l.specular, uv(i)}};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
-        return in.albedo_scale * texel(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+        return in.albedo_scale * binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
     }
 };
 
 // Flat: the face's lighting (face normal at the centroid, as FlatShader) times the texel at each fragment.
 template <raster::TextureFilter F>
-struct TexturedFlatShader : TexturedShaderBase<F> {
-    using Base = TexturedShaderBase<F>;
-    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
-        Base::towards_eye, Base::uv;
+struct TexturedFlatShader : TexturedShaderBase {
+    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
     struct Varyings { glm::vec2 uv; };
     struct Face { glm::vec3 albedo_scale, specular; };
     LightingUniforms lighting;
@@ -104,24 +97,22 @@ struct TexturedFlatShader : TexturedShaderBase<F> {
     Face face(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) const {
         const glm::vec3 p0 = pos_view(i0), p1 = pos_view(i1), p2 = pos_view(i2);
         const glm::vec3 n = towards_eye(safe_normalize(glm::cross(p1 - p0, p2 - p0)), (p0 + p1 + p2) / 3.0f);
-        const glm::vec3 albedo_mean = vertex_colors ? (this->template albedo<Albedo::VertexColor>(i0) + this->template albedo<Albedo::VertexColor>(i1) +
-                                                       this->template albedo<Albedo::VertexColor>(i2)) / 3.0f
+        const glm::vec3 albedo_mean = vertex_colors ? (albedo<Albedo::VertexColor>(i0) + albedo<Albedo::VertexColor>(i1) +
+                                                       albedo<Albedo::VertexColor>(i2)) / 3.0f
                                                     : base_color;
         const SplitLighting l = phong_split(n, (p0 + p1 + p2) / 3.0f, lighting);
         return {l.albedo_scale * albedo_mean, l.specular};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const Face& face,
                        const raster::Derivatives<Varyings>& d = {}) const {
-        return face.albedo_scale * texel(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
+        return face.albedo_scale * binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
     }
 };
 
 // Phong / Blinn-Phong per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
 template <Albedo A, Specular M, raster::TextureFilter F>
-struct TexturedPhongShader : TexturedShaderBase<F> {
-    using Base = TexturedShaderBase<F>;
-    using Base::base_color, Base::binding, Base::facing, Base::normal_view, Base::pos_clip, Base::pos_view, Base::texel,
-        Base::towards_eye, Base::uv;
+struct TexturedPhongShader : TexturedShaderBase {
+    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
     struct Plain { glm::vec3 normal_view, pos_view; glm::vec2 uv; };
     struct Colored { glm::vec3 normal_view, pos_view; glm::vec2 uv; glm::vec3 color; };
     using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
@@ -129,12 +120,12 @@ struct TexturedPhongShader : TexturedShaderBase<F> {
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
-        if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), this->template albedo<A>(i)}};
+        if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p, uv(i)}};
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
         const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
-        glm::vec3 color = texel(in.uv, d.ddx.uv, d.ddy.uv);
+        glm::vec3 color = binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color *= in.color;
         else color *= base_color;
         return lit<M>(n, in.pos_view, color, lighting);

@@ -8,7 +8,9 @@
 
 namespace app::viewer {
 
-raster::Rgba8 diff_color(int d) {
+namespace {
+
+raster::Rgba8 ramp(int d) {
     if (d <= 0) return {0, 0, 0, 255};
     struct Stop {
         float t;
@@ -28,6 +30,18 @@ raster::Rgba8 diff_color(int d) {
     const float s = std::clamp((t - a.t) / (b.t - a.t), 0.0f, 1.0f);
     auto mix = [&](std::size_t c) { return static_cast<std::uint8_t>(std::lround(a.c[c] + s * (b.c[c] - a.c[c]))); };
     return {mix(0), mix(1), mix(2), 255};
+}
+
+}  // namespace
+
+// Looked up, not computed: the heatmap and the overdraw view colour every pixel of every frame.
+raster::Rgba8 diff_color(int d) {
+    static const std::array<raster::Rgba8, 256> table = [] {
+        std::array<raster::Rgba8, 256> t{};
+        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = ramp(i);
+        return t;
+    }();
+    return table[static_cast<std::size_t>(std::clamp(d, 0, 255))];
 }
 
 void overdraw_heat(const raster::Image<raster::Rgba8>& counts, raster::Image<raster::Rgba8>& heat) {

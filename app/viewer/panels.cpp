@@ -57,12 +57,8 @@ bool camera_panel(CameraSettings& camera, const CameraSettings& home, const Mode
         // The file's own cameras (glTF): looking through one makes a look-at camera, which a drag turns into an orbit.
         // The one being looked through, if any: the camera as it came from the file, unmoved since.
         int chosen = -1;
-        for (int i = 0; i < static_cast<int>(model.cameras.size()) && chosen < 0; ++i) {
-            const CameraSettings c = camera_from_file(model.cameras[static_cast<std::size_t>(i)], model);
-            if (camera.look_at_eye == c.look_at_eye && camera.target == c.target && camera.up == c.up &&
-                camera.perspective == c.perspective && camera.fov_deg == c.fov_deg && camera.ortho_height == c.ortho_height)
-                chosen = i;
-        }
+        for (int i = 0; i < static_cast<int>(model.cameras.size()) && chosen < 0; ++i)
+            if (looks_through(camera, model.cameras[static_cast<std::size_t>(i)])) chosen = i;
         const std::string label = chosen < 0 ? "orbit" : "camera " + std::to_string(chosen);
         if (ImGui::BeginCombo("file camera", label.c_str())) {
             for (int i = 0; i < static_cast<int>(model.cameras.size()); ++i) {

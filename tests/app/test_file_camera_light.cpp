@@ -51,6 +51,14 @@ TEST(FileCamera, LooksDownItsMinusZWithItsUp) {
     EXPECT_FLOAT_EQ(s.fov_deg, 40.0f);
     EXPECT_FLOAT_EQ(s.near_plane, 0.5f);
     EXPECT_FLOAT_EQ(s.far_plane, 0.5e6f);
+    // The viewer's label: still looking through it, until the lens or the eye moves.
+    EXPECT_TRUE(app::looks_through(s, c));
+    app::CameraSettings moved = s;
+    moved.fov_deg = 41.0f;
+    EXPECT_FALSE(app::looks_through(moved, c));
+    moved = s;
+    moved.look_at_eye.reset();
+    EXPECT_FALSE(app::looks_through(moved, c));
 
     c.perspective = false;
     c.ymag = 1.5f;

@@ -644,11 +644,15 @@ TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
         ASSERT_LE(s.triangles_drawn + s.triangles_culled, s.triangles_in);
         EXPECT_LE(s.triangles_in - s.triangles_drawn - s.triangles_culled, s.triangles_clipped);
     };
+    auto checked = [&](const app::CameraSettings& camera) {
+        Rendered r = render_with(camera);
+        consistent(r.stats);
+        return r;
+    };
     app::CameraSettings stiff = base;
     stiff.near_plane = 1e-6f;
     stiff.far_plane = 1e30f;
-    const Rendered s = render_with(stiff);
-    consistent(s.stats);
+    const Rendered s = checked(stiff);
     EXPECT_LT(fraction_off(reference.image, s.image), 0.01);
 
     // A 0.01 degree view at the target sees the torus's tube fill the frame; at 179 degrees the scene is a speck in
@@ -656,9 +660,7 @@ TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
     app::CameraSettings narrow = base, wide = base;
     narrow.fov_deg = 0.01f;
     wide.fov_deg = 179.0f;
-    const Rendered n = render_with(narrow), w = render_with(wide);
-    consistent(n.stats);
-    consistent(w.stats);
+    const Rendered n = checked(narrow), w = checked(wide);
     EXPECT_EQ(n.stats.fragments_shaded, 320u * 180u);
     EXPECT_GT(w.stats.fragments_shaded, 0u);
     EXPECT_LT(w.stats.fragments_shaded, 100u);
@@ -676,9 +678,7 @@ TEST(ExtremeCameras, StiffDepthRangesAndExtremeAnglesStayConsistent) {
     tiny.perspective = huge.perspective = false;
     tiny.ortho_height = 1e-6f;
     huge.ortho_height = 1e6f;
-    const Rendered t = render_with(tiny), h = render_with(huge);
-    consistent(t.stats);
-    consistent(h.stats);
+    const Rendered t = checked(tiny), h = checked(huge);
     EXPECT_EQ(t.stats.fragments_shaded, 320u * 180u);
     EXPECT_LE(h.stats.fragments_shaded, 4u);
 }
