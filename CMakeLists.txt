@@ -16,7 +16,8 @@ option(RENDU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(RENDU_WERROR "Treat warnings as errors" OFF)
 
 add_library(rendu_warnings INTERFACE)
-target_compile_options(rendu_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion
+# -Wno-psabi: the 8-lane vector types of raster/lanes.h pass through inline functions only, never across an ABI.
+target_compile_options(rendu_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Wno-psabi
                        $<$<BOOL:${RENDU_WERROR}>:-Werror>)
 if(RENDU_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -26,6 +27,8 @@ endif()
 add_compile_options(-fno-omit-frame-pointer)
 # Nothing reads errno after a maths call: without it sqrt is one instruction, not an instruction and a libm fallback.
 add_compile_options(-fno-math-errno)
+# Contracting a * b + c into one FMA changes its rounding: the SIMD lanes and the scalar path must compute the same bits.
+add_compile_options(-ffp-contract=off)
 
 include(third_party/dependencies.cmake)   # imported targets must be visible to every folder
 add_subdirectory(raster)

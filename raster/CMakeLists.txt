@@ -1,12 +1,13 @@
-# raster: the pipeline and nothing else. No I/O, no window; depends on GLM only.
+# raster: the pipeline and nothing else. No I/O, no window; depends on GLM, and on oneTBB for its threads.
 add_library(raster
   error.cpp
   bresenham.cpp
   drawer.cpp
   lines_points.cpp
   texture.cpp
-  thread_pool.cpp
+  isa.cpp
+  parallel.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE rendu_warnings)
+target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE TBB::tbb rendu_warnings)

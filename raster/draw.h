@@ -1,34 +1,27 @@
-// draw(): the pipeline's one entry point, the stages in order:
-//   vertex shader -> primitive assembly -> clip (homogeneous) -> divide + viewport -> cull -> rasterize -> depth
-//   -> fragment shader -> colour write.
+// draw(): the pipeline's one entry point. A sort-middle tiled renderer, every stage on every thread:
+//   vertex shader (chunks of vertices) -> front end (chunks of triangles: assembly, clip, divide + viewport, cull,
+//   setup, binning into 64x64 tiles) -> back end (tiles: rasterize by 8x8 blocks, depth, fragment shader, write).
 // It is a template over the shader, so it interpolates exactly the shader's varyings. Runtime state (depth test,
 // perspective correction, rasterizer) picks one instantiation per draw; nothing is decided per pixel.
-// The framebuffer is cut into horizontal bands, one per thread; each band sees every triangle in submission order, so
-// the image does not depend on the thread count.
+// Each tile walks its triangles in submission order, so the image does not depend on the thread count.
 #pragma once
 
-#include "raster/bresenham.h"
-#include "raster/clip.h"
-#include "raster/framebuffer.h"
-#include "raster/halfspace.h"
-#include "raster/line_interpolation.h"
+#include "raster/back_end.h"
+#include "raster/front_end.h"
+#include "raster/isa.h"
+#include "raster/parallel.h"
 #include "raster/pipeline_state.h"
-#include "raster/scanline_raster.h"
+#include "raster/scratch.h"
 #include "raster/shader_contract.h"
-#include "raster/thread_pool.h"
-#include "raster/triangle_setup.h"
-
-#include <glm/vec2.hpp>
+#include "raster/tiles.h"
 
 #include <algorithm>
-#include <cmath>
+#include <new>
 #include <span>
-#include <functional>
 #include <vector>
 
 namespace raster {
 
-enum class Rasterizer { Halfspace, Scanline };
 enum class PolygonMode { Fill, Line, FillAndLine };
 
 struct DrawState : PipelineState {
@@ -39,68 +32,83 @@ struct DrawState : PipelineState {
 
 namespace detail {
 
-struct NoPlanes {};
+// Memory a calling thread's draws reuse (scratch.h): after the first frames, a draw allocates nothing.
+struct ChunkBuffers {
+    ScratchBuffer items, spans, edges, bin_offsets, bin_index;
+};
+struct DrawScratch {
+    ScratchBuffer vertices, chunk_outputs, chunk_bins, tile_fragments;
+    std::vector<ChunkBuffers> chunks;
+};
+inline DrawScratch& draw_scratch() {
+    thread_local DrawScratch scratch;
+    return scratch;
+}
 
-// The scanline rasterizer has no attribute planes of its own; a shader that wants derivatives gets them from these.
-template <int N>
-struct DerivativePlanes {
-    Plane inv_w;
-    std::array<Plane, N> v;
+// Enough chunks to keep every thread busy through the front end, each big enough to be worth a task.
+inline int chunk_count_for(std::size_t triangles, int threads) {
+    constexpr std::size_t kMinChunk = 512;
+    const std::size_t by_size = (triangles + kMinChunk - 1) / kMinChunk;
+    return static_cast<int>(std::clamp<std::size_t>(by_size, 1, static_cast<std::size_t>(threads) * 8));
+}
+
+// Everything a tile's back end reads.
+template <class S, Rasterizer R, bool kDepth, bool kPerspective, class Item>
+struct TileJob {
+    const S& shader;
+    Framebuffer& fb;
+    const TileGrid& grid;
+    const ChunkOutput<Item>* outputs;
+    const TileBins* bins;
+    int chunk_count;
+    bool fill, lines;
+    Rgba8 line_color;
+    unsigned long long* tile_fragments;
+
+    void run(int t) const {
+        const PixelRect tile = grid.rect(t);
+        unsigned long long shaded = 0;
+        if (!fill) {
+        } else if constexpr (R == Rasterizer::Halfspace) {
+            CoarseDepth coarse;
+            TileFill<S, kDepth, kPerspective, Item> visit(shader, fb, tile, coarse);
+            for (int c = 0; c < chunk_count; ++c) {
+                const auto [first, last] = bins[c].of(t);
+                for (const std::uint32_t* i = first; i != last; ++i) {
+                    visit.item = &outputs[c].items[*i];
+                    rasterize_blocks(visit.item->tri, tile, visit);
+                    visit.flush();  // before the next triangle tests depth against these pixels
+                }
+            }
+            shaded += visit.shaded;
+        } else {
+            for (int c = 0; c < chunk_count; ++c) {
+                const auto [first, last] = bins[c].of(t);
+                for (const std::uint32_t* i = first; i != last; ++i)
+                    shaded += fill_scanline<S, kDepth, kPerspective>(shader, outputs[c].items[*i], tile, fb);
+            }
+        }
+        if (lines) {
+            for (int c = 0; c < chunk_count; ++c) {
+                const auto [first, last] = bins[c].of(t);
+                for (const std::uint32_t* i = first; i != last; ++i) draw_triangle_edges(outputs[c].edges[*i], tile, fill, line_color, fb);
+            }
+        }
+        tile_fragments[t] = shaded;
+    }
 };
 
-template <int N, class Face, Rasterizer R, bool kDerivatives>
-struct Prepared {
-    std::conditional_t<R == Rasterizer::Halfspace, TriangleSetup<N>, ScanlineTriangle<N>> tri;
-    Face face;
-    [[no_unique_address]] std::conditional_t<R == Rasterizer::Scanline && kDerivatives, DerivativePlanes<N>, NoPlanes> planes;
-};
-
-// d(P / Q) = (dP - (P / Q) dQ) / Q for a perspective-correct varying P / Q, P = v / w and Q = 1 / w both planar.
-template <class V, int N>
-Derivatives<V> varying_derivatives(const std::array<Plane, N>& v_planes, const Plane& inv_w, const FloatArray<V>& value, float w,
-                                   bool perspective) {
-    FloatArray<V> dx, dy;
-    for (int k = 0; k < N; ++k) {
-        dx[k] = perspective ? (v_planes[k].dx - value[k] * inv_w.dx) * w : v_planes[k].dx;
-        dy[k] = perspective ? (v_planes[k].dy - value[k] * inv_w.dy) * w : v_planes[k].dy;
-    }
-    return {from_floats<V>(dx), from_floats<V>(dy)};
+// The tile's whole back end compiled twice: flatten inlines every stage into one function, which the target
+// attribute then compiles for AVX2 (8 lanes in one register) or for baseline x86-64 (8 lanes in two SSE registers).
+// Inlined library code takes the caller's target; out-of-line copies stay baseline, so nothing leaks to old CPUs.
+template <class Job>
+__attribute__((flatten)) void run_tile_baseline(const Job& job, int t) {
+    job.run(t);
 }
-
-inline PixelRect band_of(int band, int band_count, int width, int height) {
-    const int y0 = static_cast<int>(std::int64_t{height} * band / band_count);
-    const int y1 = static_cast<int>(std::int64_t{height} * (band + 1) / band_count);
-    return {0, y0, width, y1};
+template <class Job>
+__attribute__((flatten, target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
+    job.run(t);
 }
-
-inline bool all_finite(const glm::vec4& p) {
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
-}
-
-// Runs body(i) for i in [0, count) on up to `threads` threads of the shared pool.
-template <class Body>
-void parallel_for(int count, int threads, Body&& body) {
-    threads = std::max(1, std::min(threads, count));
-    if (threads == 1) {
-        for (int i = 0; i < count; ++i) body(i);
-        return;
-    }
-    ThreadPool::shared(threads).run(count, threads, std::function<void(int)>(std::ref(body)));
-}
-
-// A wireframe edge: Bresenham between the pixels holding the two vertices, depth interpolated by the line weights.
-template <class Plot>
-void draw_edge(glm::ivec2 a, glm::ivec2 b, float za, float zb, const PixelRect& rect, Plot&& plot) {
-    const BresenhamWalk walk(a, b);
-    const LineAlpha alpha(walk.front(), walk.back());
-    const IndexRange inside = walk.range_inside(rect.x0, rect.x1 - 1, rect.y0, rect.y1 - 1);
-    for (std::int64_t k = inside.begin; k < inside.end; ++k) {
-        const glm::ivec2 p = walk.pixel(k);
-        plot(p.x, p.y, interpolate(za, zb, alpha(p)));
-    }
-}
-
-inline glm::ivec2 pixel_of_snapped(const glm::ivec2& s) { return {s.x >> kSubpixelBits, s.y >> kSubpixelBits}; }
 
 template <class S, Rasterizer R, bool kDepth, bool kPerspective>
 DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
@@ -108,210 +116,52 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     using V = typename S::Varyings;
     using Face = typename FaceOf<S>::type;
     constexpr int N = kFloatCount<V>;
-    constexpr ColorWrite kWrite = color_write_of<S>();
-    constexpr bool kDerivatives = WantsDerivatives<S>;
-    using Item = Prepared<N, Face, R, kDerivatives>;
+    using Item = Prepared<N, Face, R, WantsDerivatives<S>>;
     const int width = fb.width(), height = fb.height();
     DrawStats stats;
     stats.triangles_in = triangles.size();
     if (width == 0 || height == 0 || triangles.empty()) return stats;
+    const int threads = std::max(1, state.threads);
+    DrawScratch& scratch = draw_scratch();
 
     // Vertex stage: once per vertex, shared by every triangle that uses it.
-    std::vector<VertexOut<V>> vertices(vertex_count);
-    constexpr int kVertexChunk = 4096;
-    const int chunks = static_cast<int>((vertex_count + kVertexChunk - 1) / kVertexChunk);
-    parallel_for(chunks, state.threads, [&](int c) {
-        const std::uint32_t end = std::min<std::uint32_t>(vertex_count, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
+    VertexOut<V>* vertices = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
+    constexpr std::uint32_t kVertexChunk = 4096;
+    parallel_for(static_cast<int>((vertex_count + kVertexChunk - 1) / kVertexChunk), threads, [&](int c) {
+        const std::uint32_t end = std::min(vertex_count, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
         for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) vertices[i] = shader.vertex(i);
     });
 
-    // Assembly, clipping, divide, viewport, culling and setup, in submission order.
-    const GuardBand guard{kGuardBandPixels / std::max(1, width), kGuardBandPixels / std::max(1, height)};
-    const PixelRect viewport{0, 0, width, height};
-    std::vector<Item> prepared;
-    prepared.reserve(triangles.size());
-    for (const glm::uvec3& t : triangles) {
-        if (t.x >= vertex_count || t.y >= vertex_count || t.z >= vertex_count) continue;
-        std::array<ClipVertex<N>, kMaxClipVertices> poly;
-        const std::uint32_t index[3] = {t.x, t.y, t.z};
-        bool finite = true;
-        for (int i = 0; i < 3; ++i) {
-            poly[i] = {vertices[index[i]].pos_clip, to_floats(vertices[index[i]].varyings)};
-            finite = finite && all_finite(poly[i].pos);
-        }
-        if (!finite) { ++stats.triangles_clipped; continue; }
-        const unsigned oc0 = outcode(poly[0].pos, guard), oc1 = outcode(poly[1].pos, guard), oc2 = outcode(poly[2].pos, guard);
-        if (oc0 & oc1 & oc2) { ++stats.triangles_clipped; continue; }
-        int count = 3;
-        // Which polygon edges are edges of the input triangle (edge k joins vertex k and k + 1); cut edges are too.
-        bool clipped = false;
-        if (oc0 | oc1 | oc2) {
-            clipped = true;
-            ++stats.triangles_clipped;
-            count = clip_polygon(poly, count, oc0 | oc1 | oc2, guard);
-            if (count < 3) continue;
-        }
-        Face face{};
-        if constexpr (HasFace<S>) face = shader.face(t.x, t.y, t.z);
-
-        std::array<WindowVertex, kMaxClipVertices> win;
-        std::array<std::array<float, N>, kMaxClipVertices> vary;
-        bool usable = true;
-        for (int i = 0; i < count; ++i) {
-            const glm::vec4& p = poly[i].pos;
-            if (!(p.w > 0.0f)) { usable = false; break; }
-            const double inv_w = 1.0 / static_cast<double>(p.w);
-            const double x = p.x, y = p.y, z = p.z;
-            win[i] = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
-                      static_cast<float>(inv_w)};
-            for (int k = 0; k < N; ++k)
-                vary[i][k] = kPerspective ? static_cast<float>(static_cast<double>(poly[i].v[k]) * inv_w) : poly[i].v[k];
-        }
-        if (!usable) continue;
-
-        bool any_drawn = false;
-        for (int k = 1; k + 1 < count; ++k) {  // fan around vertex 0
-            std::array<int, 3> id = {0, k, k + 1};
-            const unsigned edge_mask = clipped ? ((k == 1 ? 1u : 0u) | 2u | (k + 2 == count ? 4u : 0u)) : 7u;
-            std::array<WindowVertex, 3> w3 = {win[id[0]], win[id[1]], win[id[2]]};
-            // Orientation from the rasterizer's own vertices, so that culling agrees with what would be drawn.
-            double area;
-            std::array<glm::ivec2, 3> classic_p{};
-            if constexpr (R == Rasterizer::Halfspace) {
-                std::array<std::int64_t, 3> X, Y;
-                for (int i = 0; i < 3; ++i) { X[i] = snap(w3[i].x); Y[i] = snap(w3[i].y); }
-                area = static_cast<double>(doubled_area(X, Y));
-            } else {
-                for (int i = 0; i < 3; ++i) classic_p[i] = classic_pixel(w3[i].x, w3[i].y);
-                area = (w3[1].x - w3[0].x) * (w3[2].y - w3[0].y) - (w3[1].y - w3[0].y) * (w3[2].x - w3[0].x);
-            }
-            if (area == 0.0 || std::isnan(area)) continue;
-            // Counter-clockwise in OpenGL's y-up window is counter-clockwise on screen too: a negative area in y-down.
-            const bool front = area < 0.0;
-            if (!front && state.cull == Cull::Back) continue;
-            unsigned mask = edge_mask;
-            if (front) {  // the rasterizer wants positive area: (v0, v2, v1), which swaps edges 0 and 2
-                std::swap(id[1], id[2]);
-                std::swap(w3[1], w3[2]);
-                std::swap(classic_p[1], classic_p[2]);
-                mask = (edge_mask & 2u) | ((edge_mask & 1u) << 2) | ((edge_mask & 4u) >> 2);
-            }
-            Item item{{}, face, {}};
-            if constexpr (R == Rasterizer::Halfspace) {
-                const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
-                if (!setup_triangle<N>(w3, v3, viewport, item.tri)) continue;
-            } else {
-                item.tri.p = classic_p;
-                if constexpr (kDerivatives) {
-                    const std::array<double, 3> px = {w3[0].x - w3[0].x, w3[1].x - w3[0].x, w3[2].x - w3[0].x};
-                    const std::array<double, 3> py = {0.0, w3[1].y - w3[0].y, w3[2].y - w3[0].y};
-                    const double det = px[1] * py[2] - py[1] * px[2];
-                    item.planes.inv_w = make_plane(px, py, {w3[0].inv_w, w3[1].inv_w, w3[2].inv_w}, det);
-                    for (int c = 0; c < N; ++c) item.planes.v[c] = make_plane(px, py, {vary[id[0]][c], vary[id[1]][c], vary[id[2]][c]}, det);
-                }
-                for (int i = 0; i < 3; ++i) {
-                    item.tri.values[i].v[0] = w3[i].z;
-                    item.tri.values[i].v[1] = w3[i].inv_w;
-                    for (int c = 0; c < N; ++c) item.tri.values[i].v[c + 2] = vary[id[i]][c];
-                }
-            }
-            item.tri.front_facing = front;
-            item.tri.edge_mask = mask;
-            prepared.push_back(item);
-            any_drawn = true;
-        }
-        // Culled counts back faces and triangles of zero area on screen alike: neither reaches the rasterizer.
-        if (any_drawn) ++stats.triangles_drawn;
-        else ++stats.triangles_culled;
-    }
-
-    // Rasterization, one band per thread.
+    // Front end and binning, a chunk of triangles per task.
     const bool fill = state.polygon_mode != PolygonMode::Line;
     const bool lines = state.polygon_mode != PolygonMode::Fill;
-    const Rgba8 line_rgba = to_rgba8(state.line_color);
-    // Several bands per thread, handed out as threads free up: a band full of floor costs more than one of sky.
-    constexpr int kBandRows = 16;
-    const int threads = std::max(1, state.threads);
-    const int bands = threads == 1 ? 1 : std::max(1, std::min(threads * 8, height / kBandRows));
-    std::vector<unsigned long long> fragments(static_cast<std::size_t>(bands), 0);
-    parallel_for(bands, threads, [&](int band) {
-        const PixelRect rect = band_of(band, bands, width, height);
-        unsigned long long shaded = 0;
-        auto shade_and_write = [&](int x, int y, float z, const V& v, bool front, const Face& face, const Derivatives<V>* d) {
-            float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
-            if constexpr (kDepth) {
-                if (!(z < stored)) return;
-            }
-            const glm::vec3 c = shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d);
-            Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
-            if constexpr (kWrite == ColorWrite::CountInRed) {
-                if (dst.r < 255) ++dst.r;
-            } else {
-                dst = to_rgba8(c);
-            }
-            if constexpr (kDepth) stored = z;
-            ++shaded;
-        };
-        if (fill) {
-            for (const auto& item : prepared) {
-                const auto& tri = item.tri;
-                if constexpr (R == Rasterizer::Halfspace) {
-                    rasterize_halfspace(tri, rect, [&](int x, int y, float ox, float oy) {
-                        FloatArray<V> f;
-                        float w = 1.0f;
-                        if constexpr (kPerspective && N > 0) {
-                            w = 1.0f / tri.inv_w.at(ox, oy);
-                            for (int k = 0; k < N; ++k) f[k] = tri.v[k].at(ox, oy) * w;
-                        } else {
-                            for (int k = 0; k < N; ++k) f[k] = tri.v[k].at(ox, oy);
-                        }
-                        if constexpr (kDerivatives) {
-                            const Derivatives<V> d = varying_derivatives<V, N>(tri.v, tri.inv_w, f, w, kPerspective);
-                            shade_and_write(x, y, tri.z.at(ox, oy), from_floats<V>(f), tri.front_facing, item.face, &d);
-                        } else {
-                            shade_and_write(x, y, tri.z.at(ox, oy), from_floats<V>(f), tri.front_facing, item.face, nullptr);
-                        }
-                    });
-                } else {
-                    rasterize_scanline(tri, rect, [&](int x, int y, const ScanlineValues<N>& values) {
-                        FloatArray<V> f;
-                        const float w = kPerspective ? 1.0f / values.v[1] : 1.0f;
-                        for (int k = 0; k < N; ++k) f[k] = values.v[k + 2] * w;
-                        if constexpr (kDerivatives) {
-                            const Derivatives<V> d = varying_derivatives<V, N>(item.planes.v, item.planes.inv_w, f, w, kPerspective);
-                            shade_and_write(x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, &d);
-                        } else {
-                            shade_and_write(x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, nullptr);
-                        }
-                    });
-                }
-            }
-        }
-        if (lines) {
-            // After all fills, so that no later triangle covers an earlier one's edges. Over shading, an edge shows where
-            // it is not behind the surface (a small depth tolerance, as its pixels are not the fill's pixel centres).
-            const bool over_fill = fill;
-            for (const auto& item : prepared) {
-                const auto& tri = item.tri;
-                std::array<glm::ivec2, 3> p;
-                std::array<float, 3> z;
-                for (int i = 0; i < 3; ++i) {
-                    if constexpr (R == Rasterizer::Halfspace) { p[i] = pixel_of_snapped(tri.snapped[i]); z[i] = tri.vertex_z[i]; }
-                    else { p[i] = tri.p[i]; z[i] = tri.values[i].v[0]; }
-                }
-                for (int e = 0; e < 3; ++e) {
-                    if (!(tri.edge_mask & (1u << e))) continue;
-                    draw_edge(p[e], p[(e + 1) % 3], z[e], z[(e + 1) % 3], rect, [&](int x, int y, float zl) {
-                        float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
-                        if (over_fill && !(zl <= stored + 2e-3f * (1.0f - stored) + 1e-5f)) return;
-                        fb.color.row(y)[static_cast<std::size_t>(x)] = line_rgba;
-                    });
-                }
-            }
-        }
-        fragments[static_cast<std::size_t>(band)] = shaded;
+    const PixelRect viewport{0, 0, width, height};
+    const TileGrid grid(width, height);
+    const int chunk_count = chunk_count_for(triangles.size(), threads);
+    if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count));
+    ChunkOutput<Item>* outputs = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count));
+    TileBins* bins = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count));
+    parallel_for(chunk_count, threads, [&](int c) {
+        const std::size_t begin = triangles.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunk_count);
+        const std::size_t end = triangles.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunk_count);
+        ChunkBuffers& buffers = scratch.chunks[static_cast<std::size_t>(c)];
+        ChunkOutput<Item>& out = *new (&outputs[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
+                                                                      ScratchVector<TileSpan>(buffers.spans, end - begin),
+                                                                      ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
+        run_front_end<S, R, kPerspective>(shader, vertices, vertex_count, triangles.subspan(begin, end - begin), viewport, state.cull,
+                                          lines, out);
+        bins[c] = bin_items(grid, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     });
-    for (unsigned long long f : fragments) stats.fragments_shaded += f;
+    stats.triangles_in = 0;
+    for (int c = 0; c < chunk_count; ++c) stats += outputs[c].stats;
+
+    // Back end, a tile per task; each tile walks the chunks in order.
+    unsigned long long* tile_fragments = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid.count()));
+    const TileJob<S, R, kDepth, kPerspective, Item> job{shader, fb, grid, outputs, bins, chunk_count, fill, lines, to_rgba8(state.line_color),
+                                                         tile_fragments};
+    const auto run_tile = active_isa() == Isa::Avx2 ? &run_tile_avx2<decltype(job)> : &run_tile_baseline<decltype(job)>;
+    parallel_for(grid.count(), threads, [&](int t) { run_tile(job, t); });
+    for (int t = 0; t < grid.count(); ++t) stats.fragments_shaded += tile_fragments[t];
     return stats;
 }
 

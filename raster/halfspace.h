@@ -1,5 +1,6 @@
-// The half-space rasterizer: visits the pixel centres of `rect` that a set-up triangle covers, by exact integer edge
-// functions. The rect is a tile or a band, so threads can split the framebuffer without changing a single pixel.
+// The half-space rasterizer, pixel by pixel: visits the pixel centres of `rect` that a set-up triangle covers, by exact
+// integer edge functions. The pipeline walks blocks instead (block_raster.h); this plain walk is the reference that
+// the tests hold the block walk to.
 #pragma once
 
 #include "raster/triangle_setup.h"
@@ -17,7 +18,7 @@ void rasterize_halfspace(const TriangleSetup<N>& s, const PixelRect& rect, Fragm
     constexpr std::int64_t half = kSubpixelScale / 2;
     const std::int64_t px0 = std::int64_t{x0} * kSubpixelScale + half;
     std::array<std::int64_t, 3> step_x;
-    for (int i = 0; i < 3; ++i) step_x[i] = s.edge_a[i] * kSubpixelScale;
+    for (int i = 0; i < 3; ++i) step_x[i] = std::int64_t{s.edge_a[i]} * kSubpixelScale;
     for (int y = y0; y < y1; ++y) {
         const std::int64_t py = std::int64_t{y} * kSubpixelScale + half;
         std::int64_t e0 = s.edge_a[0] * px0 + s.edge_b[0] * py + s.edge_c[0];

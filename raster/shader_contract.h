@@ -6,7 +6,9 @@
 // The pipeline is a template over the shader: no virtual call and no mode switch per pixel.
 #pragma once
 
+#include "raster/lanes.h"
 #include "raster/varyings.h"
+#include "raster/vec3.h"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -63,6 +65,31 @@ struct Derivatives {
 // the others pay nothing for them.
 template <class S>
 concept WantsDerivatives = requires { requires S::kNeedsDerivatives; };
+
+// The fragment stage over lanes: a shader that declares its varyings over a lane type F,
+//   template <class F> using VaryingsOf = ...;    VaryingsOf<float> is Varyings; VaryingsOf<Float8> the same fields in
+//                                                  lanes, so its floats are Varyings' floats, 8 at a time
+//   template <class F> Vec3<F> shade(const VaryingsOf<F>&, const FragmentOf<F>&[, const Face&]) const;
+// is run on 8 fragments at once by the pipeline, from the very source its scalar fragment() runs.
+template <class F>
+struct FragmentOf {
+    F depth;  // window depth in [0, 1]
+    bool front_facing;
+};
+
+template <class S>
+concept LaneShader = requires { typename S::template VaryingsOf<Float8>; } && !WantsDerivatives<S> &&
+                     (color_write_of<S>() == ColorWrite::Replace) &&
+                     (kFloatCount<typename S::Varyings> == 0 ? std::is_empty_v<typename S::template VaryingsOf<Float8>>
+                                                             : sizeof(typename S::template VaryingsOf<Float8>) ==
+                                                                   kFloatCount<typename S::Varyings> * sizeof(Float8));
+
+template <LaneShader S>
+WideVec3<Float8> shade_lanes(const S& s, const typename S::template VaryingsOf<Float8>& v, const FragmentOf<Float8>& f,
+                             const typename FaceOf<S>::type& face) {
+    if constexpr (HasFace<S>) return s.template shade<Float8>(v, f, face);
+    else return s.template shade<Float8>(v, f);
+}
 
 // Calls the fragment stage with what the shader declares: the per-triangle Face, or the derivatives, or neither.
 template <class S>

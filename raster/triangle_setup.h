@@ -3,6 +3,7 @@
 // Window space: x right, y down, row 0 at the top, pixel centres at (x + 0.5, y + 0.5) (CONVENTIONS.md, fast rules).
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -41,18 +42,31 @@ struct WindowVertex {
     float inv_w;   // 1 / w_clip
 };
 
+// Edge steps fit 32 bits: snapped coordinates stay within +-2^29, so their differences within +-2^30.
+// What the rasterizer reads for every pixel; the wireframe's data is apart (TriangleEdges), read only when drawn.
 template <int N>
 struct TriangleSetup {
-    std::array<std::int64_t, 3> edge_a, edge_b, edge_c;  // E(X, Y) = a X + b Y + c in fixed point, >= 0 inside
+    std::array<std::int32_t, 3> edge_a, edge_b;          // E(X, Y) = a X + b Y + c in fixed point, >= 0 inside
+    std::array<std::int64_t, 3> edge_c;
     PixelRect bounds;                                    // pixels whose centre may be covered
     Plane z, inv_w;
     std::array<Plane, N> v;                              // v or v / w (perspective), per varying float
     bool front_facing = true;
-    std::array<glm::ivec2, 3> snapped;                   // fixed-point vertices, for the wireframe
-    std::array<float, 3> vertex_z;
-    unsigned edge_mask = 7;                              // edges of the original polygon (wireframe draws these)
+    // |a| + |b| < 2^20 on every edge: an edge crossing an 8x8 block then takes values within +-2^31 there, so the
+    // block rasterizer may step it in 32-bit lanes (triangles up to 4096 pixels across; larger ones step in 64 bits).
+    bool narrow = true;
 };
 
+// A triangle's edges as the wireframe draws them: Bresenham between the pixels holding the snapped vertices.
+struct TriangleEdges {
+    std::array<glm::ivec2, 3> pixel;
+    std::array<float, 3> z;
+    unsigned mask = 7;  // the edges that belong to the original polygon (a clipped polygon's fan adds inner ones)
+};
+
+inline constexpr std::int64_t kNarrowEdgeLimit = std::int64_t{1} << 20;
+
+// Snapped coordinates are within +-2^29 by the guard band; the 30-bit bound keeps edge steps in 32 bits.
 // Round to nearest, ties to even (llrint in the default rounding mode), as llvmpipe snaps.
 inline std::int64_t snap(double window_coordinate) { return std::llrint(window_coordinate * kSubpixelScale); }
 
@@ -78,8 +92,6 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
     for (int i = 0; i < 3; ++i) {
         X[i] = snap(w[i].x);
         Y[i] = snap(w[i].y);
-        s.snapped[i] = {static_cast<int>(X[i]), static_cast<int>(Y[i])};
-        s.vertex_z[i] = w[i].z;
     }
     const std::int64_t area = doubled_area(X, Y);
     if (area <= 0) return false;
@@ -95,12 +107,14 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
                 std::min(viewport.x1, last_centre(max_x) + 1), std::min(viewport.y1, last_centre(max_y) + 1)};
     if (s.bounds.empty()) return false;
 
+    s.narrow = true;
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
         const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
         // E(P) = dx (Py - Yi) - dy (Px - Xi): a = -dy, b = dx, c = dy Xi - dx Yi.
-        s.edge_a[i] = -dy;
-        s.edge_b[i] = dx;
+        s.edge_a[i] = static_cast<std::int32_t>(-dy);
+        s.edge_b[i] = static_cast<std::int32_t>(dx);
+        s.narrow = s.narrow && std::abs(dx) + std::abs(dy) < kNarrowEdgeLimit;
         s.edge_c[i] = dy * X[i] - dx * Y[i];
         // Inside is E > 0, or E == 0 on the edges the fill rule owns. E is an integer, so both become E' >= 0 with
         // E' = E - 1 on the other edges, and the rasterizer tests three sign bits at once.

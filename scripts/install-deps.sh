@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rendu needs, only those missing; uses sudo when not root.
+# Usage: scripts/install-deps.sh [--test | --bench]
 set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config git
   libglm-dev libglfw3-dev libimgui-dev libstb-dev libtinygltf-dev libtinyobjloader-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libtbb-dev
   libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
 )
-if [[ "${1:-}" == "--test" ]]; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick)
-fi
+# --test: what the tests need; --bench: that too (bench_vs_llvmpipe links tests/glref's library), plus the Stanford
+# bunny of glmark2-data (/usr/share/glmark2/models/bunny.obj) and matplotlib for scripts/bench_scaling_plot.py.
+case "${1:-}" in
+  --test | --bench)
+    packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick)
+    ;;&
+  --bench)
+    packages+=(glmark2-data python3 python3-matplotlib)
+    ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

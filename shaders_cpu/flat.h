@@ -9,7 +9,8 @@ namespace shaders {
 
 template <Albedo A>
 struct FlatShader : MeshShaderBase {
-    struct Varyings {};
+    template <class F> struct VaryingsOf {};
+    using Varyings = VaryingsOf<float>;
     struct Face { glm::vec3 color; };
     LightingUniforms lighting;
 
@@ -22,7 +23,11 @@ struct FlatShader : MeshShaderBase {
         const glm::vec3 albedo_mean = (albedo<A>(i0) + albedo<A>(i1) + albedo<A>(i2)) / 3.0f;
         return {phong(n, centroid, albedo_mean, lighting)};
     }
-    glm::vec3 fragment(const Varyings&, const raster::FragmentInput&, const Face& face) const { return face.color; }
+    template <class F>
+    Vec3<F> shade(const VaryingsOf<F>&, const raster::FragmentOf<F>&, const Face& face) const { return Vec3<F>(face.color); }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const Face& face) const {
+        return shade<float>(in, {f.depth, f.front_facing}, face);
+    }
 };
 
 }  // namespace shaders

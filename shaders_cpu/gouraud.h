@@ -7,14 +7,17 @@ namespace shaders {
 
 template <Albedo A>
 struct GouraudShader : MeshShaderBase {
-    struct Varyings { glm::vec3 color; };
+    template <class F> struct VaryingsOf { Vec3<F> color; };
+    using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
         return {pos_clip(p), {phong(towards_eye(normal_view(i), p), p, albedo<A>(i), lighting)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&) const { return in.color; }
+    template <class F>
+    Vec3<F> shade(const VaryingsOf<F>& in, const raster::FragmentOf<F>&) const { return in.color; }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f) const { return shade<float>(in, {f.depth, f.front_facing}); }
 };
 
 }  // namespace shaders

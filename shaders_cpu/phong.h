@@ -8,9 +8,10 @@ namespace shaders {
 
 template <Albedo A, Specular M>
 struct PhongShader : MeshShaderBase {
-    struct Plain { glm::vec3 normal_view, pos_view; };
-    struct Colored { glm::vec3 normal_view, pos_view, color; };
-    using Varyings = std::conditional_t<A == Albedo::VertexColor, Colored, Plain>;
+    template <class F> struct Plain { Vec3<F> normal_view, pos_view; };
+    template <class F> struct Colored { Vec3<F> normal_view, pos_view, color; };
+    template <class F> using VaryingsOf = std::conditional_t<A == Albedo::VertexColor, Colored<F>, Plain<F>>;
+    using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
@@ -18,12 +19,14 @@ struct PhongShader : MeshShaderBase {
         if constexpr (A == Albedo::VertexColor) return {pos_clip(p), {normal_view(i), p, albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f) const {
-        const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
-        glm::vec3 color = base_color;
+    template <class F>
+    Vec3<F> shade(const VaryingsOf<F>& in, const raster::FragmentOf<F>& f) const {
+        const Vec3<F> n = facing(safe_normalize(in.normal_view), f.front_facing);
+        Vec3<F> color(base_color);
         if constexpr (A == Albedo::VertexColor) color = in.color;
-        return lit<M>(n, in.pos_view, color, lighting);
+        return lit<M, F>(n, in.pos_view, color, lighting);
     }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f) const { return shade<float>(in, {f.depth, f.front_facing}); }
 };
 
 }  // namespace shaders

@@ -22,7 +22,8 @@ struct MeshShaderBase {
     glm::vec4 pos_clip(const glm::vec3& view) const { return transforms.clip_from_view * glm::vec4(view, 1.0f); }
     glm::vec3 normal_view(std::uint32_t i) const { return safe_normalize(transforms.normal_view_from_model * mesh.normals[i]); }
     // Per fragment: the normal reversed on a two-sided back face (glTF's rule).
-    glm::vec3 facing(const glm::vec3& n, bool front_facing) const { return two_sided && !front_facing ? -n : n; }
+    template <class V>
+    V facing(const V& n, bool front_facing) const { return two_sided && !front_facing ? -n : n; }
     // Per vertex or per face, where the rasterizer's facing is not known yet: the normal turned towards the eye. The
     // eye ray runs from the origin through pos_view in perspective, along -Z in an orthographic view (whose clip w
     // does not depend on z).

@@ -16,6 +16,9 @@ add_subdirectory(app)
 add_test(NAME cli_end_to_end
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_end_to_end.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
+add_test(NAME isa_agreement
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
+set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
 add_subdirectory(glref)
 add_subdirectory(pipeline)
 add_subdirectory(io)

@@ -3,6 +3,7 @@ add_executable(test_pipeline
   test_clipping.cpp
   test_interpolation.cpp
   test_shaders.cpp
+  test_lanes.cpp
   test_lines_points.cpp
 )
 target_link_libraries(test_pipeline PRIVATE raster shaders_cpu GTest::gtest_main rendu_warnings)
@@ -12,3 +13,6 @@ gtest_discover_tests(test_pipeline)
 add_executable(test_thread_determinism test_thread_determinism.cpp)
 target_link_libraries(test_thread_determinism PRIVATE app_core GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_thread_determinism DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+# The same matrix on the portable back end (raster/isa.h), which must be as deterministic as the AVX2 one.
+add_test(NAME thread_determinism_baseline_isa COMMAND test_thread_determinism)
+set_tests_properties(thread_determinism_baseline_isa PROPERTIES ENVIRONMENT RENDU_ISA=baseline TIMEOUT 120)

@@ -1,0 +1,292 @@
+// The back end of a draw, for one tile: the tile's triangles, chunk by chunk in submission order, rasterized, depth
+// tested and shaded; then their wireframe edges. A tile owns its pixels, so tiles run on any thread in any order.
+#pragma once
+
+#include "raster/block_raster.h"
+#include "raster/bresenham.h"
+#include "raster/framebuffer.h"
+#include "raster/front_end.h"
+#include "raster/line_interpolation.h"
+#include "raster/scanline_raster.h"
+
+#include <bit>
+#include <cstring>
+#include <cmath>
+#include <limits>
+
+namespace raster::detail {
+
+// d(P / Q) = (dP - (P / Q) dQ) / Q for a perspective-correct varying P / Q, P = v / w and Q = 1 / w both planar.
+template <class V, int N>
+Derivatives<V> varying_derivatives(const std::array<Plane, N>& v_planes, const Plane& inv_w, const FloatArray<V>& value, float w,
+                                   bool perspective) {
+    FloatArray<V> dx, dy;
+    for (int k = 0; k < N; ++k) {
+        dx[k] = perspective ? (v_planes[k].dx - value[k] * inv_w.dx) * w : v_planes[k].dx;
+        dy[k] = perspective ? (v_planes[k].dy - value[k] * inv_w.dy) * w : v_planes[k].dy;
+    }
+    return {from_floats<V>(dx), from_floats<V>(dy)};
+}
+
+// Depth test, fragment stage and colour write of one fragment.
+template <class S, bool kDepth>
+bool shade_and_write(const S& shader, Framebuffer& fb, int x, int y, float z, const typename S::Varyings& v, bool front,
+                     const typename FaceOf<S>::type& face, const Derivatives<typename S::Varyings>* d) {
+    float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
+    if constexpr (kDepth) {
+        if (!(z < stored)) return false;
+    }
+    const glm::vec3 c = shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d);
+    Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
+    if constexpr (color_write_of<S>() == ColorWrite::CountInRed) {
+        if (dst.r < 255) ++dst.r;
+    } else {
+        dst = to_rgba8(c);
+    }
+    if constexpr (kDepth) stored = z;
+    return true;
+}
+
+// The farthest depth stored in each 8x8 block of a tile, or kUnknown until a triangle asks. Depth only ever
+// decreases under the less-than test, so a value once read stays an upper bound for the rest of the draw: a triangle
+// whose nearest point in a block is behind it is skipped there whole.
+struct CoarseDepth {
+    static constexpr int kBlocks = kTileSize / kBlockSize;
+    static constexpr float kUnknown = -std::numeric_limits<float>::infinity();
+    std::array<float, kBlocks * kBlocks> zmax;
+    CoarseDepth() { zmax.fill(kUnknown); }
+};
+
+// Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
+// varyings and the fragment stage for the pixels that passed.
+template <class S, bool kDepth, bool kPerspective, class Item>
+struct TileFill {
+    using V = typename S::Varyings;
+    static constexpr int N = kFloatCount<V>;
+    TileFill(const S& s, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : shader(s), fb(f), tile(t), coarse(c) {}
+    const S& shader;
+    Framebuffer& fb;
+    const PixelRect& tile;
+    CoarseDepth& coarse;
+    const Item* item = nullptr;
+    unsigned long long shaded = 0;
+    // The block being walked: its coarse-depth slot, whether it is covered whole, and what it wrote.
+    int slot = 0;
+    bool whole = false;
+    int written = 0;
+    float written_max = 0.0f;
+
+    float& block_zmax(const PixelRect& b) {
+        slot = ((b.y0 - tile.y0) / kBlockSize) * CoarseDepth::kBlocks + (b.x0 - tile.x0) / kBlockSize;
+        float& zmax = coarse.zmax[static_cast<std::size_t>(slot)];
+        if (zmax == CoarseDepth::kUnknown) {
+            const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
+            const int x1 = std::min(x0 + kBlockSize, fb.width()), y1 = std::min(y0 + kBlockSize, fb.height());
+            float m = -std::numeric_limits<float>::infinity();  // NaN is never passed: leaving it out keeps the bound
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x) m = std::max(m, fb.depth.row(y)[static_cast<std::size_t>(x)]);
+            zmax = m;
+        }
+        return zmax;
+    }
+
+    bool enter(const PixelRect& b, bool covered) {
+        if constexpr (kDepth) {
+            const auto& s = item->tri;
+            const float zmax = block_zmax(b);
+            // The plane's nearest corner over the block, less a margin for the float rounding of each pixel's value.
+            const float ox0 = static_cast<float>(b.x0 - s.bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - s.bounds.x0);
+            const float oy0 = static_cast<float>(b.y0 - s.bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - s.bounds.y0);
+            const float zmin = s.z.f0 + std::min(s.z.dx * ox0, s.z.dx * ox1) + std::min(s.z.dy * oy0, s.z.dy * oy1);
+            const float magnitude = std::abs(s.z.f0) + std::abs(s.z.dx) * std::max(ox0, ox1) + std::abs(s.z.dy) * std::max(oy0, oy1);
+            if (zmin - 1e-6f * magnitude >= zmax) return false;
+            const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
+            whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
+                    b.y1 == std::min(y0 + kBlockSize, fb.height());
+            written = 0;
+            written_max = -std::numeric_limits<float>::infinity();
+        }
+        return true;
+    }
+
+    void leave() {
+        if constexpr (kDepth) {
+            // Covered whole and every pixel written: the block's depth is now exactly what this triangle wrote.
+            if (whole && written == area_of_slot()) coarse.zmax[static_cast<std::size_t>(slot)] = written_max;
+        }
+    }
+
+    int area_of_slot() const {
+        const int bx = tile.x0 + (slot % CoarseDepth::kBlocks) * kBlockSize, by = tile.y0 + (slot / CoarseDepth::kBlocks) * kBlockSize;
+        return (std::min(bx + kBlockSize, fb.width()) - bx) * (std::min(by + kBlockSize, fb.height()) - by);
+    }
+
+    // Pixels that passed the depth test and wait for the fragment stage: shading runs on full batches of 8, however
+    // the triangle's pixels fall in rows and blocks (a small triangle fills few lanes of any one row).
+    struct Pending {
+        alignas(32) std::int32_t x[kLanes], y[kLanes];
+        alignas(32) float z[kLanes];
+        int count = 0;
+    } pending;
+
+    void row(int x, int y, unsigned mask) {
+        const auto& s = item->tri;
+        // Plane::at's expression, lane by lane: the same bits as one pixel at a time.
+        const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
+        const float oy = static_cast<float>(y - s.bounds.y0);
+        const Float8 z = s.z.f0 + s.z.dx * ox + s.z.dy * oy;
+        unsigned pass = mask;
+        if constexpr (kDepth) {
+            // Depth first: the varyings of a hidden pixel are never interpolated.
+            const float* depth = fb.depth.row(y).data() + x;
+            const int lanes = fb.width() - x;
+            const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
+            pass &= sign_bits(z < stored);
+            if (!pass) return;
+            written += std::popcount(pass);
+            for (unsigned m = pass; m; m &= m - 1) written_max = std::max(written_max, z[std::countr_zero(m)]);
+        }
+        shaded += static_cast<unsigned>(std::popcount(pass));
+        if constexpr (LaneShader<S>) {
+            if (pass == 0xffu && pending.count == 0) {
+                shade_lanes8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
+                return;
+            }
+            for (unsigned m = pass; m; m &= m - 1) {
+                const int i = std::countr_zero(m);
+                pending.x[pending.count] = x + i;
+                pending.y[pending.count] = y;
+                pending.z[pending.count] = z[i];
+                if (++pending.count == kLanes) flush();
+            }
+        } else {
+            for (unsigned m = pass; m; m &= m - 1) shade_one(x + std::countr_zero(m), y, z[std::countr_zero(m)]);
+        }
+    }
+
+    // Shades what is pending; called when the batch is full and after each triangle.
+    void flush() {
+        if constexpr (LaneShader<S>) {
+            if (pending.count == 0) return;
+            // Idle lanes repeat the first pixel, so that they compute nothing unusual; they are not written.
+            for (int i = pending.count; i < kLanes; ++i) {
+                pending.x[i] = pending.x[0];
+                pending.y[i] = pending.y[0];
+                pending.z[i] = pending.z[0];
+            }
+            Int8 px, py;
+            Float8 pz;
+            std::memcpy(&px, pending.x, sizeof px);
+            std::memcpy(&py, pending.y, sizeof py);
+            std::memcpy(&pz, pending.z, sizeof pz);
+            shade_lanes8(px, py, pz, pending.count);
+            pending.count = 0;
+        }
+    }
+
+    // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written.
+    void shade_lanes8(Int8 px, Int8 py, Float8 z, int count) {
+        const auto& s = item->tri;
+        const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
+        std::array<Float8, N> f;
+        if constexpr (kPerspective && N > 0) {
+            const Float8 w = 1.0f / (s.inv_w.f0 + s.inv_w.dx * ox + s.inv_w.dy * oy);
+            for (int k = 0; k < N; ++k) f[k] = (s.v[k].f0 + s.v[k].dx * ox + s.v[k].dy * oy) * w;
+        } else {
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].f0 + s.v[k].dx * ox + s.v[k].dy * oy;
+        }
+        typename S::template VaryingsOf<Float8> v;
+        if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
+        const Int8 words = to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{z, s.front_facing}, item->face));
+        const bool one_row = count == kLanes && sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu;
+        if (one_row) {  // 8 pixels side by side: two wide stores
+            std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
+            if constexpr (kDepth) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
+            return;
+        }
+        for (int i = 0; i < count; ++i) {
+            std::memcpy(static_cast<void*>(fb.color.row(py[i]).data() + px[i]), reinterpret_cast<const char*>(&words) + 4 * i, 4);
+            if constexpr (kDepth) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
+        }
+    }
+
+    // The fragment stage on one pixel, for shaders without lanes (textures, overdraw).
+    void shade_one(int x, int y, float z) {
+        const auto& s = item->tri;
+        const float ox = static_cast<float>(x - s.bounds.x0), oy = static_cast<float>(y - s.bounds.y0);
+        FloatArray<V> f;
+        float w = 1.0f;
+        if constexpr (kPerspective && N > 0) {
+            w = 1.0f / s.inv_w.at(ox, oy);
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
+        } else {
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
+        }
+        const FragmentInput in{x, y, z, s.front_facing};
+        glm::vec3 c;
+        if constexpr (WantsDerivatives<S>) {
+            const Derivatives<V> d = varying_derivatives<V, N>(s.v, s.inv_w, f, w, kPerspective);
+            c = shade_fragment(shader, from_floats<V>(f), in, item->face, &d);
+        } else {
+            c = shade_fragment(shader, from_floats<V>(f), in, item->face, nullptr);
+        }
+        Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
+        if constexpr (color_write_of<S>() == ColorWrite::CountInRed) {
+            if (dst.r < 255) ++dst.r;
+        } else {
+            dst = to_rgba8(c);
+        }
+        if constexpr (kDepth) fb.depth.row(y)[static_cast<std::size_t>(x)] = z;
+    }
+};
+
+// A wireframe edge: Bresenham between the pixels holding the two vertices, depth interpolated by the line weights.
+template <class Plot>
+void draw_edge(glm::ivec2 a, glm::ivec2 b, float za, float zb, const PixelRect& rect, Plot&& plot) {
+    const BresenhamWalk walk(a, b);
+    const LineAlpha alpha(walk.front(), walk.back());
+    const IndexRange inside = walk.range_inside(rect.x0, rect.x1 - 1, rect.y0, rect.y1 - 1);
+    for (std::int64_t k = inside.begin; k < inside.end; ++k) {
+        const glm::ivec2 p = walk.pixel(k);
+        plot(p.x, p.y, interpolate(za, zb, alpha(p)));
+    }
+}
+
+// After all fills, so that no later triangle covers an earlier one's edges. Over shading, an edge shows where it is
+// not behind the surface (a small depth tolerance, as its pixels are not the fill's pixel centres).
+inline void draw_triangle_edges(const TriangleEdges& e, const PixelRect& rect, bool over_fill, Rgba8 color, Framebuffer& fb) {
+    for (int k = 0; k < 3; ++k) {
+        if (!(e.mask & (1u << k))) continue;
+        const int j = (k + 1) % 3;
+        draw_edge(e.pixel[k], e.pixel[j], e.z[k], e.z[j], rect, [&](int x, int y, float zl) {
+            const float stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
+            if (over_fill && !(zl <= stored + 2e-3f * (1.0f - stored) + 1e-5f)) return;
+            fb.color.row(y)[static_cast<std::size_t>(x)] = color;
+        });
+    }
+}
+
+// One scanline triangle over a tile: the handout's rules, pixel by pixel.
+template <class S, bool kDepth, bool kPerspective, class Item>
+unsigned long long fill_scanline(const S& shader, const Item& item, const PixelRect& rect, Framebuffer& fb) {
+    using V = typename S::Varyings;
+    constexpr int N = kFloatCount<V>;
+    unsigned long long shaded = 0;
+    const auto& tri = item.tri;
+    rasterize_scanline(tri, rect, [&](int x, int y, const ScanlineValues<N>& values) {
+        FloatArray<V> f;
+        const float w = kPerspective ? 1.0f / values.v[1] : 1.0f;
+        for (int k = 0; k < N; ++k) f[k] = values.v[k + 2] * w;
+        bool wrote;
+        if constexpr (WantsDerivatives<S>) {
+            const Derivatives<V> d = varying_derivatives<V, N>(item.planes.v, item.planes.inv_w, f, w, kPerspective);
+            wrote = shade_and_write<S, kDepth>(shader, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, &d);
+        } else {
+            wrote = shade_and_write<S, kDepth>(shader, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, nullptr);
+        }
+        shaded += wrote;
+    });
+    return shaded;
+}
+
+}  // namespace raster::detail

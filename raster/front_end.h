@@ -1,0 +1,195 @@
+// The front end of a draw, for one chunk of triangles: primitive assembly -> clip (homogeneous) -> divide + viewport
+// -> cull -> setup, in submission order. Chunks are independent, so every thread runs the front end; what comes out
+// (the set-up triangles and their tile spans) does not depend on how the triangles were chunked.
+#pragma once
+
+#include "raster/clip.h"
+#include "raster/pipeline_state.h"
+#include "raster/scanline_raster.h"
+#include "raster/scratch.h"
+#include "raster/shader_contract.h"
+#include "raster/tiles.h"
+#include "raster/triangle_setup.h"
+
+#include <cmath>
+#include <span>
+
+namespace raster {
+
+enum class Rasterizer { Halfspace, Scanline };
+
+namespace detail {
+
+struct NoPlanes {};
+
+// The scanline rasterizer has no attribute planes of its own; a shader that wants derivatives gets them from these.
+template <int N>
+struct DerivativePlanes {
+    Plane inv_w;
+    std::array<Plane, N> v;
+};
+
+// A triangle ready for the back end: what the rasterizer and the fragment stage read, nothing else.
+template <int N, class Face, Rasterizer R, bool kDerivatives>
+struct Prepared {
+    std::conditional_t<R == Rasterizer::Halfspace, TriangleSetup<N>, ScanlineTriangle<N>> tri;
+    [[no_unique_address]] Face face;
+    [[no_unique_address]] std::conditional_t<R == Rasterizer::Scanline && kDerivatives, DerivativePlanes<N>, NoPlanes> planes;
+};
+
+inline bool all_finite(const glm::vec4& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+}
+
+inline glm::ivec2 pixel_of_snapped(std::int64_t x, std::int64_t y) {
+    return {static_cast<int>(x >> kSubpixelBits), static_cast<int>(y >> kSubpixelBits)};
+}
+
+// The pixels a triangle's wireframe may touch, inside the viewport (empty when none).
+inline PixelRect edge_rect(const TriangleEdges& e, const PixelRect& viewport) {
+    const int x0 = std::min({e.pixel[0].x, e.pixel[1].x, e.pixel[2].x}), x1 = std::max({e.pixel[0].x, e.pixel[1].x, e.pixel[2].x}) + 1;
+    const int y0 = std::min({e.pixel[0].y, e.pixel[1].y, e.pixel[2].y}), y1 = std::max({e.pixel[0].y, e.pixel[1].y, e.pixel[2].y}) + 1;
+    return {std::max(x0, viewport.x0), std::max(y0, viewport.y0), std::min(x1, viewport.x1), std::min(y1, viewport.y1)};
+}
+
+inline PixelRect union_of(const PixelRect& a, const PixelRect& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+// What a chunk's front end produces, on buffers kept from draw to draw.
+template <class Item>
+struct ChunkOutput {
+    ScratchVector<Item> items;
+    ScratchVector<TileSpan> spans;
+    ScratchVector<TriangleEdges> edges;  // filled only when the wireframe is drawn
+    DrawStats stats;
+};
+
+// Runs the front end over triangles [begin, end) into out. `wireframe` also keeps each triangle's edges.
+template <class S, Rasterizer R, bool kPerspective, class Item>
+void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* vertices, std::uint32_t vertex_count,
+                   std::span<const glm::uvec3> triangles, const PixelRect& viewport, Cull cull, bool wireframe, ChunkOutput<Item>& out) {
+    constexpr int N = kFloatCount<typename S::Varyings>;
+    constexpr bool kDerivatives = WantsDerivatives<S>;
+    const int width = viewport.x1, height = viewport.y1;
+    const GuardBand guard{kGuardBandPixels / std::max(1, width), kGuardBandPixels / std::max(1, height)};
+    DrawStats& stats = out.stats;
+    for (const glm::uvec3& t : triangles) {
+        ++stats.triangles_in;
+        if (t.x >= vertex_count || t.y >= vertex_count || t.z >= vertex_count) continue;
+        std::array<ClipVertex<N>, kMaxClipVertices> poly;
+        const std::uint32_t index[3] = {t.x, t.y, t.z};
+        bool finite = true;
+        for (int i = 0; i < 3; ++i) {
+            poly[i] = {vertices[index[i]].pos_clip, to_floats(vertices[index[i]].varyings)};
+            finite = finite && all_finite(poly[i].pos);
+        }
+        if (!finite) { ++stats.triangles_clipped; continue; }
+        const unsigned oc0 = outcode(poly[0].pos, guard), oc1 = outcode(poly[1].pos, guard), oc2 = outcode(poly[2].pos, guard);
+        if (oc0 & oc1 & oc2) { ++stats.triangles_clipped; continue; }
+        int count = 3;
+        bool clipped = false;
+        if (oc0 | oc1 | oc2) {
+            clipped = true;
+            ++stats.triangles_clipped;
+            count = clip_polygon(poly, count, oc0 | oc1 | oc2, guard);
+            if (count < 3) continue;
+        }
+
+        std::array<WindowVertex, kMaxClipVertices> win;
+        std::array<std::array<float, N>, kMaxClipVertices> vary;
+        bool usable = true;
+        for (int i = 0; i < count; ++i) {
+            const glm::vec4& p = poly[i].pos;
+            if (!(p.w > 0.0f)) { usable = false; break; }
+            const double inv_w = 1.0 / static_cast<double>(p.w);
+            const double x = p.x, y = p.y, z = p.z;
+            win[i] = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
+                      static_cast<float>(inv_w)};
+            for (int k = 0; k < N; ++k)
+                vary[i][k] = kPerspective ? static_cast<float>(static_cast<double>(poly[i].v[k]) * inv_w) : poly[i].v[k];
+        }
+        if (!usable) continue;
+
+        bool any_drawn = false;
+        for (int k = 1; k + 1 < count; ++k) {  // fan around vertex 0
+            std::array<int, 3> id = {0, k, k + 1};
+            // Which edges belong to the input polygon (edge j joins vertex j and j + 1); the fan's inner edges do not.
+            const unsigned edge_mask = clipped ? ((k == 1 ? 1u : 0u) | 2u | (k + 2 == count ? 4u : 0u)) : 7u;
+            std::array<WindowVertex, 3> w3 = {win[id[0]], win[id[1]], win[id[2]]};
+            // Orientation from the rasterizer's own vertices, so that culling agrees with what would be drawn.
+            double area;
+            std::array<std::int64_t, 3> X{}, Y{};
+            std::array<glm::ivec2, 3> classic_p{};
+            if constexpr (R == Rasterizer::Halfspace) {
+                for (int i = 0; i < 3; ++i) { X[i] = snap(w3[i].x); Y[i] = snap(w3[i].y); }
+                area = static_cast<double>(doubled_area(X, Y));
+            } else {
+                for (int i = 0; i < 3; ++i) classic_p[i] = classic_pixel(w3[i].x, w3[i].y);
+                area = (w3[1].x - w3[0].x) * (w3[2].y - w3[0].y) - (w3[1].y - w3[0].y) * (w3[2].x - w3[0].x);
+            }
+            if (area == 0.0 || std::isnan(area)) continue;
+            // Counter-clockwise in OpenGL's y-up window is counter-clockwise on screen too: a negative area in y-down.
+            const bool front = area < 0.0;
+            if (!front && cull == Cull::Back) continue;
+            unsigned mask = edge_mask;
+            if (front) {  // the rasterizer wants positive area: (v0, v2, v1), which swaps edges 0 and 2
+                std::swap(id[1], id[2]);
+                std::swap(w3[1], w3[2]);
+                std::swap(X[1], X[2]);
+                std::swap(Y[1], Y[2]);
+                std::swap(classic_p[1], classic_p[2]);
+                mask = (edge_mask & 2u) | ((edge_mask & 1u) << 2) | ((edge_mask & 4u) >> 2);
+            }
+            Item item;
+            PixelRect reach;
+            if constexpr (R == Rasterizer::Halfspace) {
+                const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
+                if (!setup_triangle<N>(w3, v3, viewport, item.tri)) continue;
+                reach = item.tri.bounds;
+            } else {
+                item.tri.p = classic_p;
+                if constexpr (kDerivatives) {
+                    const std::array<double, 3> px = {0.0, w3[1].x - w3[0].x, w3[2].x - w3[0].x};
+                    const std::array<double, 3> py = {0.0, w3[1].y - w3[0].y, w3[2].y - w3[0].y};
+                    const double det = px[1] * py[2] - py[1] * px[2];
+                    item.planes.inv_w = make_plane(px, py, {w3[0].inv_w, w3[1].inv_w, w3[2].inv_w}, det);
+                    for (int c = 0; c < N; ++c) item.planes.v[c] = make_plane(px, py, {vary[id[0]][c], vary[id[1]][c], vary[id[2]][c]}, det);
+                }
+                for (int i = 0; i < 3; ++i) {
+                    item.tri.values[i].v[0] = w3[i].z;
+                    item.tri.values[i].v[1] = w3[i].inv_w;
+                    for (int c = 0; c < N; ++c) item.tri.values[i].v[c + 2] = vary[id[i]][c];
+                }
+                const auto [xl, xh] = std::minmax({classic_p[0].x, classic_p[1].x, classic_p[2].x});
+                const auto [yl, yh] = std::minmax({classic_p[0].y, classic_p[1].y, classic_p[2].y});
+                reach = {std::max(xl, 0), std::max(yl, 0), std::min(xh + 1, width), std::min(yh + 1, height)};
+            }
+            item.tri.front_facing = front;
+            if constexpr (HasFace<S>) item.face = shader.face(t.x, t.y, t.z);
+            TriangleEdges e;
+            if (wireframe) {
+                for (int i = 0; i < 3; ++i) {
+                    if constexpr (R == Rasterizer::Halfspace) e.pixel[i] = pixel_of_snapped(X[i], Y[i]);
+                    else e.pixel[i] = classic_p[i];
+                    e.z[i] = w3[i].z;
+                }
+                e.mask = mask;
+                reach = union_of(reach, edge_rect(e, viewport));
+            }
+            any_drawn = true;
+            if (reach.empty()) continue;  // a scanline triangle wholly off screen: it reached the rasterizer, drew nothing
+            out.items.push_back(item);
+            out.spans.push_back(tile_span(reach));
+            if (wireframe) out.edges.push_back(e);
+        }
+        // Culled counts back faces and triangles of zero area on screen alike: neither reaches the rasterizer.
+        if (any_drawn) ++stats.triangles_drawn;
+        else ++stats.triangles_culled;
+    }
+}
+
+}  // namespace detail
+}  // namespace raster

@@ -1,0 +1,78 @@
+// Eight lanes of int32 or float as GCC vector types: one AVX register where the build targets AVX, two SSE registers
+// on baseline x86-64, plain code elsewhere. Lane arithmetic is IEEE, lane by lane, so a lane computes exactly what the
+// same expression computes on one float (the build turns off FMA contraction, which would change the rounding).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace raster {
+
+inline constexpr int kLanes = 8;
+using Int8 = std::int32_t __attribute__((vector_size(32)));
+using Float8 = float __attribute__((vector_size(32)));
+
+inline constexpr Int8 kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+
+// Bit i is set when lane i is negative (for a comparison's result, when lane i is true).
+inline unsigned sign_bits(Int8 v) {
+#if defined(__AVX__)
+    return static_cast<unsigned>(_mm256_movemask_ps(reinterpret_cast<__m256>(v)));
+#elif defined(__SSE2__)
+    __m128 half[2];
+    std::memcpy(half, &v, sizeof v);
+    return static_cast<unsigned>(_mm_movemask_ps(half[0]) | (_mm_movemask_ps(half[1]) << 4));
+#else
+    unsigned bits = 0;
+    for (int i = 0; i < kLanes; ++i) bits |= (v[i] < 0 ? 1u : 0u) << i;
+    return bits;
+#endif
+}
+
+inline Float8 to_float8(Int8 v) { return __builtin_convertvector(v, Float8); }
+
+inline Float8 load8(const float* p) {
+    Float8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// The first `count` lanes from p, the rest `fill`: for the last, partial block of a row.
+inline Float8 load_partial8(const float* p, int count, float fill) {
+    Float8 v = Float8{} + fill;
+    for (int i = 0; i < count; ++i) v[i] = p[i];
+    return v;
+}
+
+// Lanes [0, count) of an 8-bit mask.
+inline unsigned first_lanes(int count) { return count >= kLanes ? 0xffu : (1u << count) - 1u; }
+
+// Lane-wise choice: where mask is all ones, a; elsewhere b. Comparisons make such masks.
+inline Float8 select(Int8 mask, Float8 a, Float8 b) { return mask ? a : b; }
+inline float select(bool mask, float a, float b) { return mask ? a : b; }
+
+// IEEE square root, correctly rounded, as std::sqrt is.
+inline Float8 sqrt(Float8 v) {
+#if defined(__AVX__)
+    return reinterpret_cast<Float8>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+#elif defined(__SSE2__)
+    __m128 half[2];
+    std::memcpy(half, &v, sizeof v);
+    half[0] = _mm_sqrt_ps(half[0]);
+    half[1] = _mm_sqrt_ps(half[1]);
+    std::memcpy(&v, half, sizeof v);
+    return v;
+#else
+    for (int i = 0; i < kLanes; ++i) v[i] = std::sqrt(v[i]);
+    return v;
+#endif
+}
+
+inline bool any(Int8 mask) { return sign_bits(mask) != 0; }
+
+}  // namespace raster

@@ -1,0 +1,57 @@
+// A 3-vector over a lane type, so that one shader source runs on one fragment (F = float: glm::vec3 itself, every
+// operation exactly glm's) or on 8 at once (F = Float8: the same operations lane by lane, hence the same bits per lane).
+#pragma once
+
+#include "raster/lanes.h"
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <type_traits>
+
+namespace raster {
+
+template <class F>
+struct WideVec3 {
+    F x, y, z;
+    WideVec3() = default;
+    WideVec3(F a, F b, F c) : x(a), y(b), z(c) {}
+    explicit WideVec3(F s) : x(s), y(s), z(s) {}
+    explicit WideVec3(float s) : x(F{} + s), y(F{} + s), z(F{} + s) {}
+    WideVec3(const glm::vec3& v) : x(F{} + v.x), y(F{} + v.y), z(F{} + v.z) {}  // the same vector in every lane
+
+    friend WideVec3 operator+(const WideVec3& a, const WideVec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+    friend WideVec3 operator-(const WideVec3& a, const WideVec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+    friend WideVec3 operator*(const WideVec3& a, const WideVec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+    friend WideVec3 operator*(const WideVec3& a, F s) { return {a.x * s, a.y * s, a.z * s}; }
+    friend WideVec3 operator*(F s, const WideVec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+    friend WideVec3 operator*(const WideVec3& a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+    friend WideVec3 operator*(float s, const WideVec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+    friend WideVec3 operator/(const WideVec3& a, F s) { return {a.x / s, a.y / s, a.z / s}; }
+    friend WideVec3 operator+(const WideVec3& a, float s) { return {a.x + s, a.y + s, a.z + s}; }
+    friend WideVec3 operator-(const WideVec3& a) { return {-a.x, -a.y, -a.z}; }
+    WideVec3& operator*=(const WideVec3& b) { return *this = *this * b; }
+};
+
+template <class F>
+using Vec3 = std::conditional_t<std::is_same_v<F, float>, glm::vec3, WideVec3<F>>;
+
+// glm's dot and normalize, in glm's order of operations.
+inline float dot(const glm::vec3& a, const glm::vec3& b) { return glm::dot(a, b); }
+inline Float8 dot(const WideVec3<Float8>& a, const WideVec3<Float8>& b) {
+    const WideVec3<Float8> t = a * b;
+    return t.x + t.y + t.z;
+}
+inline glm::vec3 normalize(const glm::vec3& v) { return glm::normalize(v); }
+inline WideVec3<Float8> normalize(const WideVec3<Float8>& v) { return v * (1.0f / sqrt(dot(v, v))); }
+
+inline float clamp01(float v) { return std::clamp(v, 0.0f, 1.0f); }
+inline Float8 clamp01(Float8 v) { return select(v < 0.0f, Float8{}, select(1.0f < v, Float8{} + 1.0f, v)); }
+
+inline glm::vec3 select(bool mask, const glm::vec3& a, const glm::vec3& b) { return mask ? a : b; }
+inline WideVec3<Float8> select(Int8 mask, const WideVec3<Float8>& a, const WideVec3<Float8>& b) {
+    return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
+
+}  // namespace raster

@@ -1,0 +1,107 @@
+// The block rasterizer (8x8 blocks, whole-block accept and reject, 32-bit lanes) against the plain pixel walk: the
+// very same pixel centres for every tile, on random triangles from sub-pixel to far larger than the screen.
+#include "raster/block_raster.h"
+#include "raster/halfspace.h"
+#include "raster/tiles.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace {
+
+using Pixels = std::set<std::pair<int, int>>;
+
+struct Collect {
+    Pixels pixels;
+    int blocks_covered = 0;
+    bool enter(const raster::PixelRect&, bool covered) {
+        blocks_covered += covered;
+        return true;
+    }
+    void row(int x, int y, unsigned mask) {
+        EXPECT_EQ(x % raster::kBlockSize, 0);
+        for (int i = 0; i < raster::kLanes; ++i)
+            if (mask & (1u << i)) {
+                EXPECT_TRUE(pixels.insert({x + i, y}).second) << "pixel visited twice";
+            }
+    }
+    void leave() {}
+};
+
+// Sets up a triangle, turned clockwise on screen as the pipeline hands it over; false when it covers nothing.
+bool set_up(std::array<raster::WindowVertex, 3> w, const raster::PixelRect& viewport, raster::TriangleSetup<0>& s) {
+    std::array<std::int64_t, 3> X, Y;
+    for (int i = 0; i < 3; ++i) { X[i] = raster::snap(w[i].x); Y[i] = raster::snap(w[i].y); }
+    if (raster::doubled_area(X, Y) < 0) std::swap(w[1], w[2]);
+    return raster::setup_triangle<0>(w, {}, viewport, s);
+}
+
+void expect_same_pixels(const raster::TriangleSetup<0>& s, const raster::TileGrid& grid, bool& any_covered_block) {
+    for (int t = 0; t < grid.count(); ++t) {
+        const raster::PixelRect tile = grid.rect(t);
+        Pixels want;
+        raster::rasterize_halfspace(s, tile, [&](int x, int y, float, float) { want.insert({x, y}); });
+        Collect got;
+        raster::rasterize_blocks(s, tile, got);
+        ASSERT_EQ(got.pixels, want) << "tile " << t;
+        any_covered_block = any_covered_block || got.blocks_covered > 0;
+    }
+}
+
+TEST(BlockRaster, SamePixelsAsThePixelWalkOnRandomTriangles) {
+    const raster::PixelRect viewport{0, 0, 301, 203};  // tiles and blocks cut at odd places
+    const raster::TileGrid grid(viewport.x1, viewport.y1);
+    std::mt19937 rng(7);
+    int drawn = 0, wide = 0;
+    bool any_covered_block = false;
+    for (int n = 0; n < 600; ++n) {
+        // Scales from a pixel to 40x the screen: the large ones take the 64-bit path (TriangleSetup::narrow).
+        const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-0.5, 4.1)(rng));
+        std::uniform_real_distribution<double> centre(-20.0, 320.0), offset(-scale, scale);
+        const double cx = centre(rng), cy = centre(rng);
+        std::array<raster::WindowVertex, 3> w;
+        for (auto& v : w) v = {cx + offset(rng), cy + offset(rng), 0.5f, 1.0f};
+        if (n % 5 == 0) w[1].y = w[0].y;  // a horizontal edge: the fill rule's other case
+        if (n % 7 == 0) { w[0].x = std::round(w[0].x) + 0.5; w[1].x = w[0].x; }  // a vertical edge through centres
+        raster::TriangleSetup<0> s;
+        if (!set_up(w, viewport, s)) continue;
+        ++drawn;
+        wide += !s.narrow;
+        expect_same_pixels(s, grid, any_covered_block);
+        if (HasFatalFailure()) return;
+    }
+    EXPECT_GT(drawn, 300);
+    EXPECT_GT(wide, 20);  // the 64-bit path ran
+    EXPECT_TRUE(any_covered_block);
+}
+
+TEST(BlockRaster, SharedEdgesCoverEachPixelOnce) {
+    // A fan of triangles around one centre: every pixel of their union belongs to exactly one of them.
+    const raster::PixelRect viewport{0, 0, 160, 128};
+    const raster::TileGrid grid(viewport.x1, viewport.y1);
+    const double cx = 80.3, cy = 63.7;
+    std::map<std::pair<int, int>, int> count;
+    constexpr int kSlices = 13;
+    for (int k = 0; k < kSlices; ++k) {
+        const double a0 = 2 * 3.14159265358979 * k / kSlices, a1 = 2 * 3.14159265358979 * (k + 1) / kSlices;
+        std::array<raster::WindowVertex, 3> w = {raster::WindowVertex{cx, cy, 0.5f, 1.0f},
+                                                  {cx + 70 * std::cos(a0), cy + 60 * std::sin(a0), 0.5f, 1.0f},
+                                                  {cx + 70 * std::cos(a1), cy + 60 * std::sin(a1), 0.5f, 1.0f}};
+        raster::TriangleSetup<0> s;
+        if (!set_up(w, viewport, s)) continue;
+        for (int t = 0; t < grid.count(); ++t) {
+            Collect got;
+            raster::rasterize_blocks(s, grid.rect(t), got);
+            for (const auto& p : got.pixels) ++count[p];
+        }
+    }
+    EXPECT_GT(count.size(), 10000u);
+    for (const auto& [p, c] : count) ASSERT_EQ(c, 1) << "pixel " << p.first << "," << p.second;
+}
+
+}  // namespace

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The AVX2 and the baseline x86-64 back ends draw the same bytes: every shading, view and rasterizer of the built-in
+# scene, a textured scene and an odd size, rendered once with each (RENDU_ISA=baseline forces the portable path).
+# On a processor without AVX2 both runs take the baseline path, and the test says so.
+set -euo pipefail
+rendu=$1
+scenes=$2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+if ! grep -q avx2 /proc/cpuinfo 2>/dev/null; then echo "note: no AVX2 here, both runs take the baseline path"; fi
+cases=()
+for s in unlit flat gouraud phong blinn; do cases+=("--shading $s" "--shading $s --raster scanline" "--shading $s --cull none"); done
+for v in wireframe shaded+wireframe depth normals overdraw; do cases+=("--view $v"); done
+cases=("${cases[@]/%/ --size 480x320}")
+cases+=("--size 333x257" "--size 1000x701 --fov 120" "$scenes/textured_checker.json --filter trilinear" "$scenes/textured_checker.json --filter nearest")
+n=0
+for c in "${cases[@]}"; do
+  n=$((n + 1))
+  # shellcheck disable=SC2086
+  RENDU_ISA=baseline "$rendu" --frames 1 -q --out "$out/base_$n.png" $c
+  # shellcheck disable=SC2086
+  "$rendu" --frames 1 -q --out "$out/best_$n.png" $c
+  if ! cmp -s "$out/base_$n.png" "$out/best_$n.png"; then
+    echo "FAIL: the two back ends differ on: $c" >&2
+    exit 1
+  fi
+done
+echo "$n cases, the same bytes from both back ends"
