@@ -57,19 +57,12 @@ struct CoarseDepth {
     CoarseDepth() { zmax.fill(kUnknown); }
 };
 
-// Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
-// varyings and the fragment stage for the pixels that passed.
-template <class S, bool kDepth, bool kPerspective, class Item>
-struct TileFill {
-    using V = typename S::Varyings;
-    static constexpr int N = kFloatCount<V>;
-    TileFill(const S& s, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : shader(s), fb(f), tile(t), coarse(c) {}
-    const S& shader;
+// The coarse-depth bookkeeping of a walk over one tile's blocks, shared by the passes that test depth.
+struct CoarseDepthWalk {
+    CoarseDepthWalk(Framebuffer& f, const PixelRect& t, CoarseDepth& c) : fb(f), tile(t), coarse(c) {}
     Framebuffer& fb;
     const PixelRect& tile;
     CoarseDepth& coarse;
-    const Item* item = nullptr;
-    unsigned long long shaded = 0;
     // The block being walked: its coarse-depth slot, whether it is covered whole, and what it wrote.
     int slot = 0;
     bool whole = false;
@@ -82,43 +75,119 @@ struct TileFill {
         if (zmax == CoarseDepth::kUnknown) {
             const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
             const int x1 = std::min(x0 + kBlockSize, fb.width()), y1 = std::min(y0 + kBlockSize, fb.height());
-            float m = -std::numeric_limits<float>::infinity();  // NaN is never passed: leaving it out keeps the bound
-            for (int y = y0; y < y1; ++y)
-                for (int x = x0; x < x1; ++x) m = std::max(m, fb.depth.row(y)[static_cast<std::size_t>(x)]);
-            zmax = m;
+            // Lane-wise max over the rows, then across the lanes. NaN is never passed: leaving it out keeps the bound.
+            Float8 m = Float8{} - std::numeric_limits<float>::infinity();
+            for (int y = y0; y < y1; ++y) {
+                const float* row = fb.depth.row(y).data() + x0;
+                const Float8 v = x1 - x0 == kLanes ? load8(row) : load_partial8(row, x1 - x0, -std::numeric_limits<float>::infinity());
+                m = select(m < v, v, m);
+            }
+            float r = m[0];
+            for (int i = 1; i < kLanes; ++i) r = std::max(r, m[i]);
+            zmax = r;
         }
         return zmax;
     }
 
-    bool enter(const PixelRect& b, bool covered) {
-        if constexpr (kDepth) {
-            const auto& s = item->tri;
-            const float zmax = block_zmax(b);
-            // The plane's nearest corner over the block, less a margin for the float rounding of each pixel's value.
-            const float ox0 = static_cast<float>(b.x0 - s.bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - s.bounds.x0);
-            const float oy0 = static_cast<float>(b.y0 - s.bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - s.bounds.y0);
-            const float zmin = s.z.f0 + std::min(s.z.dx * ox0, s.z.dx * ox1) + std::min(s.z.dy * oy0, s.z.dy * oy1);
-            const float magnitude = std::abs(s.z.f0) + std::abs(s.z.dx) * std::max(ox0, ox1) + std::abs(s.z.dy) * std::max(oy0, oy1);
-            if (zmin - 1e-6f * magnitude >= zmax) return false;
-            const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
-            whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
-                    b.y1 == std::min(y0 + kBlockSize, fb.height());
-            written = 0;
-            written_max = -std::numeric_limits<float>::infinity();
-        }
+    // false when the triangle's nearest point over block b is behind everything stored there.
+    template <int N>
+    bool enter_block(const TriangleSetup<N>& s, const PixelRect& b, bool covered) {
+        const float zmax = block_zmax(b);
+        // The plane's nearest corner over the block, less a margin for the float rounding of each pixel's value.
+        const float ox0 = static_cast<float>(b.x0 - s.bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - s.bounds.x0);
+        const float oy0 = static_cast<float>(b.y0 - s.bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - s.bounds.y0);
+        const float zmin = s.z.f0 + std::min(s.z.dx * ox0, s.z.dx * ox1) + std::min(s.z.dy * oy0, s.z.dy * oy1);
+        const float magnitude = std::abs(s.z.f0) + std::abs(s.z.dx) * std::max(ox0, ox1) + std::abs(s.z.dy) * std::max(oy0, oy1);
+        if (zmin - 1e-6f * magnitude >= zmax) return false;
+        const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
+        whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
+                b.y1 == std::min(y0 + kBlockSize, fb.height());
+        written = 0;
+        written_max = -std::numeric_limits<float>::infinity();
         return true;
     }
 
-    void leave() {
-        if constexpr (kDepth) {
-            // Covered whole and every pixel written: the block's depth is now exactly what this triangle wrote.
-            if (whole && written == area_of_slot()) coarse.zmax[static_cast<std::size_t>(slot)] = written_max;
-        }
+    void note_written(unsigned pass, Float8 z) {
+        written += std::popcount(pass);
+        for (unsigned m = pass; m; m &= m - 1) written_max = std::max(written_max, z[std::countr_zero(m)]);
+    }
+
+    void leave_block() {
+        // Covered whole and every pixel written: the block's depth is now exactly what this triangle wrote.
+        if (whole && written == area_of_slot()) coarse.zmax[static_cast<std::size_t>(slot)] = written_max;
     }
 
     int area_of_slot() const {
         const int bx = tile.x0 + (slot % CoarseDepth::kBlocks) * kBlockSize, by = tile.y0 + (slot / CoarseDepth::kBlocks) * kBlockSize;
         return (std::min(bx + kBlockSize, fb.width()) - bx) * (std::min(by + kBlockSize, fb.height()) - by);
+    }
+};
+
+// Which triangle of the tile's list is on top at each pixel of a tile (deferred shading), kNone where none is.
+struct TileWinners {
+    static constexpr std::uint32_t kNone = 0xffffffffu;
+    alignas(32) std::array<std::uint32_t, kTileSize * kTileSize> id;
+    std::uint32_t* row(const PixelRect& tile, int x, int y) { return id.data() + (y - tile.y0) * kTileSize + (x - tile.x0); }
+};
+
+// Deferred shading, first pass: depth only. Each pixel keeps the depth and the triangle that the immediate pipeline
+// would have left there (the last one to pass the less-than test), so shading it alone gives the same colour.
+template <class Item>
+struct DepthPass : CoarseDepthWalk {
+    DepthPass(Framebuffer& f, const PixelRect& t, CoarseDepth& c, TileWinners& w) : CoarseDepthWalk(f, t, c), winners(w) {}
+    TileWinners& winners;
+    const Item* item = nullptr;
+    std::uint32_t id = 0;
+    unsigned long long passed = 0;
+
+    bool enter(const PixelRect& b, bool covered) { return enter_block(item->tri, b, covered); }
+    void leave() { leave_block(); }
+    void row(int x, int y, unsigned mask) {
+        const auto& s = item->tri;
+        const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
+        const Float8 z = s.z.f0 + s.z.dx * ox + s.z.dy * static_cast<float>(y - s.bounds.y0);
+        float* depth = fb.depth.row(y).data() + x;
+        const int lanes = fb.width() - x;
+        const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
+        const unsigned pass = mask & sign_bits(z < stored);
+        if (!pass) return;
+        passed += static_cast<unsigned>(std::popcount(pass));
+        note_written(pass, z);
+        std::uint32_t* won = winners.row(tile, x, y);
+        if (pass == 0xffu && lanes >= kLanes) {
+            std::memcpy(depth, &z, sizeof z);
+            const Int8 ids = Int8{} + static_cast<std::int32_t>(id);
+            std::memcpy(won, &ids, sizeof ids);
+            return;
+        }
+        for (unsigned m = pass; m; m &= m - 1) {
+            const int i = std::countr_zero(m);
+            depth[i] = z[i];
+            won[i] = id;
+        }
+    }
+};
+
+// Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
+// varyings and the fragment stage for the pixels that passed. kWinnersOnly: the second pass of deferred shading,
+// which shades only the pixels this triangle won in the first (depth is final by then: no test, no write).
+template <class S, bool kDepth, bool kPerspective, class Item, bool kWinnersOnly = false>
+struct TileFill : CoarseDepthWalk {
+    using V = typename S::Varyings;
+    static constexpr int N = kFloatCount<V>;
+    TileFill(const S& s, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s) {}
+    const S& shader;
+    const Item* item = nullptr;
+    unsigned long long shaded = 0;
+    const TileWinners* winners = nullptr;  // kWinnersOnly
+    std::uint32_t id = 0;
+
+    bool enter(const PixelRect& b, bool covered) {
+        if constexpr (kDepth) return enter_block(item->tri, b, covered);
+        return true;
+    }
+    void leave() {
+        if constexpr (kDepth) leave_block();
     }
 
     // Pixels that passed the depth test and wait for the fragment stage: shading runs on full batches of 8, however
@@ -143,8 +212,13 @@ struct TileFill {
             const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
             pass &= sign_bits(z < stored);
             if (!pass) return;
-            written += std::popcount(pass);
-            for (unsigned m = pass; m; m &= m - 1) written_max = std::max(written_max, z[std::countr_zero(m)]);
+            note_written(pass, z);
+        }
+        if constexpr (kWinnersOnly) {
+            Int8 won;
+            std::memcpy(&won, winners->id.data() + (y - tile.y0) * kTileSize + (x - tile.x0), sizeof won);
+            pass &= sign_bits(won == static_cast<std::int32_t>(id));
+            if (!pass) return;
         }
         shaded += static_cast<unsigned>(std::popcount(pass));
         if constexpr (LaneShader<S>) {

@@ -37,7 +37,7 @@ struct ChunkBuffers {
     ScratchBuffer items, spans, edges, bin_offsets, bin_index;
 };
 struct DrawScratch {
-    ScratchBuffer vertices, chunk_outputs, chunk_bins, tile_fragments;
+    ScratchBuffer vertices, projected, chunk_outputs, chunk_bins, tile_fragments;
     std::vector<ChunkBuffers> chunks;
 };
 inline DrawScratch& draw_scratch() {
@@ -65,27 +65,18 @@ struct TileJob {
     Rgba8 line_color;
     unsigned long long* tile_fragments;
 
+    // Deferred shading needs the less-than test to decide each pixel alone, and a colour write that only replaces.
+    static constexpr bool kCanDefer = R == Rasterizer::Halfspace && kDepth && color_write_of<S>() == ColorWrite::Replace;
+
     void run(int t) const {
         const PixelRect tile = grid.rect(t);
         unsigned long long shaded = 0;
-        if (!fill) {
-        } else if constexpr (R == Rasterizer::Halfspace) {
-            CoarseDepth coarse;
-            TileFill<S, kDepth, kPerspective, Item> visit(shader, fb, tile, coarse);
-            for (int c = 0; c < chunk_count; ++c) {
-                const auto [first, last] = bins[c].of(t);
-                for (const std::uint32_t* i = first; i != last; ++i) {
-                    visit.item = &outputs[c].items[*i];
-                    rasterize_blocks(visit.item->tri, tile, visit);
-                    visit.flush();  // before the next triangle tests depth against these pixels
-                }
-            }
-            shaded += visit.shaded;
-        } else {
-            for (int c = 0; c < chunk_count; ++c) {
-                const auto [first, last] = bins[c].of(t);
-                for (const std::uint32_t* i = first; i != last; ++i)
-                    shaded += fill_scanline<S, kDepth, kPerspective>(shader, outputs[c].items[*i], tile, fb);
+        if (fill) {
+            if constexpr (R == Rasterizer::Halfspace) {
+                if constexpr (kCanDefer) shaded = overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
+                else shaded = run_immediate(t, tile);
+            } else {
+                for_each_item(t, [&](const Item& item) { shaded += fill_scanline<S, kDepth, kPerspective>(shader, item, tile, fb); });
             }
         }
         if (lines) {
@@ -95,6 +86,69 @@ struct TileJob {
             }
         }
         tile_fragments[t] = shaded;
+    }
+
+    // Calls f(item) for each triangle of tile t, in submission order.
+    template <class F>
+    void for_each_item(int t, F&& f) const {
+        for (int c = 0; c < chunk_count; ++c) {
+            const auto [first, last] = bins[c].of(t);
+            for (const std::uint32_t* i = first; i != last; ++i) f(outputs[c].items[*i]);
+        }
+    }
+
+    // More triangle area than 2.5 times the tile: enough hidden pixels that finding each pixel's winner first, and
+    // shading it once, beats shading every pixel that passes the test on the way.
+    bool overdraw_expected(int t, const PixelRect& tile) const {
+        const float tile_area = static_cast<float>((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
+        float sum = 0.0f;
+        for_each_item(t, [&](const Item& item) { sum += std::min(item.tri.area, tile_area); });
+        return sum > 2.5f * tile_area;
+    }
+
+    unsigned long long run_immediate(int t, const PixelRect& tile) const {
+        CoarseDepth coarse;
+        TileFill<S, kDepth, kPerspective, Item> visit(shader, fb, tile, coarse);
+        for_each_item(t, [&](const Item& item) {
+            visit.item = &item;
+            rasterize_blocks(item.tri, tile, visit);
+            visit.flush();  // before the next triangle tests depth against these pixels
+        });
+        return visit.shaded;
+    }
+
+    // Deferred shading: a depth pass finds the triangle on top at each pixel, then each triangle on top somewhere
+    // shades just those pixels. The same triangle wins each pixel as in immediate mode (the last to pass the test),
+    // at the same depth, so the image is the same; the count of fragments that passed is the same too.
+    unsigned long long run_deferred(int t, const PixelRect& tile) const {
+        thread_local TileWinners winners;
+        thread_local ScratchBuffer won_buffer;
+        winners.id.fill(TileWinners::kNone);
+        CoarseDepth coarse;
+        DepthPass<Item> depth(fb, tile, coarse, winners);
+        std::uint32_t count = 0;
+        for_each_item(t, [&](const Item& item) {
+            depth.item = &item;
+            depth.id = count++;
+            rasterize_blocks(item.tri, tile, depth);
+        });
+        std::uint8_t* won = won_buffer.reserve<std::uint8_t>(count);
+        std::fill(won, won + count, std::uint8_t{0});
+        for (const std::uint32_t id : winners.id)
+            if (id != TileWinners::kNone) won[id] = 1;
+        TileFill<S, false, kPerspective, Item, true> shade(shader, fb, tile, coarse);
+        shade.winners = &winners;
+        std::uint32_t id = 0;
+        for_each_item(t, [&](const Item& item) {
+            if (won[id]) {
+                shade.item = &item;
+                shade.id = id;
+                rasterize_blocks(item.tri, tile, shade);
+                shade.flush();
+            }
+            ++id;
+        });
+        return depth.passed;
     }
 };
 
@@ -124,18 +178,22 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     const int threads = std::max(1, state.threads);
     DrawScratch& scratch = draw_scratch();
 
-    // Vertex stage: once per vertex, shared by every triangle that uses it.
+    // Vertex stage, then divide and viewport: once per vertex, shared by every triangle that uses it.
     VertexOut<V>* vertices = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
+    ProjectedVertex<N>* projected = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
+    const PixelRect viewport{0, 0, width, height};
     constexpr std::uint32_t kVertexChunk = 4096;
     parallel_for(static_cast<int>((vertex_count + kVertexChunk - 1) / kVertexChunk), threads, [&](int c) {
         const std::uint32_t end = std::min(vertex_count, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
-        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) vertices[i] = shader.vertex(i);
+        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
+            vertices[i] = shader.vertex(i);
+            projected[i] = project<kPerspective>(vertices[i], viewport);
+        }
     });
 
     // Front end and binning, a chunk of triangles per task.
     const bool fill = state.polygon_mode != PolygonMode::Line;
     const bool lines = state.polygon_mode != PolygonMode::Fill;
-    const PixelRect viewport{0, 0, width, height};
     const TileGrid grid(width, height);
     const int chunk_count = chunk_count_for(triangles.size(), threads);
     if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count));
@@ -148,7 +206,7 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
         ChunkOutput<Item>& out = *new (&outputs[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
                                                                       ScratchVector<TileSpan>(buffers.spans, end - begin),
                                                                       ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
-        run_front_end<S, R, kPerspective>(shader, vertices, vertex_count, triangles.subspan(begin, end - begin), viewport, state.cull,
+        run_front_end<S, R, kPerspective>(shader, vertices, projected, vertex_count, triangles.subspan(begin, end - begin), viewport, state.cull,
                                           lines, out);
         bins[c] = bin_items(grid, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     });

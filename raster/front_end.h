@@ -67,51 +67,88 @@ struct ChunkOutput {
     DrawStats stats;
 };
 
+// A vertex after the divide and the viewport, computed once per vertex and shared by the triangles that use it.
+// A triangle whose three vertices are inside every clip plane takes these values as they are.
+template <int N>
+struct ProjectedVertex {
+    WindowVertex win;
+    std::array<float, N> vary;  // the varyings, divided by w when perspective-correct
+    unsigned outcode;           // clip planes outside (clip.h), or kNotFinite
+    bool usable;                // w > 0: it can be divided
+};
+inline constexpr unsigned kNotFinite = 1u << 31;
+
+inline GuardBand guard_band_of(const PixelRect& viewport) {
+    return {kGuardBandPixels / std::max(1, viewport.x1), kGuardBandPixels / std::max(1, viewport.y1)};
+}
+
+// Divide and viewport of one clip-space vertex, in double: window x, y and depth, 1/w, and the varyings over w.
+template <int N, bool kPerspective>
+void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width, int height, WindowVertex& win,
+                    std::array<float, N>& vary) {
+    const double inv_w = 1.0 / static_cast<double>(p.w);
+    const double x = p.x, y = p.y, z = p.z;
+    win = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
+           static_cast<float>(inv_w)};
+    for (int k = 0; k < N; ++k) vary[k] = kPerspective ? static_cast<float>(static_cast<double>(v[k]) * inv_w) : v[k];
+}
+
+template <bool kPerspective, class V>
+ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect& viewport) {
+    ProjectedVertex<kFloatCount<V>> p;
+    if (!all_finite(out.pos_clip)) {
+        p.outcode = kNotFinite;
+        p.usable = false;
+        return p;
+    }
+    p.outcode = outcode(out.pos_clip, guard_band_of(viewport));
+    p.usable = out.pos_clip.w > 0.0f;
+    if (p.usable) project_vertex<kFloatCount<V>, kPerspective>(out.pos_clip, to_floats(out.varyings), viewport.x1, viewport.y1, p.win, p.vary);
+    return p;
+}
+
 // Runs the front end over triangles [begin, end) into out. `wireframe` also keeps each triangle's edges.
 template <class S, Rasterizer R, bool kPerspective, class Item>
-void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* vertices, std::uint32_t vertex_count,
-                   std::span<const glm::uvec3> triangles, const PixelRect& viewport, Cull cull, bool wireframe, ChunkOutput<Item>& out) {
+void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* vertices, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
+                   std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, Cull cull, bool wireframe,
+                   ChunkOutput<Item>& out) {
     constexpr int N = kFloatCount<typename S::Varyings>;
     constexpr bool kDerivatives = WantsDerivatives<S>;
     const int width = viewport.x1, height = viewport.y1;
-    const GuardBand guard{kGuardBandPixels / std::max(1, width), kGuardBandPixels / std::max(1, height)};
+    const GuardBand guard = guard_band_of(viewport);
     DrawStats& stats = out.stats;
     for (const glm::uvec3& t : triangles) {
         ++stats.triangles_in;
         if (t.x >= vertex_count || t.y >= vertex_count || t.z >= vertex_count) continue;
-        std::array<ClipVertex<N>, kMaxClipVertices> poly;
-        const std::uint32_t index[3] = {t.x, t.y, t.z};
-        bool finite = true;
-        for (int i = 0; i < 3; ++i) {
-            poly[i] = {vertices[index[i]].pos_clip, to_floats(vertices[index[i]].varyings)};
-            finite = finite && all_finite(poly[i].pos);
-        }
-        if (!finite) { ++stats.triangles_clipped; continue; }
-        const unsigned oc0 = outcode(poly[0].pos, guard), oc1 = outcode(poly[1].pos, guard), oc2 = outcode(poly[2].pos, guard);
+        const ProjectedVertex<N>* corner[3] = {&projected[t.x], &projected[t.y], &projected[t.z]};
+        const unsigned oc0 = corner[0]->outcode, oc1 = corner[1]->outcode, oc2 = corner[2]->outcode;
+        if ((oc0 | oc1 | oc2) & kNotFinite) { ++stats.triangles_clipped; continue; }
         if (oc0 & oc1 & oc2) { ++stats.triangles_clipped; continue; }
         int count = 3;
         bool clipped = false;
+        std::array<WindowVertex, kMaxClipVertices> win;
+        std::array<std::array<float, N>, kMaxClipVertices> vary;
         if (oc0 | oc1 | oc2) {
             clipped = true;
             ++stats.triangles_clipped;
+            std::array<ClipVertex<N>, kMaxClipVertices> poly;
+            const std::uint32_t index[3] = {t.x, t.y, t.z};
+            for (int i = 0; i < 3; ++i) poly[i] = {vertices[index[i]].pos_clip, to_floats(vertices[index[i]].varyings)};
             count = clip_polygon(poly, count, oc0 | oc1 | oc2, guard);
             if (count < 3) continue;
+            bool usable = true;
+            for (int i = 0; i < count && usable; ++i) {
+                usable = poly[i].pos.w > 0.0f;
+                if (usable) project_vertex<N, kPerspective>(poly[i].pos, poly[i].v, width, height, win[i], vary[i]);
+            }
+            if (!usable) continue;
+        } else {
+            if (!(corner[0]->usable && corner[1]->usable && corner[2]->usable)) continue;
+            for (int i = 0; i < 3; ++i) {
+                win[i] = corner[i]->win;
+                vary[i] = corner[i]->vary;
+            }
         }
-
-        std::array<WindowVertex, kMaxClipVertices> win;
-        std::array<std::array<float, N>, kMaxClipVertices> vary;
-        bool usable = true;
-        for (int i = 0; i < count; ++i) {
-            const glm::vec4& p = poly[i].pos;
-            if (!(p.w > 0.0f)) { usable = false; break; }
-            const double inv_w = 1.0 / static_cast<double>(p.w);
-            const double x = p.x, y = p.y, z = p.z;
-            win[i] = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
-                      static_cast<float>(inv_w)};
-            for (int k = 0; k < N; ++k)
-                vary[i][k] = kPerspective ? static_cast<float>(static_cast<double>(poly[i].v[k]) * inv_w) : poly[i].v[k];
-        }
-        if (!usable) continue;
 
         bool any_drawn = false;
         for (int k = 1; k + 1 < count; ++k) {  // fan around vertex 0

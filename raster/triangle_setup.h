@@ -55,6 +55,7 @@ struct TriangleSetup {
     // |a| + |b| < 2^20 on every edge: an edge crossing an 8x8 block then takes values within +-2^31 there, so the
     // block rasterizer may step it in 32-bit lanes (triangles up to 4096 pixels across; larger ones step in 64 bits).
     bool narrow = true;
+    float area = 0.0f;  // in pixels: how much shading the triangle may cost a tile
 };
 
 // A triangle's edges as the wireframe draws them: Bresenham between the pixels holding the snapped vertices.
@@ -106,6 +107,7 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
     s.bounds = {std::max(viewport.x0, first_centre(min_x)), std::max(viewport.y0, first_centre(min_y)),
                 std::min(viewport.x1, last_centre(max_x) + 1), std::min(viewport.y1, last_centre(max_y) + 1)};
     if (s.bounds.empty()) return false;
+    s.area = static_cast<float>(static_cast<double>(area) / (2.0 * kSubpixelScale * kSubpixelScale));
 
     s.narrow = true;
     for (int i = 0; i < 3; ++i) {

@@ -1,0 +1,136 @@
+// The tiled back end (blocks, coarse depth, 8-lane batches, deferred shading where tiles are deep) against the plain
+// pipeline it replaced: one triangle after another over the whole screen, pixel by pixel, scalar fragment stage.
+// Both must give the same bytes of colour and the same bits of depth.
+#include "pipeline_fixtures.h"
+#include "raster/halfspace.h"
+#include "shaders_cpu/phong.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <random>
+
+namespace {
+
+using Phong = shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Phong>;
+
+struct Scene {
+    std::vector<glm::vec3> positions, normals, colors;
+    std::vector<glm::uvec3> triangles;
+};
+
+// The previous pipeline, for triangles wholly inside the view volume: divide, viewport, cull, setup, pixel walk,
+// less-than depth test, fragment stage, colour write, in submission order.
+void draw_reference(const Phong& shader, const Scene& scene, raster::Framebuffer& fb) {
+    constexpr int N = raster::kFloatCount<Phong::Varyings>;
+    const int width = fb.width(), height = fb.height();
+    for (const glm::uvec3& t : scene.triangles) {
+        std::array<raster::WindowVertex, 3> w;
+        std::array<std::array<float, N>, 3> vary;
+        const std::uint32_t index[3] = {t.x, t.y, t.z};
+        for (int i = 0; i < 3; ++i) {
+            const auto out = shader.vertex(index[i]);
+            const glm::vec4& p = out.pos_clip;
+            const double inv_w = 1.0 / static_cast<double>(p.w);
+            const double px = p.x, py = p.y, pz = p.z;
+            w[i] = {(px * inv_w + 1.0) * 0.5 * width, (1.0 - py * inv_w) * 0.5 * height, static_cast<float>(pz * inv_w * 0.5 + 0.5),
+                    static_cast<float>(inv_w)};
+            const auto f = raster::to_floats(out.varyings);
+            for (int k = 0; k < N; ++k) vary[i][k] = static_cast<float>(static_cast<double>(f[k]) * inv_w);
+        }
+        std::array<std::int64_t, 3> X, Y;
+        for (int i = 0; i < 3; ++i) { X[i] = raster::snap(w[i].x); Y[i] = raster::snap(w[i].y); }
+        const std::int64_t area = raster::doubled_area(X, Y);
+        if (area >= 0) continue;  // back face (or none): culled
+        std::swap(w[1], w[2]);
+        std::swap(vary[1], vary[2]);
+        raster::TriangleSetup<N> s;
+        if (!raster::setup_triangle<N>(w, vary, {0, 0, width, height}, s)) continue;
+        raster::rasterize_halfspace(s, {0, 0, width, height}, [&](int x, int y, float ox, float oy) {
+            const float z = s.z.at(ox, oy);
+            float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
+            if (!(z < stored)) return;
+            const float pw = 1.0f / s.inv_w.at(ox, oy);
+            raster::FloatArray<Phong::Varyings> f;
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * pw;
+            const glm::vec3 c = shader.fragment(raster::from_floats<Phong::Varyings>(f), {x, y, z, true});
+            fb.color.row(y)[static_cast<std::size_t>(x)] = raster::to_rgba8(c);
+            stored = z;
+        });
+    }
+}
+
+// A quad facing the camera at view depth d, covering [-h, h]^2 (the camera looks down -Z from the origin).
+void add_quad(Scene& s, float d, float h, glm::vec3 color, float tilt) {
+    const auto base = static_cast<unsigned>(s.positions.size());
+    for (const glm::vec2 c : {glm::vec2(-h, -h), glm::vec2(h, -h), glm::vec2(h, h), glm::vec2(-h, h)}) {
+        s.positions.push_back({c.x, c.y, -d + tilt * c.x});
+        s.normals.push_back(glm::normalize(glm::vec3(tilt, 0.0f, 1.0f)));
+        s.colors.push_back(color);
+    }
+    s.triangles.push_back({base, base + 1, base + 2});
+    s.triangles.push_back({base, base + 2, base + 3});
+}
+
+Phong shader_for(const Scene& s, float aspect) {
+    Phong shader;
+    shader.mesh = raster::MeshView{s.positions, s.normals, s.colors, {}, s.triangles};
+    shader.transforms = shaders::Transforms::make(glm::mat4(1.0f), glm::perspective(glm::radians(90.0f), aspect, 0.5f, 50.0f));
+    shader.lighting.light.position_view = {0.5f, 1.0f, 0.0f};
+    shader.lighting.material.shininess = 20.0f;
+    return shader;
+}
+
+void expect_same_as_reference(const Scene& scene, int width, int height, unsigned long long min_covered) {
+    const Phong shader = shader_for(scene, static_cast<float>(width) / static_cast<float>(height));
+    raster::Framebuffer want(width, height);
+    want.clear(raster::Color(0.1f));
+    draw_reference(shader, scene, want);
+    for (const int threads : {1, 2, 3}) {
+        raster::Framebuffer got(width, height);
+        got.clear(raster::Color(0.1f));
+        raster::DrawState state;
+        state.threads = threads;
+        raster::draw(shader, static_cast<std::uint32_t>(scene.positions.size()), scene.triangles, state, got);
+        unsigned long long covered = 0, differ = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const auto i = static_cast<std::size_t>(x);
+                covered += want.depth.row(y)[i] != 1.0f;
+                differ += !(want.color.row(y)[i] == got.color.row(y)[i]) ||
+                          std::bit_cast<std::uint32_t>(want.depth.row(y)[i]) != std::bit_cast<std::uint32_t>(got.depth.row(y)[i]);
+            }
+        EXPECT_GE(covered, min_covered);
+        EXPECT_EQ(differ, 0u) << threads << " threads";
+    }
+}
+
+TEST(TiledBackEnd, DeepStackOfQuadsAsThePlainPipeline) {
+    // Eight screen-filling quads, near and far in turn: every tile is deep, so it is shaded deferred.
+    Scene scene;
+    const float depths[] = {9.0f, 2.0f, 8.0f, 3.0f, 7.0f, 1.5f, 6.0f, 4.0f};
+    for (int k = 0; k < 8; ++k) add_quad(scene, depths[k], 2.0f * depths[k], {0.1f * k, 1.0f - 0.1f * k, 0.5f}, 0.03f * (k - 4));
+    expect_same_as_reference(scene, 301, 203, 301u * 203u);
+}
+
+TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) {
+    // Triangles of every size at random depths: some tiles deep, others not, small and large triangles mixed.
+    Scene scene;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), depth(1.0f, 20.0f), size(0.01f, 1.2f);
+    for (int k = 0; k < 400; ++k) {
+        const float d = depth(rng), r = size(rng) * d;
+        const glm::vec3 centre(u(rng) * d * 0.8f, u(rng) * d * 0.6f, -d);
+        const auto base = static_cast<unsigned>(scene.positions.size());
+        for (int i = 0; i < 3; ++i) {
+            const float a = 2.1f * static_cast<float>(i) + 0.3f * u(rng);
+            scene.positions.push_back(centre + glm::vec3(r * std::cos(a), r * std::sin(a), 0.3f * r * u(rng)));
+            scene.normals.push_back(glm::normalize(glm::vec3(u(rng), u(rng), 2.0f)));
+            scene.colors.push_back({0.5f + 0.5f * u(rng), 0.5f, 0.5f - 0.5f * u(rng)});
+        }
+        scene.triangles.push_back({base, base + 1, base + 2});
+    }
+    expect_same_as_reference(scene, 333, 257, 20000);
+}
+
+}  // namespace
