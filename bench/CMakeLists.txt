@@ -3,6 +3,11 @@
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE app_core benchmark::benchmark rendu_warnings)
 
+# Frame time against triangle count and against pixel count, and a cold first frame against a warm one
+# (scripts/bench_scaling_plot.py fits and plots its JSON).
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE app_core benchmark::benchmark rendu_warnings)
+
 # Image error against run time of each cheaper way to draw (a plain program: it prints markdown tables).
 add_executable(error_vs_time error_vs_time.cpp)
 target_link_libraries(error_vs_time PRIVATE app_core rendu_warnings)

@@ -1,8 +1,10 @@
 // rendu's halfspace rasterizer against OpenGL on Mesa's llvmpipe (tests/glref) on the same scenes: same meshes,
-// matrices, light, resolution and shading, two threads each. Each iteration draws one frame with each, so a change in
-// the machine's load hits both alike; the counters give each one's ms per frame and their ratio.
+// matrices, light, resolution and shading, two threads each (the 1024x1024 cases also run rendu on one thread, named
+// rendu_threads:<n>). Each iteration draws one frame with each, so a change in the machine's load hits both alike;
+// the counters give each one's ms per frame and their ratio.
 #include "app/camera.h"
 #include "app/default_scene.h"
+#include "app/io/obj_loader.h"
 #include "app/mesh_ops.h"
 #include "raster/draw.h"
 #include "shaders_cpu/gouraud.h"
@@ -18,15 +20,24 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kRenduThreads = 2;
+constexpr int kRenduThreads = 2;  // the 1280x720 and 640x480 cases; the 1024x1024 ones name theirs
 constexpr const char* kLlvmpipeThreads = "2";  // LP_NUM_THREADS, unless the caller set it
+
+struct Resolution {
+    int width, height;
+};
+
+enum class Mode { Gouraud, Phong };
 
 // [SECTION] Scenes: a mesh in world space and the camera and light that both renderers get.
 
@@ -67,11 +78,85 @@ const std::vector<BenchScene>& scenes() {
     return all;
 }
 
-struct Resolution {
-    int width, height;
+constexpr const char* kBunnyPath = "/usr/share/glmark2/models/bunny.obj";  // Debian's glmark2-data
+
+// The Stanford bunny (34,835 vertices, 69,666 triangles, no normals in the file) as the app loads it: app/io's OBJ
+// loader, then area-weighted vertex normals (model_loader's rule for meshes without them), fitted to the unit sphere
+// and framed to fill most of a square view. Nothing (and a line on stderr) if the file is missing or unreadable.
+std::optional<BenchScene> bunny_scene() {
+    if (!std::filesystem::exists(kBunnyPath)) {
+        std::fprintf(stderr, "bench_vs_llvmpipe: no %s (Debian's glmark2-data), the bunny cases are skipped\n", kBunnyPath);
+        return std::nullopt;
+    }
+    BenchScene s;
+    s.name = "bunny";
+    try {
+        app::Model model = app::load_obj(kBunnyPath);
+        for (app::Mesh& mesh : model.meshes) {
+            if (mesh.normals.size() != mesh.positions.size() && !mesh.triangles.empty()) app::compute_normals(mesh);
+            // One mesh, the streams every part has (the file has positions and faces only).
+            const auto base = static_cast<std::uint32_t>(s.mesh.positions.size());
+            s.mesh.positions.insert(s.mesh.positions.end(), mesh.positions.begin(), mesh.positions.end());
+            s.mesh.normals.insert(s.mesh.normals.end(), mesh.normals.begin(), mesh.normals.end());
+            for (const glm::uvec3& t : mesh.triangles) s.mesh.triangles.push_back(t + glm::uvec3(base));
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_vs_llvmpipe: %s, the bunny cases are skipped\n", e.what());
+        return std::nullopt;
+    }
+    app::auto_fit(s.mesh);  // bounding-box centre at the origin, farthest vertex at distance 1
+    // Seen from the front left and a little above; the target is moved so that the bunny's image is centred: it
+    // spans about 93% of the width and height (pixels 25..977 x 50..996) and covers 49% of the pixels.
+    s.camera.azimuth_deg = 20.0f;
+    s.camera.elevation_deg = 10.0f;
+    s.camera.distance = 1.65f;
+    s.camera.target = glm::vec3(-0.04f, -0.11f, 0.0f);
+    return s;
+}
+
+// Eight quads, each covering the whole view, at alternating depths: far, near, then farther than the nearest so far
+// (hidden: depth test fails everywhere), then nearer (overwrites everywhere), ... Built in view space (the view
+// matrix is the identity: eye at the origin looking down -Z), 90 degree field of view, normals facing the eye.
+BenchScene fill_scene() {
+    BenchScene s;
+    s.name = "fill";
+    s.camera.look_at_eye = glm::vec3(0.0f);
+    s.camera.target = glm::vec3(0.0f, 0.0f, -1.0f);
+    s.camera.fov_deg = 90.0f;
+    // Drawn in this order: 5 pass the depth test on every pixel (the first, on empty depth, and the 4 nearer ones), 3
+    // fail on every pixel.
+    constexpr float kDistances[] = {10.0f, 2.0f, 8.0f, 1.8f, 6.0f, 1.6f, 4.0f, 1.4f};
+    for (const float d : kDistances) {
+        // At distance d a 90 degree square view spans [-d, d]^2; 2% more so that no pixel centre is on an edge.
+        const float h = 1.02f * d;
+        const auto base = static_cast<std::uint32_t>(s.mesh.positions.size());
+        for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+            s.mesh.positions.push_back(glm::vec3(h * c, -d));
+            s.mesh.normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
+        }
+        s.mesh.triangles.push_back({base, base + 1, base + 2});  // counter-clockwise seen from the eye
+        s.mesh.triangles.push_back({base, base + 2, base + 3});
+    }
+    return s;
+}
+
+// The 1024x1024 cases, each with rendu on 1 and on 2 threads: a scanned mesh (bunny), pure fill and overdraw (fill)
+// and far more triangles than pixels (sphere1310k: make_uv_sphere gives 2 * slices * (stacks - 1) triangles).
+struct SquareCase {
+    BenchScene scene;
+    std::vector<Mode> modes;
 };
 
-enum class Mode { Gouraud, Phong };
+const std::vector<SquareCase>& square_cases() {
+    static const std::vector<SquareCase> all = [] {
+        std::vector<SquareCase> v;
+        if (std::optional<BenchScene> bunny = bunny_scene()) v.push_back({std::move(*bunny), {Mode::Phong, Mode::Gouraud}});
+        v.push_back({fill_scene(), {Mode::Phong}});
+        v.push_back({sphere_scene("sphere1310k", 641, 1024), {Mode::Phong}});  // 2 * 1024 * 640 = 1,310,720
+        return v;
+    }();
+    return all;
+}
 
 struct Frame {
     glm::mat4 view, projection;
@@ -119,16 +204,23 @@ std::size_t covered_pixels(const float* depth, std::size_t count) {
     return n;
 }
 
+// Pixels covered by one and not the other (both depth images have their top row first).
+std::size_t coverage_differences(const float* a, const float* b, std::size_t count) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < count; ++i) n += (a[i] != 1.0f) != (b[i] != 1.0f);
+    return n;
+}
+
 // [SECTION] The benchmark.
 
 // Manual time is rendu's frame (clear + draw, as glref's last_draw_ms is glClear + glDrawElements + glFinish);
 // llvmpipe's comes from last_draw_ms. GlReference::render also uploads the mesh and reads the image back on every
 // call, outside its timing, so wall time per iteration is well above the two frames.
 template <class S>
-void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode) {
+void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads) {
     const S shader = rendu_shader_of<S>(scene, r);
     raster::DrawState draw_state;
-    draw_state.threads = kRenduThreads;
+    draw_state.threads = threads;
     draw_state.rasterizer = raster::Rasterizer::Halfspace;
     draw_state.cull = raster::Cull::Back;
     raster::Framebuffer fb(r.width, r.height);
@@ -137,11 +229,14 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
 
     // Once, untimed: both draw the same pixels (tests/glref checks it exactly; here it guards the set-up).
     fb.clear(raster::Color(0.0f));
-    raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+    const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
     gl.render(gl_scene);
     const std::vector<float> gl_depth = gl.read_depth().depth;
     const std::size_t px_rendu = covered_pixels(fb.depth.data(), fb.depth.size());
     const std::size_t px_gl = covered_pixels(gl_depth.data(), gl_depth.size());
+    const std::size_t px_differ = gl_depth.size() == fb.depth.size()
+                                      ? coverage_differences(fb.depth.data(), gl_depth.data(), gl_depth.size())
+                                      : gl_depth.size() + fb.depth.size();
 
     double rendu_s = 0.0, gl_s = 0.0;
     for (auto _ : state) {
@@ -161,27 +256,41 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
     state.counters["llvmpipe_ms"] = gl_s * 1e3 / iterations;
     state.counters["ratio"] = rendu_s / gl_s;  // rendu's time over llvmpipe's: below 1, rendu is faster
     state.counters["triangles"] = static_cast<double>(scene.mesh.triangles.size());
+    state.counters["triangles_drawn"] = static_cast<double>(stats.triangles_drawn);  // rendu's, after culling
+    state.counters["fragments"] = static_cast<double>(stats.fragments_shaded);       // rendu's, per frame
+    state.counters["rendu_threads"] = threads;
     state.counters["px_rendu"] = static_cast<double>(px_rendu);
     state.counters["px_llvmpipe"] = static_cast<double>(px_gl);
-    if (px_rendu != px_gl) state.SetLabel("coverage differs");
+    state.counters["px_differ"] = static_cast<double>(px_differ);  // covered by one only: equal counts can hide some
+    if (px_rendu != px_gl || px_differ != 0) state.SetLabel("coverage differs");
 }
 
 // The uniform-albedo or vertex-colour shader, whichever the mesh needs: the one render_3d would pick.
 template <template <shaders::Albedo> class Shader>
-void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, const std::string& name) {
+void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name) {
     const bool colored = scene.mesh.colors.size() == scene.mesh.positions.size();
     auto* b = colored ? benchmark::RegisterBenchmark(name.c_str(),
-                                                     [&gl, &scene, r, mode](benchmark::State& st) {
-                                                         bm_vs<Shader<shaders::Albedo::VertexColor>>(st, gl, scene, r, mode);
+                                                     [&gl, &scene, r, mode, threads](benchmark::State& st) {
+                                                         bm_vs<Shader<shaders::Albedo::VertexColor>>(st, gl, scene, r, mode, threads);
                                                      })
-                      : benchmark::RegisterBenchmark(name.c_str(), [&gl, &scene, r, mode](benchmark::State& st) {
-                            bm_vs<Shader<shaders::Albedo::Uniform>>(st, gl, scene, r, mode);
+                      : benchmark::RegisterBenchmark(name.c_str(), [&gl, &scene, r, mode, threads](benchmark::State& st) {
+                            bm_vs<Shader<shaders::Albedo::Uniform>>(st, gl, scene, r, mode, threads);
                         });
     b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 
 template <shaders::Albedo A>
 using PhongOnly = shaders::PhongShader<A, shaders::Specular::Phong>;
+
+void register_case(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name) {
+    if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, threads, name);
+    else register_mode<shaders::GouraudShader>(gl, scene, r, mode, threads, name);
+}
+
+std::string case_name(const BenchScene& scene, Resolution r, Mode mode) {
+    return "rendu_vs_llvmpipe/" + scene.name + "/" + std::to_string(r.width) + "x" + std::to_string(r.height) + "/" +
+           (mode == Mode::Phong ? "phong" : "gouraud");
+}
 
 }  // namespace
 
@@ -198,15 +307,16 @@ int main(int argc, char** argv) {
     glref::GlReference& gl = *created.reference;
     benchmark::AddCustomContext("gl_renderer", gl.renderer());
     benchmark::AddCustomContext("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS"));
-    benchmark::AddCustomContext("rendu_threads", std::to_string(kRenduThreads));
+    benchmark::AddCustomContext("rendu_threads", std::to_string(kRenduThreads) + " unless the name says rendu_threads:<n>");
 
     for (const BenchScene& scene : scenes())
         for (const Resolution r : {Resolution{1280, 720}, Resolution{640, 480}})
-            for (const Mode mode : {Mode::Gouraud, Mode::Phong}) {
-                const std::string name = "rendu_vs_llvmpipe/" + scene.name + "/" + std::to_string(r.width) + "x" +
-                                         std::to_string(r.height) + "/" + (mode == Mode::Phong ? "phong" : "gouraud");
-                if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, name);
-                else register_mode<shaders::GouraudShader>(gl, scene, r, mode, name);
+            for (const Mode mode : {Mode::Gouraud, Mode::Phong}) register_case(gl, scene, r, mode, kRenduThreads, case_name(scene, r, mode));
+    for (const SquareCase& c : square_cases())
+        for (const Mode mode : c.modes)
+            for (const int threads : {1, 2}) {
+                const Resolution r{1024, 1024};
+                register_case(gl, c.scene, r, mode, threads, case_name(c.scene, r, mode) + "/rendu_threads:" + std::to_string(threads));
             }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

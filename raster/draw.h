@@ -217,7 +217,11 @@ DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const
     unsigned long long* tile_fragments = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid.count()));
     const TileJob<S, R, kDepth, kPerspective, Item> job{shader, fb, grid, outputs, bins, chunk_count, fill, lines, to_rgba8(state.line_color),
                                                          tile_fragments};
-    const auto run_tile = active_isa() == Isa::Avx2 ? &run_tile_avx2<decltype(job)> : &run_tile_baseline<decltype(job)>;
+    // Only a shader with a lane form gains enough from the AVX2 copy to be worth compiling it twice.
+    auto run_tile = &run_tile_baseline<decltype(job)>;
+    if constexpr (LaneShader<S>) {
+        if (active_isa() == Isa::Avx2) run_tile = &run_tile_avx2<decltype(job)>;
+    }
     parallel_for(grid.count(), threads, [&](int t) { run_tile(job, t); });
     for (int t = 0; t < grid.count(); ++t) stats.fragments_shaded += tile_fragments[t];
     return stats;

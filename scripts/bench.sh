@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds rendu's benchmarks (Release, in build-bench/) and runs them: Google Benchmark JSON in bench-results/, and a
-# summary table of the medians on stdout and in bench-results/summary.md. docs/benchmarks.md explains the figures.
+# summary table of the medians on stdout and in bench-results/summary.md; bench_scaling's fits in
+# bench-results/scaling.md and its log-log plot in bench-results/scaling.png. docs/benchmarks.md explains the figures.
 # Usage: scripts/bench.sh [--quick | --summary-only] [Google Benchmark flags, e.g. --benchmark_filter=phong]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,10 +21,11 @@ build=${RENDU_BENCH_BUILD:-build-bench}
 out=bench-results
 
 if ((run)); then
-  bash scripts/install-deps.sh --test   # libbenchmark-dev; the tests' packages too, for tests/glref's library
+  # libbenchmark-dev; the tests' packages too, for tests/glref's library; glmark2-data (the bunny), matplotlib
+  bash scripts/install-deps.sh --bench
   # Tests stay configured because bench_vs_llvmpipe links tests/glref's library; only the benchmarks are built.
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_VIEWER=OFF -DRENDU_TESTS=ON -DRENDU_BENCH=ON >/dev/null
-  targets=(bench_pipeline)
+  targets=(bench_pipeline bench_scaling)
   ninja -C "$build" error_vs_time
   if ninja -C "$build" -t targets all | grep -q '^bench_vs_llvmpipe:'; then targets+=(bench_vs_llvmpipe); fi
   ninja -C "$build" "${targets[@]}"
@@ -56,8 +58,14 @@ if ! command -v python3 >/dev/null; then
   echo "bench: no python3, so no summary; the JSON is in $out/" >&2
   exit 0
 fi
+if [[ -f "$out/bench_scaling.json" ]]; then  # time = c * n^k per series: tables, and the plot
+  # Debian's matplotlib is for /usr/bin/python3: use it when the python3 on PATH (a pyenv, a venv) lacks it.
+  plot_python=python3
+  if ! python3 -c 'import matplotlib' 2>/dev/null && [[ -x /usr/bin/python3 ]]; then plot_python=/usr/bin/python3; fi
+  "$plot_python" scripts/bench_scaling_plot.py "$out/bench_scaling.json" --png "$out/scaling.png" >"$out/scaling.md"
+fi
 python3 - "$out" <<'EOF' | tee "$out/summary.md"
-# Medians (or the single run, without repetitions) of every benchmark, as three markdown tables.
+# Medians (or the single run, without repetitions) of every benchmark, as markdown tables.
 import json, os, sys
 
 out = sys.argv[1]
@@ -105,14 +113,22 @@ if frames:
         print(f"| {name} | {b['ms_per_frame']:.2f} | {b['fps']:.1f} |")
 vs = runs("bench_vs_llvmpipe")
 if vs:
-    print("\n### rendu (halfspace, 2 threads) vs llvmpipe (LP_NUM_THREADS=2), ms per frame\n")
-    print("| scene | size | shading | triangles | rendu ms | llvmpipe ms | rendu / llvmpipe | same coverage |")
-    print("|---|---|---|---:|---:|---:|---:|---|")
+    print("\n### rendu (halfspace, 2 threads unless said) vs llvmpipe (LP_NUM_THREADS=2), ms per frame\n")
+    print("| scene | size | shading | rendu threads | triangles | rendu ms | llvmpipe ms | rendu / llvmpipe | same coverage |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---|")
     for name, b in vs.items():
-        _, scene, size, shading = name.split("/")
-        same = "yes" if b["px_rendu"] == b["px_llvmpipe"] else f"no ({b['px_rendu']:.0f} vs {b['px_llvmpipe']:.0f})"
-        print(f"| {scene} | {size} | {shading} | {b['triangles']:.0f} | {b['rendu_ms']:.2f} | {b['llvmpipe_ms']:.2f} | "
-              f"{b['ratio']:.2f} | {same} |")
+        parts = name.split("/")  # rendu_vs_llvmpipe/<scene>/<WxH>/<shading>[/rendu_threads:<n>]
+        scene, size, shading = parts[1:4]
+        threads = parts[4].split(":")[1] if len(parts) > 4 else "2"
+        differ = b.get("px_differ", 0)
+        same = ("yes" if b["px_rendu"] == b["px_llvmpipe"] and differ == 0
+                else f"no ({b['px_rendu']:.0f} vs {b['px_llvmpipe']:.0f}, {differ:.0f} pixels differ)")
+        print(f"| {scene} | {size} | {shading} | {threads} | {b['triangles']:.0f} | {b['rendu_ms']:.2f} | "
+              f"{b['llvmpipe_ms']:.2f} | {b['ratio']:.2f} | {same} |")
+scaling = os.path.join(out, "scaling.md")
+if os.path.exists(scaling):
+    print("\n### Scaling (bench_scaling; plot in " + os.path.join(out, "scaling.png") + ")")
+    print(open(scaling).read().rstrip())
 error_tables = os.path.join(out, "error_vs_time.md")
 if os.path.exists(error_tables):
     print("\n### Image error against run time (error_vs_time)")
