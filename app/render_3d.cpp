@@ -2,7 +2,7 @@
 
 #include "app/camera.h"
 #include "app/render_textured.h"
-#include "raster/draw.h"
+#include "raster/draw_batch.h"
 #include "raster/lines_points.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
@@ -16,6 +16,7 @@
 #include <cmath>
 #include <memory>
 #include <thread>
+#include <vector>
 
 namespace app {
 namespace {
@@ -44,23 +45,22 @@ S make_shader(const MeshContext& m) {
 }
 
 template <class S>
-raster::DrawStats draw_mesh(const S& shader, const Mesh& mesh, const raster::DrawState& state, raster::Framebuffer& frame) {
-    return raster::draw(shader, static_cast<std::uint32_t>(mesh.positions.size()), mesh.triangles, state, frame);
+void add_mesh(const S& shader, const Mesh& mesh, const raster::DrawState& state, raster::DrawBatch& batch) {
+    batch.add(shader, static_cast<std::uint32_t>(mesh.positions.size()), mesh.triangles, state);
 }
 
 // Runtime choice of shading becomes a type here, once per mesh.
 template <shaders::Albedo A>
-raster::DrawStats draw_shaded(const MeshContext& m, const RenderSettings& settings, const raster::DrawState& state,
-                              raster::Framebuffer& frame) {
+void add_shaded(const MeshContext& m, const RenderSettings& settings, const raster::DrawState& state, raster::DrawBatch& batch) {
     using namespace shaders;
     switch (settings.shading) {
-        case Shading::Unlit: return draw_mesh(make_shader<UnlitShader<A>>(m), m.mesh, state, frame);
-        case Shading::Flat: return draw_mesh(make_shader<FlatShader<A>>(m), m.mesh, state, frame);
-        case Shading::Gouraud: return draw_mesh(make_shader<GouraudShader<A>>(m), m.mesh, state, frame);
-        case Shading::Blinn: return draw_mesh(make_shader<PhongShader<A, Specular::Blinn>>(m), m.mesh, state, frame);
+        case Shading::Unlit: return add_mesh(make_shader<UnlitShader<A>>(m), m.mesh, state, batch);
+        case Shading::Flat: return add_mesh(make_shader<FlatShader<A>>(m), m.mesh, state, batch);
+        case Shading::Gouraud: return add_mesh(make_shader<GouraudShader<A>>(m), m.mesh, state, batch);
+        case Shading::Blinn: return add_mesh(make_shader<PhongShader<A, Specular::Blinn>>(m), m.mesh, state, batch);
         case Shading::Phong: break;
     }
-    return draw_mesh(make_shader<PhongShader<A, Specular::Phong>>(m), m.mesh, state, frame);
+    return add_mesh(make_shader<PhongShader<A, Specular::Phong>>(m), m.mesh, state, batch);
 }
 
 // `keep` holds the cached texture for the draw, so that the cache may drop it meanwhile.
@@ -141,13 +141,18 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
 
     // A scene built without one (a designated initialiser, a moved-from copy) gets a cache for this frame only.
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
+    // Every mesh's triangles go into one batch: one binning pass and three barriers for the whole frame.
     raster::DrawStats total;
+    raster::DrawBatch batch(frame, state.threads);
+    std::vector<std::shared_ptr<const raster::Texture2D>> bound;  // the batch's textures, alive until it is submitted
     const raster::Cull cull = state.cull;
     const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
                              settings.view == ViewMode::ShadedWireframe;
     for (const Mesh& mesh : scene.model.meshes) {
-        if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty()))
+        if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
+            total += batch.submit();  // the lines go on top of what came before them, as in submission order
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, frame);
+        }
         if (mesh.triangles.empty()) continue;
         // A double-sided material (glTF doubleSided) shows its back faces too.
         const bool double_sided = scene.model.double_sided(mesh);
@@ -156,8 +161,8 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
                             double_sided};
         const bool has_colors = mesh.colors.size() == mesh.positions.size();
         switch (settings.view) {
-            case ViewMode::Normals: total += draw_mesh(make_shader<shaders::NormalsShader>(m), mesh, state, frame); break;
-            case ViewMode::Overdraw: total += draw_mesh(make_shader<shaders::OverdrawShader>(m), mesh, state, frame); break;
+            case ViewMode::Normals: add_mesh(make_shader<shaders::NormalsShader>(m), mesh, state, batch); break;
+            case ViewMode::Overdraw: add_mesh(make_shader<shaders::OverdrawShader>(m), mesh, state, batch); break;
             case ViewMode::Depth: {
                 auto s = make_shader<shaders::DepthShader>(m);
                 if (settings.depth_view == DepthView::Handout) {
@@ -170,21 +175,21 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
                     s.lo = depth_lo;
                     s.hi = depth_hi;
                 }
-                total += draw_mesh(s, mesh, state, frame);
+                add_mesh(s, mesh, state, batch);
                 break;
             }
             default:
                 if (const Material* material = scene.model.textured_material(mesh)) {
-                    std::shared_ptr<const raster::Texture2D> keep;
-                    const TexturedDraw d{mesh, m.transforms, m.base_color, lighting, bind_texture(scene, *material, settings, *cache, keep),
-                                         double_sided};
-                    total += draw_textured(d, settings.shading, state, frame);
+                    const TexturedDraw d{mesh, m.transforms, m.base_color, lighting,
+                                         bind_texture(scene, *material, settings, *cache, bound.emplace_back()), double_sided};
+                    add_textured(d, settings.shading, state, batch);
                     break;
                 }
-                total += has_colors ? draw_shaded<shaders::Albedo::VertexColor>(m, settings, state, frame)
-                                    : draw_shaded<shaders::Albedo::Uniform>(m, settings, state, frame);
+                if (has_colors) add_shaded<shaders::Albedo::VertexColor>(m, settings, state, batch);
+                else add_shaded<shaders::Albedo::Uniform>(m, settings, state, batch);
         }
     }
+    total += batch.submit();
     cache->end_frame();
     stats.triangles_in = total.triangles_in;
     stats.triangles_clipped = total.triangles_clipped;

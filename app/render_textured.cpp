@@ -17,42 +17,41 @@ S make_textured(const TexturedDraw& d) {
 }
 
 template <class S>
-raster::DrawStats draw(const S& shader, const TexturedDraw& d, const raster::DrawState& state, raster::Framebuffer& frame) {
-    return raster::draw(shader, static_cast<std::uint32_t>(d.mesh.positions.size()), d.mesh.triangles, state, frame);
+void add(const S& shader, const TexturedDraw& d, const raster::DrawState& state, raster::DrawBatch& batch) {
+    batch.add(shader, static_cast<std::uint32_t>(d.mesh.positions.size()), d.mesh.triangles, state);
 }
 
 template <shaders::Albedo A, raster::TextureFilter F>
-raster::DrawStats draw_with(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::Framebuffer& frame) {
+void add_with(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
     using namespace shaders;
     switch (shading) {
-        case Shading::Unlit: return draw(make_textured<TexturedUnlitShader<A, F>>(d), d, state, frame);
-        case Shading::Blinn: return draw(make_textured<TexturedPhongShader<A, Specular::Blinn, F>>(d), d, state, frame);
-        case Shading::Phong: return draw(make_textured<TexturedPhongShader<A, Specular::Phong, F>>(d), d, state, frame);
+        case Shading::Unlit: return add(make_textured<TexturedUnlitShader<A, F>>(d), d, state, batch);
+        case Shading::Blinn: return add(make_textured<TexturedPhongShader<A, Specular::Blinn, F>>(d), d, state, batch);
+        case Shading::Phong: return add(make_textured<TexturedPhongShader<A, Specular::Phong, F>>(d), d, state, batch);
         // Gouraud and flat fold vertex colours into their per-vertex or per-face lighting: one type serves both.
-        case Shading::Gouraud: return draw(make_textured<TexturedGouraudShader<F>>(d), d, state, frame);
-        case Shading::Flat: return draw(make_textured<TexturedFlatShader<F>>(d), d, state, frame);
+        case Shading::Gouraud: return add(make_textured<TexturedGouraudShader<F>>(d), d, state, batch);
+        case Shading::Flat: return add(make_textured<TexturedFlatShader<F>>(d), d, state, batch);
     }
-    return {};
 }
 
 template <raster::TextureFilter F>
-raster::DrawStats draw_filtered(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::Framebuffer& frame) {
+void add_filtered(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
     const bool colored = d.mesh.colors.size() == d.mesh.positions.size();
     if (colored && shading != Shading::Gouraud && shading != Shading::Flat)
-        return draw_with<shaders::Albedo::TextureVertexColor, F>(d, shading, state, frame);
-    return draw_with<shaders::Albedo::Texture, F>(d, shading, state, frame);
+        return add_with<shaders::Albedo::TextureVertexColor, F>(d, shading, state, batch);
+    return add_with<shaders::Albedo::Texture, F>(d, shading, state, batch);
 }
 
 }  // namespace
 
 // The sampler's filter becomes a type here, once per draw.
-raster::DrawStats draw_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::Framebuffer& frame) {
+void add_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
     switch (d.binding.sampler.filter) {
-        case raster::TextureFilter::Nearest: return draw_filtered<raster::TextureFilter::Nearest>(d, shading, state, frame);
-        case raster::TextureFilter::Bilinear: return draw_filtered<raster::TextureFilter::Bilinear>(d, shading, state, frame);
+        case raster::TextureFilter::Nearest: return add_filtered<raster::TextureFilter::Nearest>(d, shading, state, batch);
+        case raster::TextureFilter::Bilinear: return add_filtered<raster::TextureFilter::Bilinear>(d, shading, state, batch);
         case raster::TextureFilter::Trilinear: break;
     }
-    return draw_filtered<raster::TextureFilter::Trilinear>(d, shading, state, frame);
+    return add_filtered<raster::TextureFilter::Trilinear>(d, shading, state, batch);
 }
 
 }  // namespace app

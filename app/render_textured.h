@@ -4,7 +4,7 @@
 
 #include "app/model.h"
 #include "app/render_settings.h"
-#include "raster/draw.h"
+#include "raster/draw_batch.h"
 #include "shaders_cpu/textured.h"
 
 namespace app {
@@ -18,7 +18,8 @@ struct TexturedDraw {
     bool two_sided = false;  // a double-sided material: each side lit with the normal facing it
 };
 
-// The mesh must have one uv per position. Vertex colours, when the mesh has them, multiply the texel.
-raster::DrawStats draw_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::Framebuffer& frame);
+// Queues the draw into batch. The mesh must have one uv per position. Vertex colours, when the mesh has them, multiply
+// the texel. The mesh and the binding's texture must outlive the batch's submit().
+void add_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch);
 
 }  // namespace app

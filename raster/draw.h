@@ -16,6 +16,7 @@
 #include "raster/tiles.h"
 
 #include <algorithm>
+#include <deque>
 #include <new>
 #include <span>
 #include <vector>
@@ -32,7 +33,7 @@ struct DrawState : PipelineState {
 
 namespace detail {
 
-// Memory a calling thread's draws reuse (scratch.h): after the first frames, a draw allocates nothing.
+// Memory a draw reuses (scratch.h): after the first frames, a draw allocates nothing.
 struct ChunkBuffers {
     ScratchBuffer items, spans, edges, bin_offsets, bin_index;
 };
@@ -40,9 +41,26 @@ struct DrawScratch {
     ScratchBuffer vertices, projected, chunk_outputs, chunk_bins, tile_fragments;
     std::vector<ChunkBuffers> chunks;
 };
-inline DrawScratch& draw_scratch() {
-    thread_local DrawScratch scratch;
-    return scratch;
+
+// The calling thread's scratch, one per draw in flight: a draw, or each draw of a batch (draw_batch.h), holds its own
+// until it ends, so draws prepared side by side never share buffers.
+class DrawScratchPool {
+public:
+    DrawScratch& acquire() {
+        if (free_.empty()) return all_.emplace_back();
+        DrawScratch& s = *free_.back();
+        free_.pop_back();
+        return s;
+    }
+    void release(DrawScratch& s) { free_.push_back(&s); }
+
+private:
+    std::deque<DrawScratch> all_;  // a deque: growing it moves no element
+    std::vector<DrawScratch*> free_;
+};
+inline DrawScratchPool& draw_scratch_pool() {
+    thread_local DrawScratchPool pool;
+    return pool;
 }
 
 // Enough chunks to keep every thread busy through the front end, each big enough to be worth a task.
@@ -164,78 +182,129 @@ __attribute__((flatten, target("avx2,fma"))) void run_tile_avx2(const Job& job, 
     job.run(t);
 }
 
+// One draw in three stages, each a list of independent tasks: vertices, then the front end and binning, then the
+// tiles. A stage may start once every task of the stage before it is done; draw() runs one draw's stages, a batch
+// runs the stages of all its draws together.
 template <class S, Rasterizer R, bool kDepth, bool kPerspective>
-DrawStats draw_impl(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
-                    Framebuffer& fb) {
+class DrawJob {
     using V = typename S::Varyings;
     using Face = typename FaceOf<S>::type;
-    constexpr int N = kFloatCount<V>;
+    static constexpr int N = kFloatCount<V>;
     using Item = Prepared<N, Face, R, WantsDerivatives<S>>;
-    const int width = fb.width(), height = fb.height();
-    DrawStats stats;
-    stats.triangles_in = triangles.size();
-    if (width == 0 || height == 0 || triangles.empty()) return stats;
-    const int threads = std::max(1, state.threads);
-    DrawScratch& scratch = draw_scratch();
+    static constexpr std::uint32_t kVertexChunk = 4096;
 
-    // Vertex stage, then divide and viewport: once per vertex, shared by every triangle that uses it.
-    VertexOut<V>* vertices = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
-    ProjectedVertex<N>* projected = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
-    const PixelRect viewport{0, 0, width, height};
-    constexpr std::uint32_t kVertexChunk = 4096;
-    parallel_for(static_cast<int>((vertex_count + kVertexChunk - 1) / kVertexChunk), threads, [&](int c) {
-        const std::uint32_t end = std::min(vertex_count, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
-        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
-            vertices[i] = shader.vertex(i);
-            projected[i] = project<kPerspective>(vertices[i], viewport);
+public:
+    DrawJob(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state, Framebuffer& fb,
+            int threads, DrawScratch& scratch)
+        : shader_(shader),
+          vertex_count_(vertex_count),
+          triangles_(triangles),
+          state_(state),
+          fb_(fb),
+          scratch_(scratch),
+          viewport_{0, 0, fb.width(), fb.height()},
+          grid_(fb.width(), fb.height()),
+          empty_(fb.width() == 0 || fb.height() == 0 || triangles.empty()),
+          chunk_count_(empty_ ? 0 : chunk_count_for(triangles.size(), threads)) {
+        if (empty_) return;
+        vertices_ = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
+        projected_ = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
+        if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count_)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count_));
+        outputs_ = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count_));
+        bins_ = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count_));
+        tile_fragments_ = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid_.count()));
+        std::fill(tile_fragments_, tile_fragments_ + grid_.count(), 0ull);
+        // Only a shader with a lane form gains enough from the AVX2 copy to be worth compiling it twice.
+        if constexpr (LaneShader<S>) {
+            if (active_isa() == Isa::Avx2) run_tile_ = &run_tile_avx2<Tiles>;
         }
-    });
-
-    // Front end and binning, a chunk of triangles per task.
-    const bool fill = state.polygon_mode != PolygonMode::Line;
-    const bool lines = state.polygon_mode != PolygonMode::Fill;
-    const TileGrid grid(width, height);
-    const int chunk_count = chunk_count_for(triangles.size(), threads);
-    if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count));
-    ChunkOutput<Item>* outputs = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count));
-    TileBins* bins = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count));
-    parallel_for(chunk_count, threads, [&](int c) {
-        const std::size_t begin = triangles.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunk_count);
-        const std::size_t end = triangles.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunk_count);
-        ChunkBuffers& buffers = scratch.chunks[static_cast<std::size_t>(c)];
-        ChunkOutput<Item>& out = *new (&outputs[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
-                                                                      ScratchVector<TileSpan>(buffers.spans, end - begin),
-                                                                      ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
-        run_front_end<S, R, kPerspective>(shader, vertices, projected, vertex_count, triangles.subspan(begin, end - begin), viewport, state.cull,
-                                          lines, out);
-        bins[c] = bin_items(grid, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
-    });
-    stats.triangles_in = 0;
-    for (int c = 0; c < chunk_count; ++c) stats += outputs[c].stats;
-
-    // Back end, a tile per task; each tile walks the chunks in order.
-    unsigned long long* tile_fragments = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid.count()));
-    const TileJob<S, R, kDepth, kPerspective, Item> job{shader, fb, grid, outputs, bins, chunk_count, fill, lines, to_rgba8(state.line_color),
-                                                         tile_fragments};
-    // Only a shader with a lane form gains enough from the AVX2 copy to be worth compiling it twice.
-    auto run_tile = &run_tile_baseline<decltype(job)>;
-    if constexpr (LaneShader<S>) {
-        if (active_isa() == Isa::Avx2) run_tile = &run_tile_avx2<decltype(job)>;
     }
-    parallel_for(grid.count(), threads, [&](int t) { run_tile(job, t); });
-    for (int t = 0; t < grid.count(); ++t) stats.fragments_shaded += tile_fragments[t];
-    return stats;
+
+    // Stage 1: the vertex shader, then divide and viewport, once per vertex and shared by every triangle using it.
+    int vertex_tasks() const { return empty_ ? 0 : static_cast<int>((vertex_count_ + kVertexChunk - 1) / kVertexChunk); }
+    void vertex_task(int c) const {
+        const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
+        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
+            vertices_[i] = shader_.vertex(i);
+            projected_[i] = project<kPerspective>(vertices_[i], viewport_);
+        }
+    }
+
+    // Stage 2: the front end and binning of a chunk of triangles.
+    int front_tasks() const { return chunk_count_; }
+    void front_task(int c) const {
+        const std::size_t count = triangles_.size(), chunks = static_cast<std::size_t>(chunk_count_);
+        const std::size_t begin = count * static_cast<std::size_t>(c) / chunks, end = count * static_cast<std::size_t>(c + 1) / chunks;
+        ChunkBuffers& buffers = scratch_.chunks[static_cast<std::size_t>(c)];
+        ChunkOutput<Item>& out = *new (&outputs_[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
+                                                                       ScratchVector<TileSpan>(buffers.spans, end - begin),
+                                                                       ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
+        run_front_end<S, R, kPerspective>(shader_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
+                                          state_.cull, lines(), out);
+        bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
+    }
+
+    // Stage 3: the back end of one tile, which walks the chunks in submission order.
+    int tile_tasks() const { return empty_ ? 0 : grid_.count(); }
+    void tile_task(int t) const {
+        const Tiles job{shader_, fb_, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line, lines(),
+                        to_rgba8(state_.line_color), tile_fragments_};
+        run_tile_(job, t);
+    }
+
+    // After the last stage.
+    DrawStats stats() const {
+        DrawStats stats;
+        if (empty_) stats.triangles_in = triangles_.size();
+        for (int c = 0; c < chunk_count_; ++c) stats += outputs_[c].stats;
+        for (int t = 0; t < tile_tasks(); ++t) stats.fragments_shaded += tile_fragments_[t];
+        return stats;
+    }
+
+private:
+    using Tiles = TileJob<S, R, kDepth, kPerspective, Item>;
+    bool lines() const { return state_.polygon_mode != PolygonMode::Fill; }
+
+    const S& shader_;
+    std::uint32_t vertex_count_;
+    std::span<const glm::uvec3> triangles_;
+    DrawState state_;
+    Framebuffer& fb_;
+    DrawScratch& scratch_;
+    PixelRect viewport_;
+    TileGrid grid_;
+    bool empty_;
+    int chunk_count_;
+    VertexOut<V>* vertices_ = nullptr;
+    ProjectedVertex<N>* projected_ = nullptr;
+    ChunkOutput<Item>* outputs_ = nullptr;
+    TileBins* bins_ = nullptr;
+    unsigned long long* tile_fragments_ = nullptr;
+    void (*run_tile_)(const Tiles&, int) = &run_tile_baseline<Tiles>;
+};
+
+// Picks the DrawJob instantiation for the draw's runtime state and hands it to f.
+template <class S, class F>
+decltype(auto) with_draw_job(const DrawState& state, F&& f) {
+    const bool halfspace = state.rasterizer != Rasterizer::Scanline, depth = state.depth_test, perspective = state.perspective_correct;
+    auto pick = [&]<Rasterizer R>() -> decltype(auto) {
+        if (depth && perspective) return f.template operator()<DrawJob<S, R, true, true>>();
+        if (depth) return f.template operator()<DrawJob<S, R, true, false>>();
+        if (perspective) return f.template operator()<DrawJob<S, R, false, true>>();
+        return f.template operator()<DrawJob<S, R, false, false>>();
+    };
+    if (halfspace) return pick.template operator()<Rasterizer::Halfspace>();
+    return pick.template operator()<Rasterizer::Scanline>();
 }
 
-template <class S, Rasterizer R>
-DrawStats draw_with(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
-                    Framebuffer& fb) {
-    const bool depth = state.depth_test;
-    if (depth && state.perspective_correct) return draw_impl<S, R, true, true>(shader, vertex_count, triangles, state, fb);
-    if (depth) return draw_impl<S, R, true, false>(shader, vertex_count, triangles, state, fb);
-    if (state.perspective_correct) return draw_impl<S, R, false, true>(shader, vertex_count, triangles, state, fb);
-    return draw_impl<S, R, false, false>(shader, vertex_count, triangles, state, fb);
-}
+// Returns a scratch to the pool when the draw that held it ends, exception or not.
+struct ScratchLease {
+    DrawScratch& scratch = draw_scratch_pool().acquire();
+    ScratchLease() = default;
+    ScratchLease(const ScratchLease&) = delete;
+    ScratchLease& operator=(const ScratchLease&) = delete;
+    ~ScratchLease() { draw_scratch_pool().release(scratch); }
+};
 
 }  // namespace detail
 
@@ -243,9 +312,15 @@ DrawStats draw_with(const S& shader, std::uint32_t vertex_count, std::span<const
 template <ShaderProgram S>
 DrawStats draw(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
                Framebuffer& fb) {
-    if (state.rasterizer == Rasterizer::Scanline)
-        return detail::draw_with<S, Rasterizer::Scanline>(shader, vertex_count, triangles, state, fb);
-    return detail::draw_with<S, Rasterizer::Halfspace>(shader, vertex_count, triangles, state, fb);
+    const int threads = std::max(1, state.threads);
+    return detail::with_draw_job<S>(state, [&]<class Job>() {
+        const detail::ScratchLease lease;
+        const Job job(shader, vertex_count, triangles, state, fb, threads, lease.scratch);
+        parallel_for(job.vertex_tasks(), threads, [&](int c) { job.vertex_task(c); });
+        parallel_for(job.front_tasks(), threads, [&](int c) { job.front_task(c); });
+        parallel_for(job.tile_tasks(), threads, [&](int t) { job.tile_task(t); });
+        return job.stats();
+    });
 }
 
 }  // namespace raster

@@ -5,6 +5,7 @@ add_executable(test_pipeline
   test_shaders.cpp
   test_lanes.cpp
   test_tiled_back_end.cpp
+  test_draw_batch.cpp
   test_lines_points.cpp
 )
 target_link_libraries(test_pipeline PRIVATE raster shaders_cpu GTest::gtest_main rendu_warnings)
