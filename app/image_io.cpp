@@ -55,7 +55,7 @@ static std::string lower_extension(const fs::path& path) {
 
 bool is_supported_output(const fs::path& path) {
     const std::string ext = lower_extension(path);
-    return ext == ".png" || ext == ".ppm";
+    return ext == ".png" || ext == ".ppm" || ext == ".jpg" || ext == ".jpeg";
 }
 
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding) {
@@ -86,6 +86,17 @@ std::vector<std::uint8_t> encode_png(const Rgb8Image& image) {
     return out;
 }
 
+std::vector<std::uint8_t> encode_jpeg(const Rgb8Image& image, int quality) {
+    std::vector<std::uint8_t> out;
+    auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+    };
+    if (!stbi_write_jpg_to_func(append, &out, image.width, image.height, 3, image.rgb.data(), quality))
+        throw InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " JPEG");
+    return out;
+}
+
 void write_file_atomically(const fs::path& path, const void* bytes, std::size_t size) {
     const fs::path temporary = path.string() + ".tmp" + std::to_string(::getpid());
     {
@@ -113,7 +124,8 @@ void write_image(const fs::path& path, const Rgb8Image& image, PpmEncoding ppm) 
     std::vector<std::uint8_t> bytes;
     if (ext == ".png") bytes = encode_png(image);
     else if (ext == ".ppm") bytes = encode_ppm(image, ppm);
-    else throw InputError(path.string() + ": unknown image format '" + ext + "' (use .png or .ppm)");
+    else if (ext == ".jpg" || ext == ".jpeg") bytes = encode_jpeg(image);
+    else throw InputError(path.string() + ": unknown image format '" + ext + "' (use .png, .jpg or .ppm)");
     write_file_atomically(path, bytes.data(), bytes.size());
 }
 

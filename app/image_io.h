@@ -22,7 +22,8 @@ Rgb8Image to_rgb8(const raster::ColorImage& image);
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image);
 raster::ColorImage to_color_image(const Rgb8Image& image);
 
-// Format from the extension: .png, .ppm (P3 unless `ppm` says Binary). Throws InputError naming the path.
+// Format from the extension: .png, .jpg or .jpeg (lossy, quality kJpegQuality), .ppm (P3 unless `ppm` says Binary).
+// Throws InputError naming the path.
 void write_image(const std::filesystem::path& path, const Rgb8Image& image, PpmEncoding ppm = PpmEncoding::Ascii);
 void write_image(const std::filesystem::path& path, const raster::ColorImage& image, PpmEncoding ppm = PpmEncoding::Ascii);
 // PPM (P3 or P6, any maxval up to 65535), PNG or JPEG, by content. Throws InputError naming the path.
@@ -31,6 +32,10 @@ Rgb8Image read_image(const std::filesystem::path& path);
 Rgb8Image decode_ppm(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
 std::vector<std::uint8_t> encode_png(const Rgb8Image& image);
+// stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point
+// (question 6) that the format is lossy, blocks and ringing at edges.
+inline constexpr int kJpegQuality = 90;
+std::vector<std::uint8_t> encode_jpeg(const Rgb8Image& image, int quality = kJpegQuality);
 
 // Writes `bytes` to `path` atomically (temporary file + rename).
 void write_file_atomically(const std::filesystem::path& path, const void* bytes, std::size_t size);

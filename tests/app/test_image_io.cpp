@@ -1,10 +1,12 @@
-// Image files (app/image_io.h): PPM P3/P6 and PNG round trips, the PPM reader's errors, and writes that either
-// produce the whole file or leave nothing behind.
+// Image files (app/image_io.h): PPM P3/P6 and PNG round trips, JPEG's bounded loss, the PPM reader's errors, and
+// writes that either produce the whole file or leave nothing behind.
 #include "app/error.h"
 #include "app/image_io.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -117,6 +119,38 @@ TEST_F(ImageFiles, PngRoundTrip) {
     EXPECT_TRUE(same_image(app::read_image(path), image));
 }
 
+// The handout's question 6: JPEG is lossy. A smooth picture comes back close to what was written, a noisy one does
+// not come back exactly.
+TEST_F(ImageFiles, JpegIsCloseOnSmoothImagesAndLossyOnNoise) {
+    app::Rgb8Image smooth{48, 32, {}};
+    for (int y = 0; y < smooth.height; ++y)
+        for (int x = 0; x < smooth.width; ++x)
+            for (int v : {4 * x + 20, 6 * y + 30, 128}) smooth.rgb.push_back(static_cast<std::uint8_t>(v));
+    const std::vector<std::uint8_t> jpeg = app::encode_jpeg(smooth);
+    ASSERT_GE(jpeg.size(), 3u);
+    EXPECT_EQ(as_text(jpeg).substr(0, 3), "\xff\xd8\xff") << "JPEG SOI marker";
+    const fs::path path = folder_ / "smooth.jpg";
+    app::write_image(path, smooth);
+    const app::Rgb8Image back = app::read_image(path);
+    ASSERT_EQ(back.width, smooth.width);
+    ASSERT_EQ(back.height, smooth.height);
+    int worst = 0;
+    long total = 0;
+    for (std::size_t i = 0; i < smooth.rgb.size(); ++i) {
+        const int d = std::abs(int(back.rgb[i]) - int(smooth.rgb[i]));
+        worst = std::max(worst, d);
+        total += d;
+    }
+    EXPECT_LE(worst, 12);
+    EXPECT_LT(static_cast<double>(total) / static_cast<double>(smooth.rgb.size()), 2.0);
+
+    const app::Rgb8Image noise = random_image(16, 16, 7);
+    app::write_image(folder_ / "noise.JPEG", noise);
+    const app::Rgb8Image noisy_back = app::read_image(folder_ / "noise.JPEG");
+    ASSERT_EQ(noisy_back.rgb.size(), noise.rgb.size());
+    EXPECT_NE(noisy_back.rgb, noise.rgb);
+}
+
 TEST_F(ImageFiles, PpmFilesRoundTripThroughTheDisk) {
     const app::Rgb8Image image = random_image(9, 5, 3);
     app::write_image(folder_ / "ascii.ppm", image, app::PpmEncoding::Ascii);
@@ -165,7 +199,9 @@ TEST_F(ImageFiles, UnknownExtensionIsRefusedBeforeWriting) {
     EXPECT_TRUE(fs::is_empty(folder_));
     EXPECT_TRUE(app::is_supported_output("a.PNG"));
     EXPECT_TRUE(app::is_supported_output("dir/a.ppm"));
-    EXPECT_FALSE(app::is_supported_output("a.jpg"));
+    EXPECT_TRUE(app::is_supported_output("a.jpg"));
+    EXPECT_TRUE(app::is_supported_output("a.JPEG"));
+    EXPECT_FALSE(app::is_supported_output("a.bmp"));
     EXPECT_FALSE(app::is_supported_output("frames"));
 }
 
