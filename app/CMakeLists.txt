@@ -19,6 +19,7 @@ add_library(app_core
   scene_json.cpp
   texture_cache.cpp
   trace.cpp
+  trace_3d.cpp
 )
 target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu_warnings)

@@ -33,6 +33,13 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
     return {w, h};
 }
 
+std::pair<int, int> parse_pixel(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,5}),(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern)) throw UsageError("--trace-pixel: expected X,Y, e.g. 60,40, got '" + text + "'");
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
 }  // namespace
 
 std::optional<Options> parse_cli(int argc, const char* const* argv) {
@@ -42,11 +49,19 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("scene", o.input, "Scene (.json) or model file (.obj, .gltf, .glb); default: the built-in scene")->check(CLI::ExistingFile);
     cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
         ->check(CLI::Range(1, 100000));
-    cli.add_option("--out", o.out, "Output: a .png or .ppm file when --frames is 1, otherwise a folder (created)");
+    cli.add_option("--out", o.out, "Output: a .png, .jpg or .ppm file when --frames is 1, otherwise a folder (created)");
     std::string size;
     cli.add_option("--size", size, "Image size WxH, overriding the scene's");
-    cli.add_flag("--trace", o.trace, "Print what the handout's code prints for each 2D primitive (pixels, weights, scanline tables)");
-    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png or .ppm)");
+    cli.add_flag("--trace", o.trace,
+                 "Print what the handout's code prints for each 2D primitive (pixels, weights, colours, depths, scanline "
+                 "tables) and, for scenes of at most 16 triangles, each vertex through model, view, clip and NDC space to "
+                 "its pixel and depth, with its Phong terms");
+    std::vector<std::string> trace_pixels;
+    cli.add_option("--trace-pixel", trace_pixels,
+                   "Print the fragment at pixel X,Y (x right, y down from the top-left): its triangle, weights, depth, "
+                   "Phong terms and colour (repeatable)")
+        ->take_all()->allow_extra_args(false);
+    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png, .jpg or .ppm)");
     const std::map<std::string, DepthMapping> depth_maps{{"handout", DepthMapping::Handout}, {"linear", DepthMapping::Linear}};
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
@@ -97,12 +112,13 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         throw UsageError(message);
     }
     if (!size.empty()) o.size = parse_size(size);
+    for (const std::string& text : trace_pixels) o.trace_pixels.push_back(parse_pixel(text));
     if (!window.empty()) o.window = parse_size(window, "--window");
     const bool viewer_only = o.has_viewer_options() || cli.count("--vsync") > 0 || cli.count("--scale") > 0;
     if (o.frames > 0 && viewer_only)
         throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale, --window, --view-source, --print-stats and "
                          "--continuous are for the viewer; drop --frames");
-    if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png or .ppm file");
+    if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png, .jpg or .ppm file");
     if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
     if (!o.export_gltf.empty()) {
@@ -110,7 +126,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         if (ext != ".glb" && ext != ".gltf") throw UsageError("--export-gltf: use a .glb or .gltf file");
         if (o.has_viewer_options()) throw UsageError("--export-gltf opens no viewer: drop the viewer's options");
     }
-    if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png or .ppm file");
+    if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png, .jpg or .ppm file");
     return o;
 }
 

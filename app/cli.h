@@ -19,6 +19,7 @@ struct Options {
     int frames = 0;                     // 0 = interactive viewer
     std::string out;                    // a .png/.ppm file when frames == 1, else a folder
     bool trace = false;
+    std::vector<std::pair<int, int>> trace_pixels;  // --trace-pixel X,Y: the fragments to trace
     std::string depth_out;              // also save the z-buffer there
     DepthMapping depth_mapping = DepthMapping::Linear;
     PpmEncoding ppm = PpmEncoding::Ascii;

@@ -11,6 +11,7 @@
 #include "app/renderer.h"
 #include "app/scene_json.h"
 #include "app/trace.h"
+#include "app/trace_3d.h"
 
 #include <unistd.h>
 
@@ -79,7 +80,15 @@ std::vector<std::string> export_scene_gltf(const Options& options) {
 
 std::vector<std::string> run_headless(const Options& options) {
     const Scene scene = load_input(options);
-    if (options.trace) print_trace(scene, std::cout);
+    if (options.trace) {
+        print_trace(scene, std::cout);
+        print_trace_3d(scene, std::cout);
+    }
+    if (!options.trace_pixels.empty()) {
+        std::vector<glm::ivec2> pixels;
+        for (const auto& [x, y] : options.trace_pixels) pixels.emplace_back(x, y);
+        print_fragment_traces(scene, pixels, std::cout);
+    }
 
     const bool single_file = options.frames == 1 && is_supported_output(options.out);
     if (!single_file) {

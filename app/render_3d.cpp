@@ -93,6 +93,17 @@ raster::DrawStats draw_lines_and_points(const Mesh& mesh, const glm::mat4& view,
 
 }  // namespace
 
+shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, const glm::mat4& view_from_world) {
+    shaders::LightingUniforms lighting;
+    lighting.material = {settings.phong.ka, settings.phong.kd, settings.phong.ks, settings.phong.shininess};
+    lighting.terms = {settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f, settings.terms.specular ? 1.0f : 0.0f};
+    lighting.light.color = settings.light.color;
+    lighting.light.position_view = settings.light.headlight   ? glm::vec3(0.0f)
+                                   : settings.light.view_space ? settings.light.position
+                                                               : glm::vec3(view_from_world * glm::vec4(settings.light.position, 1.0f));
+    return lighting;
+}
+
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
     FrameStats stats;
     if (frame.width() == 0 || frame.height() == 0) return stats;
@@ -114,13 +125,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         state.depth_test = false;
     }
 
-    shaders::LightingUniforms lighting;
-    lighting.material = {settings.phong.ka, settings.phong.kd, settings.phong.ks, settings.phong.shininess};
-    lighting.terms = {settings.terms.ambient ? 1.0f : 0.0f, settings.terms.diffuse ? 1.0f : 0.0f, settings.terms.specular ? 1.0f : 0.0f};
-    lighting.light.color = settings.light.color;
-    lighting.light.position_view = settings.light.headlight   ? glm::vec3(0.0f)
-                                   : settings.light.view_space ? settings.light.position
-                                                               : glm::vec3(view * glm::vec4(settings.light.position, 1.0f));
+    const shaders::LightingUniforms lighting = lighting_uniforms(settings, view);
 
     // The depth view stretches the model's distance range over black..white.
     float depth_lo = camera.near_plane, depth_hi = camera.far_plane;

@@ -5,8 +5,15 @@
 #include "app/render_settings.h"
 #include "app/scene.h"
 #include "raster/framebuffer.h"
+#include "shaders_cpu/lighting.h"
+
+#include <glm/mat4x4.hpp>
 
 namespace app {
+
+// The shaders' lighting uniforms for a frame: the settings' Phong coefficients, term mask and light, the light placed
+// in view space (the headlight at the eye).
+shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, const glm::mat4& view_from_world);
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame);
 

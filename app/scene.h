@@ -28,14 +28,18 @@ struct LineDraw {
     raster::Color c0, c1;
     std::optional<std::array<float, 2>> z;
 };
+// `values`: one number per vertex (the handout's 0, 1, 2 of §4.1) that --trace carries through the scanline table in
+// place of the colours; the image does not use them.
 struct WireframeDraw {
     std::array<glm::ivec2, 3> p;
     raster::Color c;
+    std::optional<std::array<float, 3>> values;
 };
 struct TriangleDraw {
     std::array<glm::ivec2, 3> p;
     std::array<raster::Color, 3> c;
     std::optional<std::array<float, 3>> z;
+    std::optional<std::array<float, 3>> values;
 };
 using Draw2D = std::variant<PointDraw, LineDraw, WireframeDraw, TriangleDraw>;
 

@@ -35,14 +35,21 @@ LineDraw parse_line(const Node& n) {
     return d;
 }
 
+std::optional<std::array<float, 3>> parse_values(const Node& n) {
+    if (!n.has("values")) return std::nullopt;
+    const Node v = n.at("values");
+    v.array_size(3, 3, "3 values [v0, v1, v2]");
+    return std::array<float, 3>{v.item(0).number(), v.item(1).number(), v.item(2).number()};
+}
+
 WireframeDraw parse_wireframe(const Node& n) {
-    n.expect_object({"p", "c"});
-    return {n.at("p").three_pixels(), n.at("c").color()};
+    n.expect_object({"p", "c", "values"});
+    return {n.at("p").three_pixels(), n.at("c").color(), parse_values(n)};
 }
 
 TriangleDraw parse_triangle(const Node& n) {
-    n.expect_object({"p", "c", "z"});
-    TriangleDraw d{n.at("p").three_pixels(), {}, {}};
+    n.expect_object({"p", "c", "z", "values"});
+    TriangleDraw d{n.at("p").three_pixels(), {}, {}, parse_values(n)};
     const Node c = n.at("c");
     if (c.value().is_array() && !c.value().empty() && c.value()[0].is_array()) {
         c.array_size(3, 3, "one colour [r, g, b] or three");

@@ -1,5 +1,6 @@
 #include "app/trace.h"
 
+#include "app/handout_print.h"
 #include "raster/bresenham.h"
 #include "raster/line_interpolation.h"
 #include "raster/triangle_scanline.h"
@@ -13,9 +14,6 @@ namespace {
 
 std::ostream& operator<<(std::ostream& out, const glm::ivec2& p) { return out << '(' << p.x << ',' << p.y << ')'; }
 std::ostream& operator<<(std::ostream& out, const glm::vec3& c) { return out << '(' << c.r << ',' << c.g << ',' << c.b << ')'; }
-std::ostream& operator<<(std::ostream& out, const glm::vec4& v) {
-    return out << '(' << v.r << ',' << v.g << ',' << v.b << ") z=" << v.w;
-}
 
 void trace_line(std::ostream& out, const char* label, const glm::ivec2& p0, const glm::ivec2& p1) {
     raster::LineDiscrete line;
@@ -26,13 +24,30 @@ void trace_line(std::ostream& out, const char* label, const glm::ivec2& p0, cons
     for (std::size_t k = 0; k < line.size(); ++k) out << "  " << k << ' ' << line[k] << " alpha=" << alpha[k] << '\n';
 }
 
+// A line draw's pixels with the colour and depth each one gets, (1 - alpha) v0 + alpha v1 as raster's draw_line
+// computes them; a uniform colour is the colour itself.
+void trace_line(std::ostream& out, const LineDraw& d) {
+    raster::LineDiscrete line;
+    raster::bresenham(d.p0, d.p1, line);
+    const raster::LineInterpolationParameter alpha(line);
+    out << "line " << d.p0 << " -> " << d.p1 << ": octant " << raster::BresenhamWalk(d.p0, d.p1).octant() << ", " << line.size()
+        << " pixels\n";
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        out << "  " << k << ' ' << line[k] << " alpha=" << alpha[k];
+        if (d.z) {
+            const glm::vec4 v = raster::interpolate(glm::vec4(d.c0, (*d.z)[0]), glm::vec4(d.c1, (*d.z)[1]), alpha[k]);
+            out << " c=" << glm::vec3(v) << " z=" << v.w;
+        } else {
+            out << " c=" << (d.c0 == d.c1 ? d.c0 : raster::interpolate(d.c0, d.c1, alpha[k]));
+        }
+        out << '\n';
+    }
+}
+
 template <class T>
 void trace_scanline(std::ostream& out, const std::array<glm::ivec2, 3>& p, const T& v0, const T& v1, const T& v2) {
     const auto scanline = raster::triangle_scanline_factory(p[0], p[1], p[2], v0, v1, v2);
-    out << "triangle " << p[0] << ' ' << p[1] << ' ' << p[2] << ": scanline, " << scanline.size() << " rows\n";
-    for (const auto& row : scanline)
-        out << "  y=" << row.y << "  left " << row.left.coordinate << ' ' << row.left.parameter << "  right " << row.right.coordinate
-            << ' ' << row.right.parameter << '\n';
+    out << "triangle " << p[0] << ' ' << p[1] << ' ' << p[2] << ": scanline, " << scanline.size() << " rows\n" << scanline;
 }
 
 struct TraceVisitor {
@@ -44,12 +59,14 @@ struct TraceVisitor {
         if (d.z) out << " z=" << *d.z;
         out << '\n';
     }
-    void operator()(const LineDraw& d) const { trace_line(out, "line", d.p0, d.p1); }
+    void operator()(const LineDraw& d) const { trace_line(out, d); }
     void operator()(const WireframeDraw& d) const {
         for (int e = 0; e < 3; ++e) trace_line(out, "wireframe edge", d.p[e], d.p[(e + 1) % 3]);
+        if (d.values) trace_scanline(out, d.p, (*d.values)[0], (*d.values)[1], (*d.values)[2]);
     }
     void operator()(const TriangleDraw& d) const {
-        if (d.z) trace_scanline(out, d.p, glm::vec4(d.c[0], (*d.z)[0]), glm::vec4(d.c[1], (*d.z)[1]), glm::vec4(d.c[2], (*d.z)[2]));
+        if (d.values) trace_scanline(out, d.p, (*d.values)[0], (*d.values)[1], (*d.values)[2]);
+        else if (d.z) trace_scanline(out, d.p, glm::vec4(d.c[0], (*d.z)[0]), glm::vec4(d.c[1], (*d.z)[1]), glm::vec4(d.c[2], (*d.z)[2]));
         else trace_scanline(out, d.p, d.c[0], d.c[1], d.c[2]);
     }
 };

@@ -1,4 +1,4 @@
-# test_app: scene JSON, image files, and the asset scenes against their golden images and properties.
+# test_app: scene JSON, image files, the asset scenes against their golden images and properties, and --trace.
 add_executable(test_app
   test_scene_json.cpp
   test_image_io.cpp
@@ -6,6 +6,7 @@ add_executable(test_app
   test_file_camera_light.cpp
   test_gltf_export.cpp
   test_two_sided.cpp
+  test_trace.cpp
 )
 target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE

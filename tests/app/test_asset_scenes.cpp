@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -20,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kAssetScenes{
-    "gradient_column", "skeleton_main", "lines_octants", "wireframe", "triangle_uniform", "triangle_colors", "depth_triangles",
+    "gradient_column", "skeleton_main",    "lines_octants",   "wireframe",          "triangle_uniform", "triangle_colors",
+    "depth_triangles", "line_handout",     "line_one_pixel",  "scanline_values",    "depth_lines_points",
 };
 
 fs::path scene_path(const std::string& name) { return fs::path(RENDU_ASSET_SCENE_DIR) / (name + ".json"); }
@@ -185,6 +187,90 @@ TEST(AssetScenes, OctantLinesFollowTheBruteForce) {
     EXPECT_EQ(outward.size(), 8u) << "every octant drawn from the centre outwards";
     EXPECT_EQ(inward.size(), 8u) << "every octant drawn towards the centre";
     EXPECT_TRUE(app::render_2d(scene).color == paint_reference(scene));
+}
+
+// Questions 11 and 12: the handout's line (5,5) -> (12,9), worked by hand from the e/m loop (dx 7, dy 4, e = -7, m = 8).
+TEST(AssetScenes, HandoutLineIsItsEightPixels) {
+    const app::Scene scene = app::load_scene(scene_path("line_handout"));
+    const app::Rgb8Image image = app::to_rgb8(app::render_2d(scene).color);
+    const std::set<std::pair<int, int>> expected{{5, 5}, {6, 6}, {7, 6}, {8, 7}, {9, 7}, {10, 8}, {11, 8}, {12, 9}};
+    std::set<std::pair<int, int>> black;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(3 * (x + image.width * y));
+            const std::array<int, 3> c{image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]};
+            if (c == std::array<int, 3>{0, 0, 0}) black.insert({x, y});
+            else EXPECT_EQ(c, (std::array<int, 3>{255, 255, 255})) << x << "," << y;
+        }
+    EXPECT_EQ(black, expected);
+}
+
+// Question 17: a line whose ends coincide is one pixel with alpha 0, so it takes the first colour.
+TEST(AssetScenes, OnePixelLineTakesItsFirstColour) {
+    const app::Scene scene = app::load_scene(scene_path("line_one_pixel"));
+    const auto& line = std::get<app::LineDraw>(scene.draws.at(0));
+    ASSERT_EQ(line.p0, line.p1);
+    ASSERT_NE(line.c0, line.c1);
+    const raster::ColorImage image = app::render_2d(scene).color;
+    EXPECT_EQ(changed_pixel_count(image, scene.background), 1u);
+    EXPECT_EQ(image(line.p0.x, line.p0.y), line.c0);
+}
+
+// Question 20: the values only feed the trace; the picture is the wireframe.
+TEST(AssetScenes, ScanlineValuesSceneIsTheHandoutsWireframe) {
+    const app::Scene scene = app::load_scene(scene_path("scanline_values"));
+    const auto& wire = std::get<app::WireframeDraw>(scene.draws.at(0));
+    ASSERT_TRUE(wire.values.has_value());
+    EXPECT_EQ(*wire.values, (std::array<float, 3>{0.0f, 1.0f, 2.0f}));
+    EXPECT_TRUE(app::render_2d(scene).color == paint_reference(scene));
+}
+
+// Questions 27 and 28: depth-tested lines and points. Each pixel shows the nearest primitive over it, whatever the
+// order (checked over every order of the six draws), with the depths of the reference line weights.
+TEST(AssetScenes, DepthLinesAndPointsShowTheNearest) {
+    const app::Scene scene = app::load_scene(scene_path("depth_lines_points"));
+    ASSERT_EQ(scene.draws.size(), 6u);
+    // The nearest (z, colour) per pixel, from the reference algorithms.
+    std::map<std::pair<int, int>, std::vector<std::pair<float, raster::Color>>> over;
+    for (const app::Draw2D& draw : scene.draws) {
+        if (const auto* line = std::get_if<app::LineDraw>(&draw)) {
+            ASSERT_TRUE(line->z.has_value());
+            reference::for_each_line_pixel(line->p0, line->p1, glm::vec4(line->c0, (*line->z)[0]), glm::vec4(line->c1, (*line->z)[1]),
+                                           [&](const glm::ivec2& p, const glm::vec4& v) { over[{p.x, p.y}].push_back({v.w, raster::Color(v)}); });
+        } else {
+            const auto& point = std::get<app::PointDraw>(draw);
+            ASSERT_TRUE(point.z.has_value());
+            over[{point.p.x, point.p.y}].push_back({*point.z, point.c});
+        }
+    }
+    raster::ColorImage expected(scene.width, scene.height, scene.background);
+    int contested = 0;
+    for (auto& [pixel, candidates] : over) {
+        std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t k = 1; k < candidates.size(); ++k)
+            ASSERT_NE(candidates[k].first, candidates[0].first) << "a depth tie at " << pixel.first << "," << pixel.second;
+        if (candidates.size() > 1) ++contested;
+        expected(pixel.first, pixel.second) = candidates.front().second;
+    }
+    EXPECT_EQ(contested, 6) << "red and blue cross at one pixel, the diagonal shares two with red and one with blue, two points lie on red";
+
+    const app::Frame2D frame = app::render_2d(scene);
+    EXPECT_TRUE(frame.color == expected);
+    EXPECT_EQ(frame.color(8, 20), raster::Color(0.8f, 0.6f, 0.0f)) << "the point in front of the red line";
+    EXPECT_NE(frame.color(30, 20), raster::Color(0.0f)) << "the black point lies behind the red line";
+    EXPECT_EQ(frame.color(30, 30), raster::Color(0.6f, 0.2f, 0.8f)) << "a lone point";
+
+    std::array<std::size_t, 6> order{0, 1, 2, 3, 4, 5};
+    int permutations = 0;
+    do {
+        app::Scene permuted = scene;
+        for (std::size_t i = 0; i < order.size(); ++i) permuted.draws[i] = scene.draws[order[i]];
+        const app::Frame2D other = app::render_2d(permuted);
+        ASSERT_TRUE(other.color == frame.color && other.depth == frame.depth) << "order " << order[0] << order[1] << order[2] << order[3]
+                                                                              << order[4] << order[5];
+        ++permutations;
+    } while (std::next_permutation(order.begin(), order.end()));
+    EXPECT_EQ(permutations, 720);
 }
 
 TEST(AssetScenes, WireframeIsItsThreeEdges) {

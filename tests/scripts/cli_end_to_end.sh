@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the rendu command line (run by ctest as `cli_end_to_end.sh RENDU_BINARY`): help, usage and
-# input errors with their exit codes and one-line messages, headless PNG output (one file or numbered frames), --trace.
+# input errors with their exit codes and one-line messages, headless PNG and JPEG output (one file or numbered frames),
+# --trace in 2D and 3D, --trace-pixel.
 set -u
 
 rendu=${1:?usage: cli_end_to_end.sh PATH_TO_RENDU}
@@ -164,7 +165,27 @@ rows=$(awk '/^draw\[3\] triangle/ {on = 1; next} /^draw\[/ {on = 0} on && /^  y=
 [ "$rows" = "3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 " ] || fail "--trace scanline rows of the handout triangle are '$rows'"
 grep -q '^  y=12 .*right (15,12)' trace.out || fail "--trace row 12 does not end at the vertex (15,12)"
 grep -q '^draw\[1\] line (5,5) -> (12,9)' trace.out || fail "--trace does not list the line"
-grep -q '(12,9) alpha=1$' trace.out || fail "--trace does not give the last pixel of the line with alpha=1"
+grep -q '(12,9) alpha=1 c=(0,0,1)$' trace.out || fail "--trace does not give the last pixel of the line with alpha=1 and c1"
+
+# A .jpg output is a JPEG (SOI marker FF D8 FF) of the scene.
+"$rendu" --frames 1 --out picture.jpg scene.json 2>jpg.err || fail "--out picture.jpg failed: $(cat jpg.err)"
+[ "$(od -An -tx1 -N3 picture.jpg | tr -d ' \n')" = "ffd8ff" ] || fail "picture.jpg is not a JPEG"
+
+# --trace on a one-triangle 3D scene prints each vertex's way to the screen and the frame's lighting constants;
+# --trace-pixel prints one fragment; a malformed pixel is a usage error.
+cat >tri3d.json <<'EOF'
+{"size": [64, 64], "meshes": [{"triangles": {"positions": [[-1, -1, -2], [1, -1, -2], [0, 1, -2]]}, "color": [1, 0.5, 0.25]}],
+ "camera": {"eye": [0, 0, 0], "target": [0, 0, -1]}, "projection": {"fov": 60, "near": 0.1, "far": 20}, "shading": "gouraud"}
+EOF
+"$rendu" --frames 1 --trace --trace-pixel 32,32 --out tri3d.png tri3d.json >trace3d.out 2>trace3d.err ||
+  fail "--trace on 3D failed: $(cat trace3d.err)"
+[ "$(grep -c '^  vertex ' trace3d.out)" = 3 ] || fail "--trace lists $(grep -c '^  vertex ' trace3d.out) vertices, expected 3"
+grep -q '^    clip  (-1.73205, -1.73205, 1.8191, 2)$' trace3d.out || fail "--trace vertex 0 clip: $(grep -m1 'clip' trace3d.out)"
+grep -q '^frame 64x64, shading gouraud, Ka 0.2 Kd 0.8 Ks 0.6 es 128' trace3d.out || fail "--trace frame line: $(head -1 trace3d.out)"
+grep -q '^fragment (32, 32): mesh\[0\] triangle\[0\]' trace3d.out || fail "--trace-pixel 32,32: $(grep fragment trace3d.out)"
+"$rendu" --frames 1 --trace-pixel 32 --out tri3d.png tri3d.json >/dev/null 2>pixel.err
+[ $? -eq 2 ] || fail "--trace-pixel 32 did not exit 2"
+grep -q -- "--trace-pixel: expected X,Y" pixel.err || fail "--trace-pixel 32: $(cat pixel.err)"
 
 if [ $failures -ne 0 ]; then
   echo "$failures check(s) failed" >&2

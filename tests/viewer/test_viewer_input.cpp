@@ -205,9 +205,9 @@ TEST(TrianglePick, FindsTheLastDrawnTriangleUnderThePixel) {
     app::Scene scene;
     const std::array<raster::Color, 3> red{raster::Color{1, 0, 0}, raster::Color{1, 0, 0}, raster::Color{1, 0, 0}};
     const std::array<raster::Color, 3> blue{raster::Color{0, 0, 1}, raster::Color{0, 0, 1}, raster::Color{0, 0, 1}};
-    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{0, 0}, {20, 0}, {0, 20}}, red, {}});
+    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{0, 0}, {20, 0}, {0, 20}}, red, {}, {}});
     scene.draws.push_back(app::LineDraw{{0, 0}, {5, 5}, {}, {}, {}});
-    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{5, 5}, {15, 5}, {5, 15}}, blue, {}});
+    scene.draws.push_back(app::TriangleDraw{{glm::ivec2{5, 5}, {15, 5}, {5, 15}}, blue, {}, {}});
     const auto on_top = pick_2d_triangle(scene, {6, 6});
     ASSERT_TRUE(on_top.has_value());
     EXPECT_EQ(on_top->label, "draw[2] triangle");
