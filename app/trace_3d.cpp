@@ -264,6 +264,39 @@ void print_lighting(std::ostream& out, const LightingStage& l, Shading shading, 
     out << indent << "albedo " << l.albedo << "  colour " << l.color << '\n';
 }
 
+namespace {
+
+const char* vertex_lighting_note(Shading shading) {
+    return shading == Shading::Gouraud ? " (its colour, interpolated over the triangle)" : " (shaded again at each fragment)";
+}
+
+void print_facing(std::ostream& out, const TriangleStage& t) {
+    if (!t.vertices[0].in_front || !t.vertices[1].in_front || !t.vertices[2].in_front) out << "crosses the eye plane, clipped\n";
+    else if (t.screen_area == 0.0) out << "no area on screen\n";
+    else out << (t.screen_area < 0.0 ? "front-facing" : "back-facing") << (t.culled ? ", culled\n" : "\n");
+}
+
+void print_face(std::ostream& out, const TriangleStage& t, Shading shading) {
+    if (!t.face) return;
+    out << "    flat: one colour, lit at the centroid with the face normal\n";
+    print_lighting(out, *t.face, shading, "      ");
+}
+
+}  // namespace
+
+void print_triangle(std::ostream& out, const TriangleStage& t, Shading shading) {
+    out << "mesh[" << t.mesh << "] triangle[" << t.triangle << "], shading " << shading_name(shading) << ": ";
+    print_facing(out, t);
+    for (const VertexStage& v : t.vertices) {
+        print_vertex(out, v, "  ");
+        if (v.lighting) {
+            out << "    lighting at the vertex" << vertex_lighting_note(shading) << '\n';
+            print_lighting(out, *v.lighting, shading, "      ");
+        }
+    }
+    print_face(out, t, shading);
+}
+
 void print_trace_3d(const Scene& scene, std::ostream& out) {
     const glm::ivec2 frame_size{scene.width, scene.height};
     const RenderSettings& settings = scene.settings;
@@ -291,9 +324,7 @@ void print_trace_3d(const Scene& scene, std::ostream& out) {
         for (const VertexStage& v : vertices) {
             print_vertex(out, v, "  ");
             if (v.lighting) {
-                out << "    lighting at the vertex" << (settings.shading == Shading::Gouraud ? " (its colour, interpolated over the triangle)"
-                                                                                      : " (shaded again at each fragment)")
-                    << '\n';
+                out << "    lighting at the vertex" << vertex_lighting_note(settings.shading) << '\n';
                 print_lighting(out, *v.lighting, settings.shading, "      ");
             }
         }
@@ -301,13 +332,8 @@ void print_trace_3d(const Scene& scene, std::ostream& out) {
             const TriangleStage t = trace_triangle(scene, scene.camera, settings, frame_size, mi, ti);
             const glm::uvec3 tri = mesh.triangles[ti];
             out << "  triangle[" << ti << "] vertices " << tri.x << ' ' << tri.y << ' ' << tri.z << ": ";
-            if (!t.vertices[0].in_front || !t.vertices[1].in_front || !t.vertices[2].in_front) out << "crosses the eye plane, clipped\n";
-            else if (t.screen_area == 0.0) out << "no area on screen\n";
-            else out << (t.screen_area < 0.0 ? "front-facing" : "back-facing") << (t.culled ? ", culled\n" : "\n");
-            if (t.face) {
-                out << "    flat: one colour, lit at the centroid with the face normal\n";
-                print_lighting(out, *t.face, settings.shading, "      ");
-            }
+            print_facing(out, t);
+            print_face(out, t, settings.shading);
         }
     }
 }

@@ -93,6 +93,8 @@ std::optional<FragmentStage> trace_fragment(const Scene& scene, const CameraSett
 
 void print_vertex(std::ostream& out, const VertexStage& v, const std::string& indent);
 void print_lighting(std::ostream& out, const LightingStage& l, Shading shading, const std::string& indent);
+// One triangle's vertices and lighting, as --trace prints them: what the viewer shows for the triangle under the cursor.
+void print_triangle(std::ostream& out, const TriangleStage& t, Shading shading);
 // Scenes of at most kMaxTracedTriangles triangles: every mesh's vertices and triangles; more: one line per mesh.
 void print_trace_3d(const Scene& scene, std::ostream& out);
 // --trace-pixel: the fragment at each pixel, with the scene's camera and frame size.

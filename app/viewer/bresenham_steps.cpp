@@ -3,6 +3,7 @@
 #include "raster/bresenham.h"
 #include "raster/bresenham_octant.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -60,6 +61,35 @@ BresenhamTrace trace_bresenham(const glm::ivec2& p0, const glm::ivec2& p1) {
         t.steps.push_back(s);
     }
     return t;
+}
+
+RawFirstOctantTrace trace_without_symmetry(const glm::ivec2& p0, const glm::ivec2& p1) {
+    const BresenhamTrace line = trace_bresenham(p0, p1);  // the range checks, and the pixels it should draw
+    RawFirstOctantTrace raw;
+    const int dx = p1.x - p0.x, dy = p1.y - p0.y, m = 2 * dy;
+    int e = -dx, y = p0.y;
+    for (int x = p0.x; x <= p1.x; ++x) {
+        BresenhamStep s;
+        s.first_octant = s.pixel = {x, y};
+        s.e_before = e;
+        e += m;
+        s.e_plus_m = e;
+        s.y_steps = e >= 0;
+        if (s.y_steps) {
+            ++y;
+            e -= 2 * dx;
+        }
+        s.e_after = e;
+        raw.steps.push_back(s);
+    }
+    auto drawn_by = [](const std::vector<BresenhamStep>& steps, const glm::ivec2& p) {
+        return std::any_of(steps.begin(), steps.end(), [&](const BresenhamStep& s) { return s.pixel == p; });
+    };
+    for (const BresenhamStep& s : raw.steps)
+        if (!drawn_by(line.steps, s.pixel)) raw.wrong.push_back(s.pixel);
+    for (const BresenhamStep& s : line.steps)
+        if (!drawn_by(raw.steps, s.pixel)) raw.missing.push_back(s.pixel);
+    return raw;
 }
 
 std::string symmetry_text(int octant) { return map_text(raster::symmetry_octant, octant); }

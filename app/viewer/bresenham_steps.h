@@ -35,6 +35,18 @@ inline constexpr int kMaxBresenhamSteps = 1 << 16;
 // Throws std::invalid_argument when the line has more than kMaxBresenhamSteps pixels.
 BresenhamTrace trace_bresenham(const glm::ivec2& p0, const glm::ivec2& p1);
 
+// The handout's question 13: the first-octant loop run on p0 and p1 as they are, with no symmetry. Outside the first
+// octant it goes wrong: x never runs backwards (dx < 0 draws nothing), y never steps up (dy < 0 gives a flat line),
+// and y steps at most once per x (a steep line falls short of p1).
+struct RawFirstOctantTrace {
+    std::vector<BresenhamStep> steps;  // pixel == first_octant: nothing is mapped back
+    std::vector<glm::ivec2> wrong;     // pixels it draws that the line does not have, in loop order
+    std::vector<glm::ivec2> missing;   // pixels of the line it does not draw, in line order
+};
+
+// Throws std::invalid_argument as trace_bresenham does.
+RawFirstOctantTrace trace_without_symmetry(const glm::ivec2& p0, const glm::ivec2& p1);
+
 // The symmetry that maps octant `octant` onto the first one, and its inverse, as text: "(x, y) -> (y, -x)".
 std::string symmetry_text(int octant);
 std::string inverse_symmetry_text(int octant);

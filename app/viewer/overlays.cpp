@@ -1,5 +1,6 @@
 #include "app/viewer/overlays.h"
 
+#include "app/trace_3d.h"
 #include "app/viewer/camera_control.h"
 #include "app/viewer/scanline_steps.h"
 #include "raster/triangle_scanline.h"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 namespace app::viewer {
 namespace {
@@ -21,7 +23,7 @@ ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
 }  // namespace
 
 void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
-                 const glm::ivec2& pixel) {
+                 const glm::ivec2& pixel, bool view_distance) {
     if (!frame.color.contains(pixel.x, pixel.y) || !frame.depth.contains(pixel.x, pixel.y)) return;
     (void)placement;
     const raster::Rgba8 c = frame.color(pixel.x, pixel.y);
@@ -32,8 +34,9 @@ void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placeme
         ImGui::Text("depth 1 (cleared: nothing drawn here)");
     } else {
         ImGui::Text("depth %.6f  NDC z %.6f", static_cast<double>(d), static_cast<double>(ndc_z_from_depth(d)));
-        ImGui::Text("view distance %.4f  (near %.3g, far %.3g)", static_cast<double>(view_distance_from_depth(d, camera)),
-                    static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
+        if (view_distance)
+            ImGui::Text("view distance %.4f  (near %.3g, far %.3g)", static_cast<double>(view_distance_from_depth(d, camera)),
+                        static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
     }
     ImGui::EndTooltip();
 }
@@ -90,6 +93,23 @@ void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& plac
     }
     ImGui::TextDisabled("T: open it in the scanline step view");
     ImGui::EndTooltip();
+}
+
+void triangle_pipeline_window(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
+                              const glm::ivec2& frame_size, const PickedTriangle& triangle) {
+    if (!triangle.has_depth || triangle.mesh >= scene.model.meshes.size() ||
+        triangle.triangle >= scene.model.meshes[triangle.mesh].triangles.size())
+        return;
+    std::ostringstream text;
+    print_triangle(text, trace_triangle(scene, camera, settings, frame_size, triangle.mesh, triangle.triangle), settings.shading);
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10.0f, viewport->WorkPos.y + 40.0f), ImGuiCond_Always,
+                            ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                        ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("Triangle under the cursor (as --trace prints it)", nullptr, kFlags)) ImGui::TextUnformatted(text.str().c_str());
+    ImGui::End();
 }
 
 void axes_overlay(const CameraSettings& camera, const glm::vec2& centre, float length) {

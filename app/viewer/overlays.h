@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/render_settings.h"
+#include "app/scene.h"
 #include "app/viewer/frame_placement.h"
 #include "app/viewer/triangle_pick.h"
 #include "raster/framebuffer.h"
@@ -11,9 +12,14 @@
 
 namespace app::viewer {
 
-// A tooltip at the cursor with the pixel, its colour and its depth.
+// A tooltip at the cursor with the pixel, its colour and its depth; with `view_distance` (3D scenes: the camera's
+// near and far planes mean nothing to 2D primitives) also the distance along the view axis.
 void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
-                 const glm::ivec2& pixel);
+                 const glm::ivec2& pixel, bool view_distance);
+// Beside the scanline overlay, for a 3D triangle: its vertices through model, view, clip and NDC space to pixels and
+// depth, and their Phong terms, as --trace prints them (app/trace_3d.h).
+void triangle_pipeline_window(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
+                              const glm::ivec2& frame_size, const PickedTriangle& triangle);
 // Draws the triangle's scanline table over the frame: one bar per row from its left to its right end, the ends
 // marked, the row under the cursor highlighted and described in a tooltip.
 void scanline_overlay(const PickedTriangle& triangle, const FramePlacement& placement, const glm::ivec2& pixel);

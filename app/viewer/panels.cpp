@@ -196,7 +196,7 @@ bool view_panel(RenderSettings& settings, DisplaySettings& display) {
     hint("A scene with only 2D primitives renders at its own size (its pixel coordinates),\n"
          "shown zoomed so that its pixels are visible. Off: it renders at the window's size.");
     ImGui::Checkbox("depth probe", &display.depth_probe);
-    hint("Depth under the cursor: the stored window depth, NDC z and the view distance.");
+    hint("Depth under the cursor: the stored window depth, NDC z and, in a 3D scene, the view distance.");
     ImGui::SameLine();
     ImGui::Checkbox("scanline overlay", &display.scanline_overlay);
     hint("The spans of the triangle under the cursor, as the scanline fill walks them.");

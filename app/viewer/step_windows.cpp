@@ -21,6 +21,8 @@ double d(float v) { return static_cast<double>(v); }
 constexpr ImU32 kCurrent = IM_COL32(255, 220, 0, 255);
 constexpr ImU32 kLeftEnd = IM_COL32(255, 60, 255, 255);
 constexpr ImU32 kRightEnd = IM_COL32(0, 230, 255, 255);
+constexpr ImU32 kWrong = IM_COL32(255, 70, 70, 255);
+constexpr ImU32 kMissing = IM_COL32(255, 150, 20, 255);
 
 // [SECTION] grid drawing
 
@@ -156,15 +158,19 @@ void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
     ImGui::TextDisabled("left click: p0, right click: p1");
     view.p0 = glm::clamp(view.p0, glm::ivec2(0), last);
     view.p1 = glm::clamp(view.p1, glm::ivec2(0), last);
+    if (ImGui::Checkbox("no symmetry: the raw first-octant loop (question 13)", &view.no_symmetry)) edited = true;
     if (edited || !view.traced) {
         view.trace = trace_bresenham(view.p0, view.p1);
+        view.raw = trace_without_symmetry(view.p0, view.p1);
         view.traced = true;
         view.player.done = 0;
     }
     const BresenhamTrace& t = view.trace;
-    const int count = static_cast<int>(t.steps.size());
+    const std::vector<BresenhamStep>& steps = view.no_symmetry ? view.raw.steps : t.steps;
+    const int count = static_cast<int>(steps.size());
     view.player.advance(seconds, count);
     view.player.controls(count);
+    ImGui::SameLine();
     ImGui::Checkbox("outline the pixels to come", &view.show_remaining);
 
     // Left: the real line on the image grid. Right: its first-octant image, the loop's own coordinates.
@@ -176,11 +182,15 @@ void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
     const PixelGrid grid("##line grid", {0, 0}, view.grid, cell);
     grid.segment(t.p0, t.p1, IM_COL32(255, 255, 255, 90));
     for (int k = 0; k < count; ++k) {
-        const glm::ivec2& p = t.steps[static_cast<std::size_t>(k)].pixel;
+        const glm::ivec2& p = steps[static_cast<std::size_t>(k)].pixel;
         if (k < done) grid.fill(p, IM_COL32(230, 230, 240, 255), 1.0f);
         else if (view.show_remaining) grid.outline(p, IM_COL32(120, 120, 140, 255));
     }
-    if (done > 0) grid.outline(t.steps[static_cast<std::size_t>(done - 1)].pixel, kCurrent, 2.0f);
+    if (view.no_symmetry && done == count) {
+        for (const glm::ivec2& p : view.raw.wrong) grid.outline(p, kWrong, 2.0f);
+        for (const glm::ivec2& p : view.raw.missing) grid.outline(p, kMissing, 2.0f);
+    }
+    if (done > 0) grid.outline(steps[static_cast<std::size_t>(done - 1)].pixel, kCurrent, 2.0f);
     grid.label(t.p0, "p0", IM_COL32(255, 140, 140, 255));
     grid.label(t.p1, "p1", IM_COL32(140, 200, 255, 255));
     if (const auto hovered = grid.hovered_pixel()) {
@@ -192,27 +202,50 @@ void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::TextUnformatted("first-octant image");
-    const glm::ivec2 extent{t.dx + 1, t.dy + 1};
-    const float octant_cell = cell_size(extent, {ImGui::GetContentRegionAvail().x, room_y}, 2.0f, 24.0f);
-    const PixelGrid image("##octant grid", t.p0_first_octant, extent, octant_cell);
-    image.segment(t.p0_first_octant, t.p1_first_octant, IM_COL32(255, 255, 255, 90));
-    for (int k = 0; k < count; ++k) {
-        const glm::ivec2& p = t.steps[static_cast<std::size_t>(k)].first_octant;
-        if (k < done) image.fill(p, IM_COL32(200, 230, 200, 255), 1.0f);
-        else if (view.show_remaining) image.outline(p, IM_COL32(110, 130, 110, 255));
+    if (view.no_symmetry) {
+        const RawFirstOctantTrace& raw = view.raw;
+        ImGui::TextUnformatted("without the symmetry");
+        ImGui::TextWrapped("The loop runs x from %d to %d and steps y up by at most one per x, whatever the octant.", t.p0.x, t.p1.x);
+        if (raw.steps.empty()) ImGui::TextWrapped("p1 is left of p0: x never reaches it, nothing is drawn.");
+        else if (raw.steps.back().pixel != t.p1)
+            ImGui::TextWrapped("It ends at (%d, %d), not at p1.", raw.steps.back().pixel.x, raw.steps.back().pixel.y);
+        ImGui::TextColored(ImVec4(1.0f, 0.3f, 0.3f, 1.0f), "%zu pixels not on the line", raw.wrong.size());
+        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.1f, 1.0f), "%zu pixels of the line missing", raw.missing.size());
+        if (raw.wrong.empty() && raw.missing.empty()) ImGui::TextWrapped("First octant: the raw loop is right here.");
+        ImGui::TextDisabled("(marked once every step is played)");
+        ImGui::EndGroup();
+    } else {
+        ImGui::TextUnformatted("first-octant image");
+        const glm::ivec2 extent{t.dx + 1, t.dy + 1};
+        const float octant_cell = cell_size(extent, {ImGui::GetContentRegionAvail().x, room_y}, 2.0f, 24.0f);
+        const PixelGrid image("##octant grid", t.p0_first_octant, extent, octant_cell);
+        image.segment(t.p0_first_octant, t.p1_first_octant, IM_COL32(255, 255, 255, 90));
+        for (int k = 0; k < count; ++k) {
+            const glm::ivec2& p = t.steps[static_cast<std::size_t>(k)].first_octant;
+            if (k < done) image.fill(p, IM_COL32(200, 230, 200, 255), 1.0f);
+            else if (view.show_remaining) image.outline(p, IM_COL32(110, 130, 110, 255));
+        }
+        if (done > 0) image.outline(t.steps[static_cast<std::size_t>(done - 1)].first_octant, kCurrent, 2.0f);
+        ImGui::Text("symmetry %s", symmetry_text(t.octant).c_str());
+        ImGui::Text("inverse  %s", inverse_symmetry_text(t.octant).c_str());
+        ImGui::EndGroup();
     }
-    if (done > 0) image.outline(t.steps[static_cast<std::size_t>(done - 1)].first_octant, kCurrent, 2.0f);
-    ImGui::Text("symmetry %s", symmetry_text(t.octant).c_str());
-    ImGui::Text("inverse  %s", inverse_symmetry_text(t.octant).c_str());
-    ImGui::EndGroup();
 
     // What this step did, in the loop's words.
     ImGui::Separator();
-    ImGui::Text("p0 (%d, %d) -> p1 (%d, %d): octant %d, in the first octant (%d, %d) -> (%d, %d); dx = %d, dy = %d, m = 2 dy = %d",
-                t.p0.x, t.p0.y, t.p1.x, t.p1.y, t.octant, t.p0_first_octant.x, t.p0_first_octant.y, t.p1_first_octant.x,
-                t.p1_first_octant.y, t.dx, t.dy, t.m);
-    if (done == 0) {
+    if (view.no_symmetry)
+        ImGui::Text("p0 (%d, %d) -> p1 (%d, %d) as given: dx = %d, dy = %d, m = 2 dy = %d, e = -dx = %d", t.p0.x, t.p0.y, t.p1.x, t.p1.y,
+                    t.p1.x - t.p0.x, t.p1.y - t.p0.y, 2 * (t.p1.y - t.p0.y), t.p0.x - t.p1.x);
+    else
+        ImGui::Text("p0 (%d, %d) -> p1 (%d, %d): octant %d, in the first octant (%d, %d) -> (%d, %d); dx = %d, dy = %d, m = 2 dy = %d",
+                    t.p0.x, t.p0.y, t.p1.x, t.p1.y, t.octant, t.p0_first_octant.x, t.p0_first_octant.y, t.p1_first_octant.x,
+                    t.p1_first_octant.y, t.dx, t.dy, t.m);
+    if (view.no_symmetry && done == 0) {
+        ImGui::Text("start: e = %d, y = %d; the loop runs x from %d to %d (%d pixels)", t.p0.x - t.p1.x, t.p0.y, t.p0.x, t.p1.x, count);
+    } else if (view.no_symmetry) {
+        const BresenhamStep& s = steps[static_cast<std::size_t>(done - 1)];
+        ImGui::Text("step %d/%d: emit (%d, %d), drawn as it is; e = %d; e + m = %d", done, count, s.pixel.x, s.pixel.y, s.e_before, s.e_plus_m);
+    } else if (done == 0) {
         ImGui::Text("start: e = -dx = %d, y = %d; the loop runs x from %d to %d (%d pixels)", t.e_initial, t.p0_first_octant.y,
                     t.p0_first_octant.x, t.p1_first_octant.x, count);
     } else {
@@ -231,7 +264,7 @@ void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
         for (const char* name : {"step", "first octant (x, y)", "e", "e + m", "y + 1?", "pixel"}) ImGui::TableSetupColumn(name);
         ImGui::TableHeadersRow();
         for (int k = 0; k < count; ++k) {
-            const BresenhamStep& s = t.steps[static_cast<std::size_t>(k)];
+            const BresenhamStep& s = steps[static_cast<std::size_t>(k)];
             ImGui::TableNextRow();
             if (k == done - 1) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(110, 90, 0, 255));
             ImGui::TableNextColumn();
@@ -258,6 +291,8 @@ void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
 void load_triangle(ScanlineStepView& view, const PickedTriangle& triangle) {
     view.p = triangle.p;
     view.c = triangle.c;
+    view.numbers = triangle.values.has_value();
+    if (triangle.values) view.values = *triangle.values;
     view.source = triangle.label;
     view.traced = false;
 }
@@ -280,14 +315,31 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
         ImGui::SetNextItemWidth(110.0f);
         edited |= ImGui::InputInt2(name, &view.p[static_cast<std::size_t>(i)].x);
         ImGui::SameLine();
-        edited |= ImGui::ColorEdit3("##colour", &view.c[static_cast<std::size_t>(i)].r, ImGuiColorEditFlags_NoInputs);
+        if (view.numbers) {
+            ImGui::SetNextItemWidth(60.0f);
+            edited |= ImGui::InputFloat("##value", &view.values[static_cast<std::size_t>(i)], 0.0f, 0.0f, "%g");
+        } else {
+            edited |= ImGui::ColorEdit3("##colour", &view.c[static_cast<std::size_t>(i)].r, ImGuiColorEditFlags_NoInputs);
+        }
         if (i < 2) ImGui::SameLine(0.0f, 24.0f);
         ImGui::PopID();
     }
+    edited |= ImGui::Checkbox("numbers instead of colours (typed values, e.g. the handout's 0, 1, 2)", &view.numbers);
     ImGui::TextDisabled("%s; click the grid to move the selected vertex", view.source.c_str());
+    // Numbers are shown on the grid as greys from the smallest (black) to the largest (white).
+    const float lo_value = std::min({view.values[0], view.values[1], view.values[2]});
+    const float hi_value = std::max({view.values[0], view.values[1], view.values[2]});
+    auto shown = [&](const raster::Color& v) {
+        if (!view.numbers) return to_u32(v);
+        const float grey = hi_value > lo_value ? (v.r - lo_value) / (hi_value - lo_value) : 1.0f;
+        return to_u32(raster::Color(grey));
+    };
     if (edited || !view.traced) {
         try {
-            view.trace = trace_scanline(view.p, view.c);
+            const std::array<raster::Color, 3> carried =
+                view.numbers ? std::array<raster::Color, 3>{raster::Color(view.values[0]), raster::Color(view.values[1]), raster::Color(view.values[2])}
+                             : view.c;
+            view.trace = trace_scanline(view.p, carried);
             view.error.clear();
         } catch (const std::invalid_argument& e) {
             view.trace = {};
@@ -316,11 +368,11 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
     const int filled = std::max(0, done - edge_count);
     for (int i = 0; i < filled; ++i) {
         const ScanlineFillStep& s = t.fill_steps[static_cast<std::size_t>(i)];
-        grid.fill(s.pixel, to_u32(s.value));
+        grid.fill(s.pixel, shown(s.value));
     }
     for (int i = 0; i < std::min(done, edge_count); ++i) {
         const ScanlineEdgeStep& s = t.edge_steps[static_cast<std::size_t>(i)];
-        if (filled == 0) grid.fill(s.pixel, to_u32(s.value), grid.cell() * 0.25f);
+        if (filled == 0) grid.fill(s.pixel, shown(s.value), grid.cell() * 0.25f);
     }
     for (const auto& row : rows) {
         if (!row) continue;
@@ -367,13 +419,21 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
             ImGui::TableNextColumn();
             ImGui::Text("%d", row->y);
             ImGui::TableNextColumn();
-            color_swatch("##l", row->left.parameter);
-            ImGui::SameLine();
-            ImGui::Text("x %d", row->left.coordinate.x);
+            if (view.numbers) {
+                ImGui::Text("x %d  %g", row->left.coordinate.x, d(row->left.parameter.r));
+            } else {
+                color_swatch("##l", row->left.parameter);
+                ImGui::SameLine();
+                ImGui::Text("x %d", row->left.coordinate.x);
+            }
             ImGui::TableNextColumn();
-            color_swatch("##r", row->right.parameter);
-            ImGui::SameLine();
-            ImGui::Text("x %d", row->right.coordinate.x);
+            if (view.numbers) {
+                ImGui::Text("x %d  %g", row->right.coordinate.x, d(row->right.parameter.r));
+            } else {
+                color_swatch("##r", row->right.parameter);
+                ImGui::SameLine();
+                ImGui::Text("x %d", row->right.coordinate.x);
+            }
             if (row->y == current_row_y && view.player.playing) ImGui::SetScrollHereY();
         }
         ImGui::EndTable();
@@ -388,9 +448,13 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
         const ScanlineEdgeStep& s = t.edge_steps[static_cast<std::size_t>(done - 1)];
         const int a = s.edge, b = (s.edge + 1) % 3;
         ImGui::Text("edge p%d -> p%d, pixel %d at (%d, %d): alpha = %.4f", a, b, s.k, s.pixel.x, s.pixel.y, d(s.alpha));
-        color_swatch("##value", s.value);
-        ImGui::SameLine();
-        ImGui::Text("value (1 - alpha) c%d + alpha c%d = (%.3f, %.3f, %.3f)", a, b, d(s.value.r), d(s.value.g), d(s.value.b));
+        if (view.numbers) {
+            ImGui::Text("value (1 - alpha) v%d + alpha v%d = %g", a, b, d(s.value.r));
+        } else {
+            color_swatch("##value", s.value);
+            ImGui::SameLine();
+            ImGui::Text("value (1 - alpha) c%d + alpha c%d = (%.3f, %.3f, %.3f)", a, b, d(s.value.r), d(s.value.g), d(s.value.b));
+        }
         ImGui::Text("row %d: %s -> left x = %d, right x = %d", s.pixel.y, row_update_name(s.update), s.row_after.left.coordinate.x,
                     s.row_after.right.coordinate.x);
     } else {
@@ -398,9 +462,13 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
         const ColorRow& row = t.rows[s.row];
         ImGui::Text("fill row %d from x = %d to x = %d: pixel (%d, %d), alpha = %.4f", row.y, row.left.coordinate.x,
                     row.right.coordinate.x, s.pixel.x, s.pixel.y, d(s.alpha));
-        color_swatch("##fill", s.value);
-        ImGui::SameLine();
-        ImGui::Text("(1 - alpha) left + alpha right = (%.3f, %.3f, %.3f)", d(s.value.r), d(s.value.g), d(s.value.b));
+        if (view.numbers) {
+            ImGui::Text("(1 - alpha) left + alpha right = %g", d(s.value.r));
+        } else {
+            color_swatch("##fill", s.value);
+            ImGui::SameLine();
+            ImGui::Text("(1 - alpha) left + alpha right = (%.3f, %.3f, %.3f)", d(s.value.r), d(s.value.g), d(s.value.b));
+        }
     }
     ImGui::End();
 }

@@ -36,14 +36,20 @@ struct BresenhamStepView {
     glm::ivec2 grid{32, 20};             // pixels shown: x in [0, grid.x), y in [0, grid.y)
     StepPlayer player;
     BresenhamTrace trace;
+    RawFirstOctantTrace raw;             // the same line through the loop without the symmetry
     bool traced = false;
     bool show_remaining = true;          // outline the pixels still to come
+    bool no_symmetry = false;            // play `raw` instead (question 13)
 };
 
 struct ScanlineStepView {
     // The handout's example triangle (section 4.1), red, green and blue at its corners.
     std::array<glm::ivec2, 3> p{glm::ivec2{15, 12}, glm::ivec2{2, 17}, glm::ivec2{6, 3}};
     std::array<raster::Color, 3> c{raster::Color{1, 0, 0}, raster::Color{0, 1, 0}, raster::Color{0, 0, 1}};
+    // Typed numbers instead of colours (question 20's 0, 1, 2): each rides as the grey (v, v, v), which the table
+    // interpolates channel by channel exactly as it would the number alone.
+    bool numbers = false;
+    std::array<float, 3> values{0.0f, 1.0f, 2.0f};
     int selected_vertex = 0;             // the vertex a click on the grid moves
     std::string source = "the handout's example";
     StepPlayer player = fast_player();

@@ -20,7 +20,12 @@ std::optional<PickedTriangle> pick_2d_triangle(const Scene& scene, const glm::iv
         const raster::TriangleScanline<float> row(p[0], p[1], p[2], 0.0f, 0.0f, 0.0f, pixel.y, pixel.y);
         if (row.empty()) continue;
         if (pixel.x < row[0].left.coordinate.x || pixel.x > row[0].right.coordinate.x) continue;
-        return PickedTriangle{p, triangle->c, "draw[" + std::to_string(i) + "] triangle", false, {}};
+        PickedTriangle picked;
+        picked.p = p;
+        picked.c = triangle->c;
+        picked.label = "draw[" + std::to_string(i) + "] triangle";
+        picked.values = triangle->values;
+        return picked;
     }
     return std::nullopt;
 }
@@ -74,6 +79,8 @@ std::optional<PickedTriangle> pick_3d_triangle(const Scene& scene, const CameraS
             PickedTriangle picked;
             picked.label = "mesh[" + std::to_string(m) + "] triangle[" + std::to_string(t) + "]";
             picked.has_depth = true;
+            picked.mesh = m;
+            picked.triangle = t;
             for (int k = 0; k < 3; ++k) {
                 const glm::dvec3& v = window[id[static_cast<std::size_t>(k)]];
                 picked.p[static_cast<std::size_t>(k)] = raster::classic_pixel(v.x, v.y);

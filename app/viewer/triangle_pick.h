@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,8 @@ struct PickedTriangle {
     std::string label;                      // "draw[17] triangle", "mesh[0] triangle[42]"
     bool has_depth = false;                 // 3D: the window depth of each vertex is known
     std::array<float, 3> depth{};
+    std::size_t mesh = 0, triangle = 0;     // 3D: which one, for its vertex pipeline (app/trace_3d.h)
+    std::optional<std::array<float, 3>> values;  // 2D: the scene's `values`, for the scanline step view's numbers
 };
 
 // The last-drawn 2D triangle whose scanline fill covers `pixel` (the classic fill, so that the overlay's spans are

@@ -434,9 +434,12 @@ void Viewer::draw_frame(bool final_frame) {
         hovered_triangle_ = hooks_.pick_triangle
                                 ? hooks_.pick_triangle(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *pixel)
                                 : pick_triangle(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *pixel);
-        if (hovered_triangle_) scanline_overlay(*hovered_triangle_, placement_, *pixel);
+        if (hovered_triangle_) {
+            scanline_overlay(*hovered_triangle_, placement_, *pixel);
+            triangle_pipeline_window(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *hovered_triangle_);
+        }
     }
-    if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, *pixel);
+    if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, *pixel, scene_.has_3d());
     ImGui::Render();
     const double present_start = glfwGetTime();
     ui_seconds += present_start - overlays_start;

@@ -262,6 +262,19 @@ TEST(Trace3D, FragmentColourIsTheRenderedPixel) {
     }
 }
 
+// The viewer's window for the triangle under the cursor prints the very lines --trace prints for its vertices.
+TEST(Trace3D, TriangleTextIsTheTracesVertexBlocks) {
+    const app::Scene scene = load("handout_6_lit_triangle_per_vertex");
+    const std::string trace = trace_of(scene);
+    std::ostringstream out;
+    app::print_triangle(out, app::trace_triangle(scene, scene.camera, scene.settings, {scene.width, scene.height}, 0, 0), scene.settings.shading);
+    const std::vector<std::string> lines = lines_of(out.str());
+    ASSERT_EQ(lines.size(), 1u + 3u * 11u);
+    EXPECT_EQ(lines[0], "mesh[0] triangle[0], shading gouraud: front-facing");
+    const std::string vertices = out.str().substr(out.str().find('\n') + 1);
+    EXPECT_NE(trace.find(vertices), std::string::npos) << "not in --trace:\n" << vertices;
+}
+
 TEST(Trace3D, BigMeshesPrintOneLine) {
     const std::string text = trace_of(load("handout_6_sphere_sum"));
     EXPECT_EQ(lines_of(text).size(), 1u) << text;

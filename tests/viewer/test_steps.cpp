@@ -118,6 +118,39 @@ TEST(BresenhamSteps, RefusesLinesTooLongToShow) {
     EXPECT_THROW(trace_bresenham({0, 0}, {raster::kMaxClassicCoordinate + 1, 0}), std::invalid_argument);
 }
 
+// Question 13: the raw first-octant loop, right in the first octant and wrong elsewhere.
+std::vector<glm::ivec2> raw_pixels(const app::viewer::RawFirstOctantTrace& t) {
+    std::vector<glm::ivec2> out;
+    for (const auto& s : t.steps) out.push_back(s.pixel);
+    return out;
+}
+
+TEST(BresenhamSteps, WithoutSymmetryTheFirstOctantIsRight) {
+    const auto raw = app::viewer::trace_without_symmetry({5, 5}, {12, 9});
+    EXPECT_EQ(raw_pixels(raw), pixels_of(trace_bresenham({5, 5}, {12, 9})));
+    EXPECT_TRUE(raw.wrong.empty());
+    EXPECT_TRUE(raw.missing.empty());
+}
+
+TEST(BresenhamSteps, WithoutSymmetryOtherOctantsGoWrong) {
+    // Octant 4, the handout's line backwards: x never runs from 12 down to 5, nothing is drawn.
+    const auto backwards = app::viewer::trace_without_symmetry({12, 9}, {5, 5});
+    EXPECT_TRUE(backwards.steps.empty());
+    EXPECT_TRUE(backwards.wrong.empty());
+    EXPECT_EQ(backwards.missing, pixels_of(trace_bresenham({12, 9}, {5, 5})));
+    // Octant 1 (steep): y steps once per x at most, so the line runs at 45 degrees and stops at (9, 9), short of (9, 15).
+    const auto steep = app::viewer::trace_without_symmetry({5, 5}, {9, 15});
+    EXPECT_EQ(raw_pixels(steep), (std::vector<glm::ivec2>{{5, 5}, {6, 6}, {7, 7}, {8, 8}, {9, 9}}));
+    EXPECT_EQ(steep.wrong, (std::vector<glm::ivec2>{{6, 6}, {7, 7}, {8, 8}, {9, 9}}));
+    EXPECT_EQ(steep.missing.size(), 10u) << "11 pixels on the line, only p0 drawn";
+    // Octant 7 (y up): m = 2 dy < 0, e never reaches 0, y never moves: a flat line on p0's row.
+    const auto upwards = app::viewer::trace_without_symmetry({5, 9}, {12, 5});
+    ASSERT_EQ(upwards.steps.size(), 8u);
+    for (const auto& step : upwards.steps) EXPECT_EQ(step.pixel.y, 9);
+    EXPECT_EQ(upwards.wrong.size(), 7u) << "only p0 is on the line";
+    EXPECT_EQ(upwards.missing.size(), 7u);
+}
+
 // [scanline]
 
 void expect_rows_equal(const raster::ScanlineRow<raster::Color>& a, const raster::ScanlineRow<raster::Color>& b) {
@@ -163,6 +196,23 @@ TEST(ScanlineSteps, HandoutTriangle) {
     EXPECT_EQ(t.edge_steps.front().update, RowUpdate::NewRow);
     EXPECT_EQ(t.edge_steps.front().pixel, p[0]);
     EXPECT_EQ(t.edge_steps.front().value, raster::Color(1, 0, 0));
+}
+
+// The step window carries typed numbers as greys (v, v, v): every channel of the table is then the table of the
+// numbers alone, bit for bit.
+TEST(ScanlineSteps, NumbersRideInEveryChannel) {
+    const std::array<glm::ivec2, 3> p = {glm::ivec2{15, 12}, glm::ivec2{2, 17}, glm::ivec2{6, 3}};
+    const ScanlineTrace t = trace_scanline(p, {raster::Color(0.0f), raster::Color(1.0f), raster::Color(2.0f)});
+    const raster::TriangleScanline<float> numbers(p[0], p[1], p[2], 0.0f, 1.0f, 2.0f);
+    ASSERT_EQ(t.rows.size(), numbers.size());
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(t.rows[i].left.parameter[c], numbers[i].left.parameter) << "row " << numbers[i].y;
+            EXPECT_EQ(t.rows[i].right.parameter[c], numbers[i].right.parameter) << "row " << numbers[i].y;
+        }
+    }
+    EXPECT_EQ(t.rows.front().left.parameter.r, 2.0f) << "row 3 is the vertex (6,3), value 2";
+    EXPECT_EQ(t.rows.back().left.parameter.r, 1.0f) << "row 17 starts at the vertex (2,17), value 1";
 }
 
 TEST(ScanlineSteps, RandomTrianglesMatchRaster) {
