@@ -1,4 +1,5 @@
-# test_app: scene JSON, image files, the asset scenes against their golden images and properties, and --trace.
+# test_app: scene JSON, image files, the asset scenes against their golden images and properties, --trace, and the
+# handout index (docs/handout.md).
 add_executable(test_app
   test_scene_json.cpp
   test_image_io.cpp
@@ -7,11 +8,13 @@ add_executable(test_app
   test_gltf_export.cpp
   test_two_sided.cpp
   test_trace.cpp
+  test_handout_index.cpp
 )
 target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   RENDU_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+  RENDU_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   RENDU_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   RENDU_SHARED_DIR="${RENDU_SHARED_DIR}"
   RENDU_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")
