@@ -86,7 +86,8 @@ std::vector<VertexStage> trace_mesh_vertices(const Scene& scene, const CameraSet
 TriangleStage trace_triangle(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
                              const glm::ivec2& frame_size, std::size_t mesh, std::size_t triangle);
 // The front-most triangle whose projection covers the centre of `pixel`, shaded there as the scene's shading shades it
-// (the texture aside).
+// (the texture aside). Coverage and weights are the half-space rasterizer's, at the pixel centre: the scanline one
+// truncates the vertices to pixels first, so along the edges it may cover a pixel more or less.
 // nullopt when no triangle covers it (or every vertex of those that do is behind the eye).
 std::optional<FragmentStage> trace_fragment(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
                                             const glm::ivec2& frame_size, const glm::ivec2& pixel);
