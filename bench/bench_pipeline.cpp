@@ -1,11 +1,12 @@
 // rendu's pipeline alone: raster::draw with each shaders_cpu/ shader on one procedural sphere (what a fragment costs
 // per shading mode, and that a mode pays only for the varyings it interpolates), and the whole app::render_frame on
-// the built-in scene at 1280x720, the viewer's 60 fps target. docs/benchmarks.md says how to read the counters.
+// the built-in scene at 1280x720 and 1920x1080, the viewer's 60 fps target, with its meshes drawn one by one against
+// one batch. docs/benchmarks.md says how to read the counters.
 #include "app/camera.h"
 #include "app/default_scene.h"
 #include "app/mesh_ops.h"
 #include "app/renderer.h"
-#include "raster/draw.h"
+#include "raster/draw_batch.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -19,6 +20,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -111,10 +113,10 @@ void register_draw(const std::string& shader_name, bool colored) {
 // [SECTION] app::render_frame on the built-in scene.
 
 // The whole frame as the viewer asks for it: clear, shader choice per mesh, four meshes (about 15k triangles).
-void bm_render_frame(benchmark::State& state, int threads) {
+void bm_render_frame(benchmark::State& state, int width, int height, int threads) {
     app::Scene scene = app::default_scene();
-    scene.width = 1280;
-    scene.height = 720;
+    scene.width = width;
+    scene.height = height;
     app::RenderSettings settings = scene.settings;
     settings.shading = app::Shading::Phong;
     settings.threads = threads;
@@ -139,6 +141,79 @@ void bm_render_frame(benchmark::State& state, int threads) {
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
+using FramePhong = shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Phong>;
+
+// The built-in scene's meshes as Phong draws, without the rest of render_frame.
+std::vector<FramePhong> default_scene_draws(const app::Scene& scene, int width, int height) {
+    const glm::mat4 view = app::view_from_world(scene.camera);
+    const glm::mat4 projection = app::clip_from_view(scene.camera, static_cast<float>(width) / static_cast<float>(height));
+    std::vector<FramePhong> draws;
+    for (const app::Mesh& mesh : scene.model.meshes) {
+        FramePhong s;
+        s.mesh = {mesh.positions, mesh.normals, mesh.colors, mesh.uvs, mesh.triangles};
+        s.transforms = shaders::Transforms::make(view * mesh.world_from_model, projection);
+        s.lighting.light.position_view = glm::vec3(view * glm::vec4(scene.settings.light.position, 1.0f));
+        draws.push_back(s);
+    }
+    return draws;
+}
+
+// Many small draws: a 16 x 12 grid of spheres of 528 triangles each, 192 draws of one mesh, most of the frame covered.
+std::vector<FramePhong> sphere_grid_draws(const app::Mesh& sphere, int width, int height) {
+    const glm::mat4 projection = glm::perspective(glm::radians(60.0f), static_cast<float>(width) / static_cast<float>(height), 0.5f, 50.0f);
+    std::vector<FramePhong> draws;
+    for (int j = 0; j < 12; ++j)
+        for (int i = 0; i < 16; ++i) {
+            FramePhong s;
+            s.mesh = {sphere.positions, sphere.normals, sphere.colors, sphere.uvs, sphere.triangles};
+            const glm::vec3 at(0.62f * (static_cast<float>(i) - 7.5f), 0.62f * (static_cast<float>(j) - 5.5f), -7.0f);
+            s.transforms = shaders::Transforms::make(glm::translate(glm::mat4(1.0f), at), projection);
+            s.lighting.light.position_view = {2.0f, 3.0f, 0.0f};
+            draws.push_back(s);
+        }
+    return draws;
+}
+
+// A frame of draws, each its own raster::draw (its own binning pass and barriers) or all in one DrawBatch (one
+// binning pass for the frame): what batching buys, side by side.
+void bm_frame_draws(benchmark::State& state, const std::vector<FramePhong>& draws, int width, int height, int threads, bool batched) {
+    raster::DrawState draw_state;
+    draw_state.threads = threads;
+    raster::Framebuffer frame(width, height);
+    double seconds = 0.0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        frame.clear(raster::Color(0.1f));
+        if (batched) {
+            raster::DrawBatch batch(frame, threads);
+            for (const FramePhong& s : draws) batch.add(s, static_cast<std::uint32_t>(s.mesh.positions.size()), s.mesh.triangles, draw_state);
+            batch.submit();
+        } else {
+            for (const FramePhong& s : draws)
+                raster::draw(s, static_cast<std::uint32_t>(s.mesh.positions.size()), s.mesh.triangles, draw_state, frame);
+        }
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(frame.color.data());
+        const double elapsed = std::chrono::duration<double>(t1 - t0).count();
+        state.SetIterationTime(elapsed);
+        seconds += elapsed;
+    }
+    state.counters["ms_per_frame"] = seconds * 1e3 / static_cast<double>(state.iterations());
+    state.counters["draws"] = static_cast<double>(draws.size());
+}
+
+void register_frame_draws(const std::string& scene_name, std::vector<FramePhong> draws, int width, int height) {
+    const auto shared = std::make_shared<const std::vector<FramePhong>>(std::move(draws));
+    for (const int threads : {1, 2})
+        for (const bool batched : {false, true}) {
+            const std::string name = "frame_draws/" + scene_name + "/" + std::to_string(width) + "x" + std::to_string(height) +
+                                     (batched ? "/one_batch" : "/one_draw_per_mesh") + "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_frame_draws(st, *shared, width, height, threads, batched); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+        }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,12 +227,21 @@ int main(int argc, char** argv) {
     register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
-    for (const int threads : {1, 2}) {
-        const std::string name = "render_frame/default_scene/1280x720/phong/threads:" + std::to_string(threads);
-        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_render_frame(st, threads); })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
-    }
+    // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.
+    for (const glm::ivec2 size : {glm::ivec2(1280, 720), glm::ivec2(1920, 1080)})
+        for (const int threads : {1, 2}) {
+            const std::string name = "render_frame/default_scene/" + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                                     "/phong/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_render_frame(st, size.x, size.y, threads); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+        }
+    // The scenes and meshes live to the end of main, while the benchmarks run.
+    const app::Scene built_in = app::default_scene();
+    register_frame_draws("default_scene", default_scene_draws(built_in, 1920, 1080), 1920, 1080);
+    app::Mesh small_sphere = app::make_uv_sphere(12, 24, 0.28f);
+    app::fill_color(small_sphere, {0.8f, 0.5f, 0.3f});
+    register_frame_draws("sphere_grid_192", sphere_grid_draws(small_sphere, 1280, 720), 1280, 720);
     benchmark::AddCustomContext("hardware_concurrency", std::to_string(std::thread::hardware_concurrency()));
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -28,6 +28,16 @@ Derivatives<V> varying_derivatives(const std::array<Plane, N>& v_planes, const P
     return {from_floats<V>(dx), from_floats<V>(dy)};
 }
 
+// The colour write of one fragment: replace, or count one more layer (the overdraw view).
+template <class S>
+void write_color(Rgba8& dst, const glm::vec3& c) {
+    if constexpr (color_write_of<S>() == ColorWrite::CountInRed) {
+        if (dst.r < 255) ++dst.r;
+    } else {
+        dst = to_rgba8(c);
+    }
+}
+
 // Depth test, fragment stage and colour write of one fragment.
 template <class S, bool kDepth>
 bool shade_and_write(const S& shader, Framebuffer& fb, int x, int y, float z, const typename S::Varyings& v, bool front,
@@ -36,13 +46,7 @@ bool shade_and_write(const S& shader, Framebuffer& fb, int x, int y, float z, co
     if constexpr (kDepth) {
         if (!(z < stored)) return false;
     }
-    const glm::vec3 c = shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d);
-    Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
-    if constexpr (color_write_of<S>() == ColorWrite::CountInRed) {
-        if (dst.r < 255) ++dst.r;
-    } else {
-        dst = to_rgba8(c);
-    }
+    write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x)], shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d));
     if constexpr (kDepth) stored = z;
     return true;
 }
@@ -145,7 +149,7 @@ struct DepthPass : CoarseDepthWalk {
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
-        const Float8 z = s.z.f0 + s.z.dx * ox + s.z.dy * static_cast<float>(y - s.bounds.y0);
+        const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
         float* depth = fb.depth.row(y).data() + x;
         const int lanes = fb.width() - x;
         const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
@@ -200,10 +204,8 @@ struct TileFill : CoarseDepthWalk {
 
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
-        // Plane::at's expression, lane by lane: the same bits as one pixel at a time.
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
-        const float oy = static_cast<float>(y - s.bounds.y0);
-        const Float8 z = s.z.f0 + s.z.dx * ox + s.z.dy * oy;
+        const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
         unsigned pass = mask;
         if constexpr (kDepth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
@@ -264,10 +266,10 @@ struct TileFill : CoarseDepthWalk {
         const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
         std::array<Float8, N> f;
         if constexpr (kPerspective && N > 0) {
-            const Float8 w = 1.0f / (s.inv_w.f0 + s.inv_w.dx * ox + s.inv_w.dy * oy);
-            for (int k = 0; k < N; ++k) f[k] = (s.v[k].f0 + s.v[k].dx * ox + s.v[k].dy * oy) * w;
+            const Float8 w = 1.0f / s.inv_w.at(ox, oy);
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
         } else {
-            for (int k = 0; k < N; ++k) f[k] = s.v[k].f0 + s.v[k].dx * ox + s.v[k].dy * oy;
+            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
         }
         typename S::template VaryingsOf<Float8> v;
         if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
@@ -304,12 +306,7 @@ struct TileFill : CoarseDepthWalk {
         } else {
             c = shade_fragment(shader, from_floats<V>(f), in, item->face, nullptr);
         }
-        Rgba8& dst = fb.color.row(y)[static_cast<std::size_t>(x)];
-        if constexpr (color_write_of<S>() == ColorWrite::CountInRed) {
-            if (dst.r < 255) ++dst.r;
-        } else {
-            dst = to_rgba8(c);
-        }
+        write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x)], c);
         if constexpr (kDepth) fb.depth.row(y)[static_cast<std::size_t>(x)] = z;
     }
 };

@@ -87,6 +87,12 @@ struct TileJob {
     static constexpr bool kCanDefer = R == Rasterizer::Halfspace && kDepth && color_write_of<S>() == ColorWrite::Replace;
 
     void run(int t) const {
+        tile_fragments[t] = 0;
+        // A tile that none of the draw's triangles reach costs the draw nothing: in a batch of many small meshes, most
+        // draws miss most tiles.
+        bool reached = false;
+        for (int c = 0; c < chunk_count && !reached; ++c) reached = bins[c].offset[t] != bins[c].offset[t + 1];
+        if (!reached) return;
         const PixelRect tile = grid.rect(t);
         unsigned long long shaded = 0;
         if (fill) {
@@ -213,7 +219,6 @@ public:
         outputs_ = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count_));
         bins_ = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count_));
         tile_fragments_ = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid_.count()));
-        std::fill(tile_fragments_, tile_fragments_ + grid_.count(), 0ull);
         // Only a shader with a lane form gains enough from the AVX2 copy to be worth compiling it twice.
         if constexpr (LaneShader<S>) {
             if (active_isa() == Isa::Avx2) run_tile_ = &run_tile_avx2<Tiles>;

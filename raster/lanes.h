@@ -54,7 +54,6 @@ inline unsigned first_lanes(int count) { return count >= kLanes ? 0xffu : (1u <<
 
 // Lane-wise choice: where mask is all ones, a; elsewhere b. Comparisons make such masks.
 inline Float8 select(Int8 mask, Float8 a, Float8 b) { return mask ? a : b; }
-inline float select(bool mask, float a, float b) { return mask ? a : b; }
 
 // IEEE square root, correctly rounded, as std::sqrt is.
 inline Float8 sqrt(Float8 v) {
@@ -72,7 +71,5 @@ inline Float8 sqrt(Float8 v) {
     return v;
 #endif
 }
-
-inline bool any(Int8 mask) { return sign_bits(mask) != 0; }
 
 }  // namespace raster

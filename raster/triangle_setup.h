@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace raster {
 
@@ -28,7 +29,13 @@ inline constexpr FillRule kFillRule = FillRule::BottomLeft;
 // bounding box so that large window coordinates lose no precision.
 struct Plane {
     float f0 = 0.0f, dx = 0.0f, dy = 0.0f;
-    float at(float ox, float oy) const { return f0 + dx * ox + dy * oy; }
+    // At one pixel (float offsets), or at lanes of pixels (raster/lanes.h): the same expression, so the same bits in
+    // every lane as at one pixel.
+    template <class X, class Y>
+    auto at(X ox, Y oy) const {
+        static_assert(!std::is_same_v<X, double> && !std::is_same_v<Y, double>, "float arithmetic, as the lanes do");
+        return f0 + dx * ox + dy * oy;
+    }
 };
 
 struct PixelRect {

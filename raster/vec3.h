@@ -31,7 +31,6 @@ struct WideVec3 {
     friend WideVec3 operator/(const WideVec3& a, F s) { return {a.x / s, a.y / s, a.z / s}; }
     friend WideVec3 operator+(const WideVec3& a, float s) { return {a.x + s, a.y + s, a.z + s}; }
     friend WideVec3 operator-(const WideVec3& a) { return {-a.x, -a.y, -a.z}; }
-    WideVec3& operator*=(const WideVec3& b) { return *this = *this * b; }
 };
 
 template <class F>
