@@ -114,7 +114,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     raster::DrawState state;
     state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
     state.perspective_correct = perspective_correct(settings);
-    state.threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    state.threads = settings.thread_count();
     state.rasterizer = settings.rasterizer == RasterizerKind::Scanline ? raster::Rasterizer::Scanline : raster::Rasterizer::Halfspace;
     state.polygon_mode = settings.view == ViewMode::Wireframe         ? raster::PolygonMode::Line
                          : settings.view == ViewMode::ShadedWireframe ? raster::PolygonMode::FillAndLine

@@ -7,8 +7,10 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <thread>
 
 namespace app {
 
@@ -56,6 +58,7 @@ struct RenderSettings {
     bool cull_back = true;
     Interpolation interpolation = Interpolation::RasterizersOwn;
     int threads = 0;                  // 0 = one per core
+    int thread_count() const { return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
     PhongParams phong;
     LightSettings light;
     LightingTerms terms;

@@ -33,7 +33,7 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
     const auto start = std::chrono::steady_clock::now();
     if (!keep_size) frame.resize(scene.width, scene.height);
     // Overdraw counts fragments in the red channel, so it starts from black.
-    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background);
+    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background, settings.thread_count());
     FrameStats stats;
     if (!scene.draws.empty()) {
         const Frame2D flat = render_2d(scene, frame.width(), frame.height());

@@ -6,6 +6,7 @@ add_library(raster
   lines_points.cpp
   texture.cpp
   isa.cpp
+  framebuffer.cpp
   parallel.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -20,10 +20,8 @@ struct Framebuffer {
         color.resize(width, height);
         depth.resize(width, height, 1.0f);
     }
-    void clear(const Color& background) {
-        color.fill(to_rgba8(background));
-        depth.fill(1.0f);
-    }
+    // Colour to the background and depth to the far plane, in bands of rows on up to `threads` threads.
+    void clear(const Color& background, int threads = 1);
 };
 
 }  // namespace raster

@@ -2,6 +2,7 @@
 // names the pixel and the size (the handout's question 7), and the single rounding rule round(255 * clamp(c, 0, 1)).
 #include "raster/color.h"
 #include "raster/error.h"
+#include "raster/framebuffer.h"
 #include "raster/image.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -99,6 +101,30 @@ TEST(Color, BytesAreLroundForEveryFloatNearAHalfLevel) {
         for (int i = 0; i < 128; ++i, c = std::nextafter(c, 1.0f)) wrong += raster::to_byte(c) != want(c);
     }
     EXPECT_EQ(wrong, 0);
+}
+
+TEST(Framebuffer, ClearSetsEveryPixelOnAnyThreadCount) {
+    // Sizes whose rows do not fill the last band of 16, and a single row.
+    for (const auto& size : {std::pair{37, 53}, std::pair{1, 1}, std::pair{200, 16}, std::pair{5, 17}}) {
+        for (const int threads : {1, 2, 3}) {
+            raster::Framebuffer fb(size.first, size.second);
+            for (int y = 0; y < fb.height(); ++y)
+                for (int x = 0; x < fb.width(); ++x) {
+                    fb.color.row(y)[static_cast<std::size_t>(x)] = {static_cast<std::uint8_t>(x), 7, static_cast<std::uint8_t>(y), 9};
+                    fb.depth.row(y)[static_cast<std::size_t>(x)] = 0.25f;
+                }
+            fb.clear(raster::Color(0.2f, 0.4f, 1.0f), threads);
+            const raster::Rgba8 want = raster::to_rgba8(raster::Color(0.2f, 0.4f, 1.0f));
+            int wrong = 0;
+            for (int y = 0; y < fb.height(); ++y)
+                for (int x = 0; x < fb.width(); ++x)
+                    wrong += !(fb.color.row(y)[static_cast<std::size_t>(x)] == want) || fb.depth.row(y)[static_cast<std::size_t>(x)] != 1.0f;
+            EXPECT_EQ(wrong, 0) << size.first << "x" << size.second << " on " << threads << " threads";
+        }
+    }
+    raster::Framebuffer empty;
+    empty.clear(raster::Color(0.5f), 2);  // nothing to clear, and no fault
+    EXPECT_EQ(empty.width(), 0);
 }
 
 }  // namespace
