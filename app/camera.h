@@ -1,5 +1,5 @@
-// Camera matrices from CameraSettings (CONVENTIONS.md): right-handed view space looking down -Z, +Y up, OpenGL's
-// perspective matrix with NDC z in [-1, 1].
+// Camera matrices from CameraSettings (docs/conventions.md, "Camera and projection"): right-handed view space
+// looking down -Z, +Y up, OpenGL's perspective matrix with NDC z in [-1, 1].
 #pragma once
 
 #include "app/render_settings.h"

@@ -14,7 +14,7 @@
 
 namespace app {
 
-// How face normals are weighted when summed at a vertex. Area is CONVENTIONS.md's default (unnormalised cross
+// How face normals are weighted when summed at a vertex. Area is the default (docs/conventions.md) (unnormalised cross
 // products, so large faces count more); UnitAverage is the handout's (each face counts once).
 enum class NormalWeighting { Area, UnitAverage };
 // Which vertices share a normal. ByPosition treats vertices with bit-identical positions as one (a uv seam in an OBJ
@@ -49,9 +49,9 @@ struct Bounds {
 Bounds mesh_bounds(const Mesh& mesh);
 Bounds model_bounds(const Model& model);
 
-// CONVENTIONS.md's fit: the bounding-box centre goes to the origin and the farthest vertex to distance 1. Computed
-// in double, so coordinates near the float limits (1e38) or denormal (1e-40) fit without inf or NaN. A mesh whose
-// vertices all coincide is only centred. Returns false when there is no finite vertex (nothing changes).
+// docs/conventions.md, "Fit": the bounding-box centre goes to the origin and the farthest vertex to distance 1.
+// Computed in double, so coordinates near the float limits (1e38) or denormal (1e-40) fit without inf or NaN. A mesh
+// whose vertices all coincide is only centred. Returns false when there is no finite vertex (nothing changes).
 bool auto_fit(Mesh& mesh);
 // Fits the model as a whole in world space: node transforms are baked into the vertices (world_from_model becomes
 // identity), cameras and lights move with the geometry.

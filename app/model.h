@@ -1,6 +1,7 @@
 // A model as the loaders give it: meshes with the streams their file has, materials, textures, cameras and lights.
 // Meshes are in model space with the node transform beside them; nothing here knows the rasterizer.
-// Texture coordinates everywhere follow CONVENTIONS.md (v = 0 at the bottom row); the glTF loader flips its v.
+// Texture coordinates everywhere follow docs/conventions.md, "Texture space" (v = 0 at the bottom row); the glTF
+// loader flips its v.
 #pragma once
 
 #include "raster/color.h"

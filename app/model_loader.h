@@ -1,5 +1,5 @@
 // Loads a model file by its extension (.obj, .gltf, .glb) and prepares it for rendering: missing normals are
-// computed (area-weighted, CONVENTIONS.md). Errors are InputErrors naming the file.
+// computed (area-weighted, docs/conventions.md, "Area-weighted normals"). Errors are InputErrors naming the file.
 #pragma once
 
 #include "app/model.h"

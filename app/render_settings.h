@@ -19,7 +19,7 @@ enum class ViewMode { Shaded, Wireframe, ShadedWireframe, Depth, Normals, Overdr
 enum class RasterizerKind { Halfspace, Scanline };
 enum class DepthView { Linear, Handout };
 
-// The handout's Phong coefficients and their defaults (CONVENTIONS.md).
+// The handout's Phong coefficients and their defaults (docs/conventions.md, "Phong lighting").
 struct PhongParams {
     float ka = 0.2f, kd = 0.8f, ks = 0.6f, shininess = 128.0f;
 };
@@ -36,7 +36,7 @@ struct LightSettings {
     raster::Color color{1.0f, 1.0f, 1.0f};
 };
 
-// Orbit camera (CONVENTIONS.md): eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)); or an explicit look-at.
+// Orbit camera (docs/conventions.md): eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)); or a look-at.
 struct CameraSettings {
     float azimuth_deg = 0.0f, elevation_deg = 0.0f, distance = 3.0f;
     glm::vec3 target{0.0f, 0.0f, 0.0f};

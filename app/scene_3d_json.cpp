@@ -128,7 +128,7 @@ void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
         model = load_model(files.find(n.at("file")));
     }
     Mesh mesh = flatten(model);
-    // "normals": recompute them, area-weighted (CONVENTIONS.md) or as the handout's average of unit face normals.
+    // "normals": recompute them, area-weighted (docs/conventions.md) or as the handout's average of unit face normals.
     if (n.has("normals"))
         compute_normals(mesh, n.at("normals").choice(std::map<std::string, NormalWeighting>{
                                   {"area", NormalWeighting::Area}, {"unit_average", NormalWeighting::UnitAverage}}));

@@ -1,5 +1,6 @@
 // Bresenham's discrete line, the handout's way: the first-octant loop plus the octant symmetries.
-// A line starts at p0 and ends at p1, is 8-connected, and depends on its direction (CONVENTIONS.md).
+// A line starts at p0 and ends at p1, is 8-connected, and depends on its direction (docs/conventions.md,
+// "Bresenham lines").
 #pragma once
 
 #include "raster/line_discrete.h"

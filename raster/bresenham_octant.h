@@ -1,5 +1,5 @@
 // The handout's eight octants, and the symmetry that maps each onto the first (0 <= dy <= dx), y down.
-// Rules of CONVENTIONS.md, classic section.
+// Rules of docs/conventions.md, "Bresenham lines".
 #pragma once
 
 #include <glm/vec2.hpp>

@@ -1,5 +1,6 @@
 // Colours: linear float RGB in [0, 1] while rendering; bytes only at the very end.
-// The one place where a float colour becomes 8 bits (CONVENTIONS.md: round(255 * clamp(c, 0, 1))).
+// The one place where a float colour becomes 8 bits: round(255 * clamp(c, 0, 1)) (docs/conventions.md, "Colour
+// rounding").
 #pragma once
 
 #include "raster/lanes.h"

@@ -1,4 +1,4 @@
-// A W x H grid of pixels, row-major (offset = x + W * y), (0, 0) top-left, y down (CONVENTIONS.md).
+// A W x H grid of pixels, row-major (offset = x + W * y), (0, 0) top-left, y down (docs/conventions.md, "Pixel grid").
 // operator() is checked and names the pixel and the size when it is out of range; hot loops use row().
 #pragma once
 

@@ -1,6 +1,7 @@
 // Texture2D: an RGBA8 image with its mip chain, sampled nearest / bilinear / trilinear with GL wrap modes.
-// Texture space follows CONVENTIONS.md: (u, v) in [0, 1], u to the right, v = 0 at the BOTTOM row of the image
-// (the image itself is stored top row first, like every raster::Image). No I/O, no allocation after construction.
+// Texture space follows docs/conventions.md, "Texture space": (u, v) in [0, 1], u to the right, v = 0 at the BOTTOM
+// row of the image (the image itself is stored top row first, like every raster::Image). No I/O, no allocation after
+// construction.
 #pragma once
 
 #include "raster/color.h"

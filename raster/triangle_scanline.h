@@ -1,6 +1,7 @@
 // The handout's scanline table of a triangle: trace the edges p0->p1, p1->p2, p2->p0 with Bresenham, each edge pixel
 // carrying (1 - alpha) a + alpha b of its edge's end values, and keep per row y the leftmost and the rightmost pixel.
-// A candidate replaces an end only when strictly further out, so ties keep the first pixel traced (CONVENTIONS.md).
+// A candidate replaces an end only when strictly further out, so ties keep the first pixel traced
+// (docs/conventions.md, "Scanline ends").
 // T is any value with T * float and T + T: float, Color, any GLM vector.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Triangle setup for the half-space rasterizer: window coordinates snapped to 8 sub-pixel bits, integer edge
 // functions with the fill rule folded in, and planes for depth, 1/w and each varying.
-// Window space: x right, y down, row 0 at the top, pixel centres at (x + 0.5, y + 0.5) (CONVENTIONS.md, fast rules).
+// Window space: x right, y down, row 0 at the top, pixel centres at (x + 0.5, y + 0.5) (docs/conventions.md).
 #pragma once
 
 #include <glm/vec2.hpp>

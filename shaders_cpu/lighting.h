@@ -1,4 +1,4 @@
-// The handout's Phong model (CONVENTIONS.md), as pure functions shared by the per-vertex and per-fragment shaders:
+// The handout's Phong model (docs/conventions.md), as pure functions shared by the per-vertex and per-fragment shaders:
 //   c = (Ka + Kd <n, uL>) c + Ks <s, t>^es white,   <a, b> = clamp(dot(a, b), 0, 1)
 // uL: unit vector to the light, s: its mirror about n, t: unit vector to the camera. Blinn-Phong replaces <s, t> by
 // <n, h>, h = normalize(uL + t). The light colour scales the diffuse and specular terms.

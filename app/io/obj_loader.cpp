@@ -1,6 +1,7 @@
 // A strict OBJ/MTL parser. Written here rather than on tinyobjloader, because what we need most is what it lacks
-// (SOURCES.md): line numbers on every error, nan/inf kept as such (it reads them as 0), range checks on negative
-// indices, failure on empty or binary files, and ear clipping in the polygon's plane for concave faces.
+// (docs/conventions.md, "OBJ loader"): line numbers on every error, nan/inf kept as such (it reads them as 0),
+// range checks on negative indices, failure on empty or binary files, and ear clipping in the polygon's plane for
+// concave faces.
 // Policy: bad syntax and position indices out of range are errors; faces touching non-finite vertices are dropped
 // with a warning; vt/vn indices out of range are warnings and the corner goes without (see obj_loader.h).
 #include "app/io/obj_loader.h"

@@ -1,6 +1,7 @@
 // Mouse and keyboard camera control for the viewer, as plain functions over CameraSettings: orbit (azimuth/elevation
 // about the target), pan (the target moves in the view plane), zoom (distance), frame the model. Orbit camera of
-// CONVENTIONS.md: eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)). No window, no GL: unit-tested.
+// docs/conventions.md, "Orbit camera": eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)). No window,
+// no GL: unit-tested.
 #pragma once
 
 #include "app/render_settings.h"

@@ -236,7 +236,7 @@ void check_gl(const char* what) {
     }
 }
 
-// CONVENTIONS.md's area-weighted vertex normals, for a mesh that comes without any.
+// Area-weighted vertex normals (docs/conventions.md, "Area-weighted normals"), for a mesh that comes without any.
 std::vector<glm::vec3> area_weighted_normals(const Mesh& mesh) {
     std::vector<glm::vec3> normals(mesh.positions.size(), glm::vec3(0.0f));
     for (const glm::uvec3& t : mesh.triangles) {

@@ -139,7 +139,7 @@ bool lighting_panel(RenderSettings& settings) {
         light = LightSettings{};
         changed = true;
     }
-    hint("Ka 0.2, Kd 0.8, Ks 0.6, shininess 128, white headlight (CONVENTIONS.md)");
+    hint("Ka 0.2, Kd 0.8, Ks 0.6, shininess 128, white headlight (docs/conventions.md)");
     return changed;
 }
 

@@ -1,5 +1,6 @@
 // The OpenGL reference renderer: a surfaceless EGL context on Mesa's llvmpipe, one FBO, one GLSL program per
-// shading mode. The steps follow shared/spec/GL_REFERENCE_RECIPE.md; the lighting is the handout's (CONVENTIONS.md).
+// shading mode. The steps follow shared/spec/GL_REFERENCE_RECIPE.md; the lighting is the handout's
+// (docs/conventions.md, "Phong lighting").
 #include "tests/glref/gl_reference.h"
 
 #include <EGL/egl.h>
@@ -213,7 +214,8 @@ GLuint link_program(Shading shading) {
     return program;
 }
 
-// CONVENTIONS.md: sum the unnormalised face cross products at each vertex, then normalise.
+// docs/conventions.md, "Area-weighted normals": sum the unnormalised face cross products at each vertex, then
+// normalise.
 std::vector<glm::vec3> area_weighted_normals(const GlScene& scene) {
     std::vector<glm::vec3> normals(scene.positions.size(), glm::vec3(0.0f));
     for (std::size_t i = 0; i + 2 < scene.indices.size(); i += 3) {

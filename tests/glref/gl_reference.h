@@ -35,7 +35,7 @@ struct Lighting {
 };
 
 // One mesh, one camera, one draw. Empty normals/colors/uvs mean "not given": lit modes then use area-weighted
-// vertex normals (CONVENTIONS.md), colours default to white, uvs to (0, 0).
+// vertex normals (docs/conventions.md), colours default to white, uvs to (0, 0).
 struct GlScene {
     int width = 0, height = 0;
     std::vector<glm::vec3> positions;

@@ -153,7 +153,8 @@ Mesh snap_tie_probes() {
     return probes(shapes, 64);
 }
 
-// CONVENTIONS.md's default for meshes without normals; both renderers get the same ones.
+// The default for meshes without normals (docs/conventions.md, "Area-weighted normals"); both renderers get the
+// same ones.
 void add_area_weighted_normals(Mesh& m) {
     m.normals.assign(m.positions.size(), glm::vec3(0.0f));
     for (std::size_t i = 0; i < m.indices.size(); i += 3) {
@@ -185,7 +186,7 @@ struct Case {
 // gtest names a failing case by this instead of its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-// Orbit camera of CONVENTIONS.md at distance 3 around the origin, 60 degree vertical field of view.
+// Orbit camera (docs/conventions.md) at distance 3 around the origin, 60 degree vertical field of view.
 glm::mat4 view_from_model(const Case& c) {
     if (c.ndc_positions) return glm::mat4(1.0f);
     const float az = glm::radians(c.azimuth_deg), el = glm::radians(c.elevation_deg);

@@ -1,7 +1,7 @@
-// The glTF loader on the real corpus (triangle counts and world bounds from SOURCES.md, node transforms, cameras,
-// sparse data, textures at known uvs, KHR_texture_transform end to end), on the bad/ corpus (one-line errors that
-// start with the file name), and on small files written here for what the corpus lacks (interleaved and normalized
-// data, strips and fans, lights, u8 indices).
+// The glTF loader on the real corpus (triangle counts and world bounds as docs/conventions.md, "glTF loader" defines
+// them, node transforms, cameras, sparse data, textures at known uvs, KHR_texture_transform end to end), on the bad/
+// corpus (one-line errors that start with the file name), and on small files written here for what the corpus lacks
+// (interleaved and normalized data, strips and fans, lights, u8 indices).
 #include "app/error.h"
 #include "app/io/gltf_loader.h"
 #include "app/mesh_ops.h"
@@ -46,7 +46,7 @@ const app::Material* material_named(const Model& m, const std::string& name) {
 struct RealGltf {
     const char* file;
     std::size_t triangles;  // drawn: a mesh instanced by two nodes counts twice
-    glm::vec3 min, max;     // world bounds of the default scene (SOURCES.md, 3 significant digits)
+    glm::vec3 min, max;     // world bounds of the default scene (docs/conventions.md, 3 significant digits)
 };
 
 const RealGltf kRealGltfs[] = {

@@ -1,5 +1,5 @@
-// Brute-force reference versions of the classic algorithms, written from CONVENTIONS.md alone (no raster/ code), so
-// that the tests compare raster/ against an independent reading of the rules: the e/m loop of Bresenham, the octant
+// Brute-force reference versions of the classic algorithms, written from docs/conventions.md alone (no raster/ code),
+// so that the tests compare raster/ against an independent reading of the rules: the e/m loop of Bresenham, the octant
 // table, the line weights, the scanline table (full edge traces) and the painting of lines and triangles.
 #pragma once
 
@@ -14,7 +14,7 @@
 
 namespace reference {
 
-// Octant of p0 -> p1, y down, exactly the table of CONVENTIONS.md.
+// Octant of p0 -> p1, y down, exactly the table of docs/conventions.md.
 inline int octant_of(const glm::ivec2& p0, const glm::ivec2& p1) {
     const std::int64_t dx = std::int64_t{p1.x} - p0.x, dy = std::int64_t{p1.y} - p0.y;
     if (dy >= 0) {
@@ -141,7 +141,7 @@ void for_each_line_pixel(const glm::ivec2& p0, const glm::ivec2& p1, const T& v0
     for (const glm::ivec2& q : pixels) plot(q, blend(v0, v1, alpha(pixels.front(), pixels.back(), q)));
 }
 
-// CONVENTIONS.md: drawn when z is in [-1, 1] and z < zbuffer; the z-buffer starts at +1.
+// docs/conventions.md, "Classic depth": drawn when z is in [-1, 1] and z < zbuffer; the z-buffer starts at +1.
 inline bool depth_passes(float z, float stored) { return z >= -1.0f && z <= 1.0f && z < stored; }
 
 }  // namespace reference

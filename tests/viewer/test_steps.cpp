@@ -93,7 +93,7 @@ TEST(BresenhamSteps, ErrorTermsFollowTheFirstOctantLoop) {
 }
 
 TEST(BresenhamSteps, DirectionChangesTheMiddlePixel) {
-    // CONVENTIONS.md: (0,0)->(2,1) and (2,1)->(0,0) do not pass through the same middle pixel.
+    // docs/conventions.md, "Bresenham lines": (0,0)->(2,1) and (2,1)->(0,0) do not pass through the same middle pixel.
     EXPECT_NE(trace_bresenham({0, 0}, {2, 1}).steps[1].pixel, trace_bresenham({2, 1}, {0, 0}).steps[1].pixel);
 }
 
