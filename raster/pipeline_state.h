@@ -13,8 +13,11 @@ struct PipelineState {
     int threads = 1;
 };
 
-// Each input triangle ends up in exactly one of: dropped by clipping (wholly outside, or non-finite), culled (back
-// face or zero area), drawn. triangles_clipped also counts those the clipper cut, which are then culled or drawn.
+// Every input triangle counts in triangles_in. One with an index out of range counts nowhere else. One dropped by
+// clipping (wholly outside a plane, or non-finite) counts in triangles_clipped alone. One the clipper cuts counts in
+// triangles_clipped and then in culled or drawn, or in neither when nothing of it can be divided (fewer than three
+// vertices left, or one at w <= 0). Any other counts in exactly one of culled (back face or zero area) and drawn,
+// except one with a vertex at w = 0 that no plane removed, which counts nowhere else.
 struct DrawStats {
     unsigned long long triangles_in = 0, triangles_clipped = 0, triangles_culled = 0, triangles_drawn = 0;
     unsigned long long fragments_shaded = 0;

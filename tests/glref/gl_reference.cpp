@@ -1,5 +1,5 @@
 // The OpenGL reference renderer: a surfaceless EGL context on Mesa's llvmpipe, one FBO, one GLSL program per
-// shading mode. The steps follow shared/spec/GL_REFERENCE_RECIPE.md; the lighting is the handout's
+// shading mode. The steps are in docs/gl_reference.md; the lighting is the handout's
 // (docs/conventions.md, "Phong lighting").
 #include "tests/glref/gl_reference.h"
 
