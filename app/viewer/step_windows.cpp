@@ -418,19 +418,22 @@ void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
             if (row->y == current_row_y) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(110, 90, 0, 255));
             ImGui::TableNextColumn();
             ImGui::Text("%d", row->y);
-            // One end of the row: its x, and its value as a number or as a colour swatch.
-            const auto end_cell = [&](const char* id, const auto& end) {
-                ImGui::TableNextColumn();
-                if (view.numbers) {
-                    ImGui::Text("x %d  %g", end.coordinate.x, d(end.parameter.r));
-                } else {
-                    color_swatch(id, end.parameter);
-                    ImGui::SameLine();
-                    ImGui::Text("x %d", end.coordinate.x);
-                }
-            };
-            end_cell("##l", row->left);
-            end_cell("##r", row->right);
+            ImGui::TableNextColumn();
+            if (view.numbers) {
+                ImGui::Text("x %d  %g", row->left.coordinate.x, d(row->left.parameter.r));
+            } else {
+                color_swatch("##l", row->left.parameter);
+                ImGui::SameLine();
+                ImGui::Text("x %d", row->left.coordinate.x);
+            }
+            ImGui::TableNextColumn();
+            if (view.numbers) {
+                ImGui::Text("x %d  %g", row->right.coordinate.x, d(row->right.parameter.r));
+            } else {
+                color_swatch("##r", row->right.parameter);
+                ImGui::SameLine();
+                ImGui::Text("x %d", row->right.coordinate.x);
+            }
             if (row->y == current_row_y && view.player.playing) ImGui::SetScrollHereY();
         }
         ImGui::EndTable();
