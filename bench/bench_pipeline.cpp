@@ -7,6 +7,7 @@
 #include "app/mesh_ops.h"
 #include "app/renderer.h"
 #include "raster/draw_batch.h"
+#include "raster/isa.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -243,6 +244,7 @@ int main(int argc, char** argv) {
     app::fill_color(small_sphere, {0.8f, 0.5f, 0.3f});
     register_frame_draws("sphere_grid_192", sphere_grid_draws(small_sphere, 1280, 720), 1280, 720);
     benchmark::AddCustomContext("hardware_concurrency", std::to_string(std::thread::hardware_concurrency()));
+    benchmark::AddCustomContext("rendu_isa", raster::isa_name(raster::active_isa()));
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

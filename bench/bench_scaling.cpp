@@ -5,6 +5,7 @@
 #include "app/camera.h"
 #include "app/mesh_ops.h"
 #include "raster/draw.h"
+#include "raster/isa.h"
 #include "shaders_cpu/phong.h"
 
 #include <benchmark/benchmark.h>
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
     benchmark::AddCustomContext("hardware_concurrency", std::to_string(std::thread::hardware_concurrency()));
+    benchmark::AddCustomContext("rendu_isa", raster::isa_name(raster::active_isa()));
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -7,6 +7,7 @@
 #include "app/io/obj_loader.h"
 #include "app/mesh_ops.h"
 #include "raster/draw.h"
+#include "raster/isa.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
 #include "tests/glref/gl_reference.h"
@@ -306,6 +307,7 @@ int main(int argc, char** argv) {
     }
     glref::GlReference& gl = *created.reference;
     benchmark::AddCustomContext("gl_renderer", gl.renderer());
+    benchmark::AddCustomContext("rendu_isa", raster::isa_name(raster::active_isa()));
     benchmark::AddCustomContext("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS"));
     benchmark::AddCustomContext("rendu_threads", std::to_string(kRenduThreads) + " unless the name says rendu_threads:<n>");
 
