@@ -20,7 +20,11 @@ constexpr const char* kDescription =
     "  rendu [SCENE]                          open the viewer (the built-in scene without SCENE); with no display,\n"
     "                                         render it headless to rendu-out.png\n"
     "  rendu --frames 1 --out OUT.png SCENE   render one image without a window\n"
-    "  rendu --frames N --out DIR SCENE       render N frames into DIR/frame_0000.png ...\n\n"
+    "  rendu --frames N --out DIR SCENE       render N frames into DIR/frame_0000.png ...\n"
+    "  rendu --frames N --frame-range A:B --out DIR SCENE\n"
+    "                                         render only frames A to B-1 of the N-frame orbit (for job arrays)\n"
+    "  rendu --frames N --out - SCENE | ffmpeg -f image2pipe -c:v ppm -i - orbit.mp4\n"
+    "                                         stream the frames to stdout as binary PPM\n\n"
     "SCENE is a JSON scene (docs/scene.md). Exit status: 0 ok, 1 bad input or render failure, 2 bad usage.\n";
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size") {
@@ -40,6 +44,17 @@ std::pair<int, int> parse_pixel(const std::string& text) {
     return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
+// A:B with 0 <= A < B <= frames.
+std::pair<int, int> parse_frame_range(const std::string& text, int frames) {
+    static const std::regex pattern(R"((\d{1,6}):(\d{1,6}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern)) throw UsageError("--frame-range: expected A:B (frames A to B-1), got '" + text + "'");
+    const int a = std::stoi(m[1]), b = std::stoi(m[2]);
+    if (b <= a || b > frames)
+        throw UsageError("--frame-range " + text + ": needs 0 <= A < B <= N, the --frames count (" + std::to_string(frames) + ")");
+    return {a, b};
+}
+
 }  // namespace
 
 std::optional<Options> parse_cli(int argc, const char* const* argv) {
@@ -49,7 +64,13 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("scene", o.input, "Scene (.json) or model file (.obj, .gltf, .glb); default: the built-in scene")->check(CLI::ExistingFile);
     cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
         ->check(CLI::Range(1, 100000));
-    cli.add_option("--out", o.out, "Output: a .png, .jpg or .ppm file when --frames is 1, otherwise a folder (created)");
+    cli.add_option("--out", o.out,
+                   "Output: a .png, .jpg or .ppm file when --frames is 1, otherwise a folder (created); '-' writes every "
+                   "frame to stdout as binary PPM (P6), one after another");
+    std::string frame_range;
+    cli.add_option("--frame-range", frame_range,
+                   "With --frames N: render only frames A to B-1 of the N-frame orbit (A:B, 0 <= A < B <= N); files keep "
+                   "their index in the whole orbit, and each image is the same as in a full run");
     std::string size;
     cli.add_option("--size", size, "Image size WxH, overriding the scene's");
     cli.add_flag("--trace", o.trace,
@@ -121,6 +142,12 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png, .jpg or .ppm file");
     if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
+    if (!frame_range.empty()) {
+        if (o.frames == 0) throw UsageError("--frame-range needs --frames N, the length of the whole orbit");
+        o.frame_range = parse_frame_range(frame_range, o.frames);
+    }
+    if (o.out_is_stdout() && (o.trace || !o.trace_pixels.empty()))
+        throw UsageError("--out - writes the frames on stdout: --trace and --trace-pixel would mix text into them");
     if (!o.export_gltf.empty()) {
         const std::string ext = std::filesystem::path(o.export_gltf).extension().string();
         if (ext != ".glb" && ext != ".gltf") throw UsageError("--export-gltf: use a .glb or .gltf file");

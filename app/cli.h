@@ -17,7 +17,8 @@ enum class ViewSource { Cpu, Gl, Diff };
 struct Options {
     std::string input;                  // scene (.json) or model file; empty = the built-in default scene
     int frames = 0;                     // 0 = interactive viewer
-    std::string out;                    // a .png/.ppm file when frames == 1, else a folder
+    std::string out;                    // a .png/.ppm file when frames == 1, else a folder; "-": P6 frames on stdout
+    std::optional<std::pair<int, int>> frame_range;  // --frame-range A:B: only frames [A, B) of the N-frame orbit
     bool trace = false;
     std::vector<std::pair<int, int>> trace_pixels;  // --trace-pixel X,Y: the fragments to trace
     std::string depth_out;              // also save the z-buffer there
@@ -38,6 +39,10 @@ struct Options {
     ViewSource view_source = ViewSource::Cpu;
     bool print_stats = false;           // on close, print frame and CPU-vs-GL statistics on stdout
     bool continuous = false;            // render every frame, not only when something changed (to measure fps)
+
+    bool out_is_stdout() const { return out == "-"; }
+    // The orbit frames that --frames renders: [0, N), or --frame-range's part of it.
+    std::pair<int, int> frames_to_render() const { return frame_range.value_or(std::pair{0, frames}); }
 
     bool has_viewer_options() const {
         return !screenshot.empty() || quit_after > 0 || !replay.empty() || window.has_value() || view_source != ViewSource::Cpu ||

@@ -18,9 +18,13 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -37,6 +41,39 @@ static CameraSettings orbit_step(CameraSettings camera, float degrees) {
     }
     return camera;
 }
+
+namespace {
+
+// Frames done, frames per second and the time left, on stderr, for runs expected to take over a second (judged after
+// the first frame): one line that updates in place on a terminal, else a line at every tenth of the run.
+class Progress {
+public:
+    Progress(int total, bool enabled) : total_(total), enabled_(enabled), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+    void frame_done(int done) {
+        if (!enabled_ || total_ < 2) return;
+        const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+        if (done == 1) enabled_ = seconds * total_ > 1.0;
+        if (!enabled_) return;
+        const int tenth = done * 10 / total_;
+        if (!tty_ && tenth == last_tenth_) return;
+        last_tenth_ = tenth;
+        const double fps = done / seconds;
+        std::fprintf(stderr, "%srendu: frame %d/%d (%d%%), %.1f fps, ETA %.1f s%s", tty_ ? "\r" : "", done, total_, done * 100 / total_,
+                     fps, (total_ - done) / fps, tty_ && done < total_ ? "   " : "\n");
+        std::fflush(stderr);
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    int total_;
+    bool enabled_;
+    bool tty_;
+    int last_tenth_ = 0;
+    Clock::time_point start_ = Clock::now();
+};
+
+}  // namespace
 
 std::vector<fs::path> data_dirs(const Options& options) {
     std::vector<fs::path> dirs(options.data_dirs.begin(), options.data_dirs.end());
@@ -90,44 +127,59 @@ std::vector<std::string> run_headless(const Options& options) {
         print_fragment_traces(scene, pixels, std::cout);
     }
 
+    const bool to_stdout = options.out_is_stdout();
+    if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
+        throw InputError("-: stdout is a terminal; --out - is for a pipe (ffmpeg, a file, another program)");
+    // A reader that stops early (ffmpeg on an error, head) makes the next write fail with EPIPE, reported as an error
+    // naming the frame, rather than killing rendu silently with SIGPIPE.
+    if (to_stdout) std::signal(SIGPIPE, SIG_IGN);
     const bool single_file = options.frames == 1 && is_supported_output(options.out);
-    if (!single_file) {
+    if (!single_file && !to_stdout) {
         std::error_code ec;
         fs::create_directories(options.out, ec);
         if (ec || !fs::is_directory(options.out)) throw InputError(options.out + ": cannot create the output folder");
     }
-    const bool show_progress = !options.quiet && options.frames > 1 && ::isatty(STDERR_FILENO);
     for (const std::string& warning : scene.model.warnings)
         if (!options.quiet) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
+    const auto [first, end] = options.frames_to_render();
+    Progress progress(end - first, !options.quiet);
     std::vector<std::string> written;
     std::vector<double> frame_ms;
     FrameStats last;
     raster::Framebuffer frame;
-    for (int i = 0; i < options.frames; ++i) {
+    for (int i = first; i < end; ++i) {
         // N frames orbit the camera through 360 degrees.
         CameraSettings camera = orbit_step(scene.camera, 360.0f * static_cast<float>(i) / static_cast<float>(options.frames));
         last = render_frame(scene, camera, scene.settings, frame);
         frame_ms.push_back(last.ms);
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%04d.png", i);
-        const fs::path path = single_file ? fs::path(options.out) : fs::path(options.out) / name;
-        write_image(path, to_rgb8(frame.color), options.ppm);
-        written.push_back(path.string());
-        if (!options.depth_out.empty() && i == 0) {
+        if (to_stdout) {
+            const std::vector<std::uint8_t> ppm = encode_ppm(to_rgb8(frame.color), PpmEncoding::Binary);
+            if (std::fwrite(ppm.data(), 1, ppm.size(), stdout) != ppm.size() || std::fflush(stdout) != 0)
+                throw InputError("-: cannot write frame " + std::to_string(i) + " to stdout: " + std::strerror(errno));
+            written.push_back("-");
+        } else {
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%04d.png", i);
+            const fs::path path = single_file ? fs::path(options.out) : fs::path(options.out) / name;
+            write_image(path, to_rgb8(frame.color), options.ppm);
+            written.push_back(path.string());
+        }
+        if (!options.depth_out.empty() && i == first) {
             // The handout's 2D primitives keep NDC z; the 3D pipeline stores window depth, (z + 1) / 2.
             raster::DepthImage ndc(frame.width(), frame.height());
             for (std::size_t k = 0; k < ndc.size(); ++k) ndc.data()[k] = 2.0f * frame.depth.data()[k] - 1.0f;
             write_image(options.depth_out, depth_to_image(ndc, options.depth_mapping, camera.near_plane, camera.far_plane), options.ppm);
         }
-        if (show_progress) std::fprintf(stderr, "\rrendu: frame %d/%d", i + 1, options.frames);
+        progress.frame_done(i + 1 - first);
     }
-    if (show_progress) std::fprintf(stderr, "\n");
     if (options.render.stats || scene.print_stats) {
+        // With the frames on stdout, the statistics go to stderr.
+        std::FILE* stats_out = to_stdout ? stderr : stdout;
         std::vector<double> sorted = frame_ms;
         std::sort(sorted.begin(), sorted.end());
-        std::printf("{\"frames\": %d, \"width\": %d, \"height\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"triangles_in\": %llu, "
+        std::fprintf(stats_out, "{\"frames\": %d, \"width\": %d, \"height\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"triangles_in\": %llu, "
                     "\"triangles_clipped\": %llu, \"triangles_culled\": %llu, \"triangles_drawn\": %llu, \"fragments_shaded\": %llu}\n",
-                    options.frames, frame.width(), frame.height(), sorted[sorted.size() / 2], sorted.front(),
+                    end - first, frame.width(), frame.height(), sorted[sorted.size() / 2], sorted.front(),
                     static_cast<unsigned long long>(last.triangles_in), static_cast<unsigned long long>(last.triangles_clipped),
                     static_cast<unsigned long long>(last.triangles_culled), static_cast<unsigned long long>(last.triangles_drawn),
                     static_cast<unsigned long long>(last.fragments_shaded));

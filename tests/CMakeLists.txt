@@ -1,5 +1,5 @@
 # rendu's test suite: one GoogleTest executable per folder (one .cpp per topic), the golden images of the asset
-# scenes, and the command-line end-to-end script. Everything runs through ctest.
+# scenes, and the command-line end-to-end scripts. Everything runs through ctest.
 include(GoogleTest)
 
 # The handout's seed data lives beside the clone (../shared, the same layout in CI). Only the tests that compare
@@ -16,6 +16,9 @@ add_subdirectory(app)
 add_test(NAME cli_end_to_end
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_end_to_end.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
+add_test(NAME frame_range_and_stream
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/frame_range_and_stream.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(frame_range_and_stream PROPERTIES TIMEOUT 120)
 add_test(NAME isa_agreement
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
 set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)

@@ -311,7 +311,8 @@ struct CliRun {
 
 // Runs rendu with `args`, in an environment without RENDU_DATA but for the assignments in `env`.
 CliRun run_rendu(const std::string& args, const std::string& env = "") {
-    const fs::path err = output_dir() / "stderr.txt";
+    // One file per test: ctest runs the tests of this file as parallel processes.
+    const fs::path err = output_dir() / (std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + ".stderr.txt");
     const std::string command = "env -u RENDU_DATA " + env + " '" + RENDU_BIN + "' " + args + " 2> '" + err.string() + "'";
     const int raw = std::system(command.c_str());
     std::ifstream in(err);
