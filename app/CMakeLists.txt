@@ -6,6 +6,7 @@ add_library(app_core
   crash_log.cpp
   default_scene.cpp
   file_camera_light.cpp
+  frame_writer.cpp
   depth_image.cpp
   headless.cpp
   image_io.cpp
@@ -22,7 +23,7 @@ add_library(app_core
   trace_3d.cpp
 )
 target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu_warnings)
+target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu::spng rendu_warnings)
 
 add_executable(rendu main.cpp)
 target_link_libraries(rendu PRIVATE app_core rendu_warnings)

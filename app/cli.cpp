@@ -91,6 +91,11 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     const std::map<std::string, PpmEncoding> ppm_kinds{{"ascii", PpmEncoding::Ascii}, {"binary", PpmEncoding::Binary}};
     cli.add_option("--ppm", o.ppm, "PPM flavour for .ppm outputs: ascii (P3, as the handout; default) or binary (P6)")
         ->transform(choice_of(ppm_kinds));
+    const std::map<std::string, PngCompression> png_kinds{{"fast", PngCompression::Fast}, {"small", PngCompression::Small}};
+    cli.add_option("--compression", o.png_compression,
+                   "PNG outputs: fast (zlib level 1, no row filter; the default) or small (level 9 and the Sub filter: "
+                   "about 40% smaller files, 15 times slower to write)")
+        ->transform(choice_of(png_kinds));
     cli.add_option("--data", o.data_dirs,
                    "Folder where a scene's relative file paths are looked up when they are not beside it (repeatable; "
                    "RENDU_DATA, a ':'-separated list, is searched after), e.g. the handout's seed data for "

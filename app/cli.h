@@ -24,6 +24,7 @@ struct Options {
     std::string depth_out;              // also save the z-buffer there
     DepthMapping depth_mapping = DepthMapping::Linear;
     PpmEncoding ppm = PpmEncoding::Ascii;
+    PngCompression png_compression = PngCompression::Fast;
     std::optional<std::pair<int, int>> size;
     bool quiet = false;
     std::string export_gltf;            // write the scene's model as glTF (.glb or .gltf) there, and render nothing

@@ -4,6 +4,7 @@
 #include "app/depth_image.h"
 #include "app/error.h"
 #include "app/file_camera_light.h"
+#include "app/frame_writer.h"
 #include "app/image_io.h"
 #include "app/io/gltf_writer.h"
 #include "app/mesh_ops.h"
@@ -147,6 +148,8 @@ std::vector<std::string> run_headless(const Options& options) {
     std::vector<double> frame_ms;
     FrameStats last;
     raster::Framebuffer frame;
+    // Two frames may wait for the encoder: enough to keep it busy, and a bound on memory at any size.
+    FrameWriter writer(2);
     for (int i = first; i < end; ++i) {
         // N frames orbit the camera through 360 degrees.
         CameraSettings camera = orbit_step(scene.camera, 360.0f * static_cast<float>(i) / static_cast<float>(options.frames));
@@ -161,17 +164,21 @@ std::vector<std::string> run_headless(const Options& options) {
             char name[32];
             std::snprintf(name, sizeof name, "frame_%04d.png", i);
             const fs::path path = single_file ? fs::path(options.out) : fs::path(options.out) / name;
-            write_image(path, to_rgb8(frame.color), options.ppm);
+            writer.push([path, image = to_rgb8(frame.color), ppm = options.ppm, png = options.png_compression] {
+                write_image(path, image, ppm, png);
+            });
             written.push_back(path.string());
         }
         if (!options.depth_out.empty() && i == first) {
             // The handout's 2D primitives keep NDC z; the 3D pipeline stores window depth, (z + 1) / 2.
             raster::DepthImage ndc(frame.width(), frame.height());
             for (std::size_t k = 0; k < ndc.size(); ++k) ndc.data()[k] = 2.0f * frame.depth.data()[k] - 1.0f;
-            write_image(options.depth_out, depth_to_image(ndc, options.depth_mapping, camera.near_plane, camera.far_plane), options.ppm);
+            write_image(options.depth_out, depth_to_image(ndc, options.depth_mapping, camera.near_plane, camera.far_plane), options.ppm,
+                        options.png_compression);
         }
         progress.frame_done(i + 1 - first);
     }
+    writer.finish();
     if (options.render.stats || scene.print_stats) {
         // With the frames on stdout, the statistics go to stderr.
         std::FILE* stats_out = to_stdout ? stderr : stdout;

@@ -2,14 +2,17 @@
 
 #include "app/error.h"
 
+#include <spng.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -75,15 +78,30 @@ std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encodin
     return out;
 }
 
-std::vector<std::uint8_t> encode_png(const Rgb8Image& image) {
-    std::vector<std::uint8_t> out;
-    auto append = [](void* context, void* data, int size) {
-        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
-        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression) {
+    const auto fail = [&](int code) {
+        return InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                          " PNG: " + spng_strerror(code));
     };
-    if (!stbi_write_png_to_func(append, &out, image.width, image.height, 3, image.rgb.data(), image.width * 3))
-        throw InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " PNG");
-    return out;
+    const std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
+    if (!ctx) throw fail(SPNG_EMEM);
+    const bool fast = compression == PngCompression::Fast;
+    spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, fast ? 1 : 9);
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, fast ? SPNG_FILTER_CHOICE_NONE : SPNG_FILTER_CHOICE_SUB);
+    spng_ihdr header{};
+    header.width = static_cast<std::uint32_t>(image.width);
+    header.height = static_cast<std::uint32_t>(image.height);
+    header.bit_depth = 8;
+    header.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+    if (const int e = spng_set_ihdr(ctx.get(), &header)) throw fail(e);
+    if (const int e = spng_encode_image(ctx.get(), image.rgb.data(), image.rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE)) throw fail(e);
+    std::size_t size = 0;
+    int error = 0;
+    const std::unique_ptr<void, decltype(&std::free)> png(spng_get_png_buffer(ctx.get(), &size, &error), std::free);
+    if (!png) throw fail(error);
+    const auto* bytes = static_cast<const std::uint8_t*>(png.get());
+    return {bytes, bytes + size};
 }
 
 std::vector<std::uint8_t> encode_jpeg(const Rgb8Image& image, int quality) {
@@ -119,17 +137,19 @@ void write_file_atomically(const fs::path& path, const void* bytes, std::size_t 
     }
 }
 
-void write_image(const fs::path& path, const Rgb8Image& image, PpmEncoding ppm) {
+void write_image(const fs::path& path, const Rgb8Image& image, PpmEncoding ppm, PngCompression png) {
     const std::string ext = lower_extension(path);
     std::vector<std::uint8_t> bytes;
-    if (ext == ".png") bytes = encode_png(image);
+    if (ext == ".png") bytes = encode_png(image, png);
     else if (ext == ".ppm") bytes = encode_ppm(image, ppm);
     else if (ext == ".jpg" || ext == ".jpeg") bytes = encode_jpeg(image);
     else throw InputError(path.string() + ": unknown image format '" + ext + "' (use .png, .jpg or .ppm)");
     write_file_atomically(path, bytes.data(), bytes.size());
 }
 
-void write_image(const fs::path& path, const raster::ColorImage& image, PpmEncoding ppm) { write_image(path, to_rgb8(image), ppm); }
+void write_image(const fs::path& path, const raster::ColorImage& image, PpmEncoding ppm, PngCompression png) {
+    write_image(path, to_rgb8(image), ppm, png);
+}
 
 namespace {
 

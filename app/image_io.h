@@ -12,6 +12,10 @@
 namespace app {
 
 enum class PpmEncoding { Ascii, Binary };
+// PNG's size against speed (libspng, zlib underneath), measured on a 1280x720 frame of the built-in scene here: Fast,
+// zlib level 1 and no row filter, 6 ms and 114 KB; Small, level 9 and the Sub filter, 108 ms and 70 KB (a filter
+// chosen per row came out both slower and larger). Both are plain PNGs that every reader opens.
+enum class PngCompression { Fast, Small };
 
 struct Rgb8Image {
     int width = 0, height = 0;
@@ -24,14 +28,16 @@ raster::ColorImage to_color_image(const Rgb8Image& image);
 
 // Format from the extension: .png, .jpg or .jpeg (lossy, quality kJpegQuality), .ppm (P3 unless `ppm` says Binary).
 // Throws InputError naming the path.
-void write_image(const std::filesystem::path& path, const Rgb8Image& image, PpmEncoding ppm = PpmEncoding::Ascii);
-void write_image(const std::filesystem::path& path, const raster::ColorImage& image, PpmEncoding ppm = PpmEncoding::Ascii);
+void write_image(const std::filesystem::path& path, const Rgb8Image& image, PpmEncoding ppm = PpmEncoding::Ascii,
+                 PngCompression png = PngCompression::Fast);
+void write_image(const std::filesystem::path& path, const raster::ColorImage& image, PpmEncoding ppm = PpmEncoding::Ascii,
+                 PngCompression png = PngCompression::Fast);
 // PPM (P3 or P6, any maxval up to 65535), PNG or JPEG, by content. Throws InputError naming the path.
 Rgb8Image read_image(const std::filesystem::path& path);
 
 Rgb8Image decode_ppm(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
-std::vector<std::uint8_t> encode_png(const Rgb8Image& image);
+std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression = PngCompression::Fast);
 // stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point
 // (question 6) that the format is lossy, blocks and ringing at edges.
 inline constexpr int kJpegQuality = 90;

@@ -119,6 +119,27 @@ TEST_F(ImageFiles, PngRoundTrip) {
     EXPECT_TRUE(same_image(app::read_image(path), image));
 }
 
+// Both compressions are lossless and readable by another decoder (stb's); on a picture with flat areas and smooth
+// gradients, as renders are, 'small' is smaller.
+TEST_F(ImageFiles, PngCompressionsAreLosslessAndSmallIsSmaller) {
+    app::Rgb8Image image{256, 128, {}};
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const bool disc = (x - 128) * (x - 128) + (y - 64) * (y - 64) < 40 * 40;
+            image.rgb.push_back(static_cast<std::uint8_t>(disc ? 200 : x));
+            image.rgb.push_back(static_cast<std::uint8_t>(disc ? 40 : y * 2));
+            image.rgb.push_back(static_cast<std::uint8_t>(disc ? 90 : 30));
+        }
+    const std::vector<std::uint8_t> fast = app::encode_png(image, app::PngCompression::Fast);
+    const std::vector<std::uint8_t> small = app::encode_png(image, app::PngCompression::Small);
+    EXPECT_LT(small.size(), fast.size());
+    for (const auto& [name, compression] : {std::pair{"fast.png", app::PngCompression::Fast}, std::pair{"small.png", app::PngCompression::Small}}) {
+        const fs::path path = folder_ / name;
+        app::write_image(path, image, app::PpmEncoding::Ascii, compression);
+        EXPECT_TRUE(same_image(app::read_image(path), image)) << name;
+    }
+}
+
 // The handout's question 6: JPEG is lossy. A smooth picture comes back close to what was written, a noisy one does
 // not come back exactly.
 TEST_F(ImageFiles, JpegIsCloseOnSmoothImagesAndLossyOnNoise) {

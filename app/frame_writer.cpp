@@ -1,0 +1,64 @@
+#include "app/frame_writer.h"
+
+#include <utility>
+
+namespace app {
+
+FrameWriter::FrameWriter(std::size_t capacity) : capacity_(capacity < 1 ? 1 : capacity), thread_([this] { run(); }) {}
+
+FrameWriter::~FrameWriter() {
+    {
+        const std::lock_guard lock(mutex_);
+        closing_ = true;
+        jobs_.clear();
+    }
+    changed_.notify_all();
+    thread_.join();
+}
+
+void FrameWriter::rethrow_failure() {
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+}
+
+void FrameWriter::push(std::function<void()> job) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return jobs_.size() < capacity_ || failure_; });
+    rethrow_failure();
+    jobs_.push_back(std::move(job));
+    lock.unlock();
+    changed_.notify_all();
+}
+
+void FrameWriter::finish() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return (jobs_.empty() && !running_job_) || failure_; });
+    rethrow_failure();
+}
+
+void FrameWriter::run() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        changed_.wait(lock, [&] { return !jobs_.empty() || closing_; });
+        if (jobs_.empty()) return;  // closing
+        std::function<void()> job = std::move(jobs_.front());
+        jobs_.pop_front();
+        running_job_ = true;
+        lock.unlock();
+        changed_.notify_all();  // a push() may wait for the room just made
+        std::exception_ptr failure;
+        try {
+            job();
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        lock.lock();
+        running_job_ = false;
+        if (failure) {
+            failure_ = failure;
+            jobs_.clear();  // what follows a failed frame is not written
+        }
+        changed_.notify_all();
+    }
+}
+
+}  // namespace app
