@@ -41,3 +41,39 @@ endif()
 if(RENDU_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Install and package: `cmake --install build [--prefix P]` puts bin/rendu, its man page, docs and example scenes under
+# P; `cpack -G DEB` in the build folder makes rendu_<version>_<arch>.deb (tests/scripts/package.sh checks both).
+include(GNUInstallDirs)
+install(TARGETS rendu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rendu/assets)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  # The man page is rendu --help, as help2man lays it out.
+  add_custom_command(OUTPUT rendu.1.gz
+                     COMMAND ${HELP2MAN} --no-info --no-discard-stderr --name "a CPU projective renderer" --output rendu.1 $<TARGET_FILE:rendu>
+                     COMMAND gzip -n -9 -f rendu.1
+                     DEPENDS rendu VERBATIM)
+  add_custom_target(rendu_man ALL DEPENDS rendu.1.gz)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rendu.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (scripts/install-deps.sh installs it)")
+endif()
+
+set(CPACK_PACKAGE_NAME rendu)
+set(CPACK_PACKAGE_VENDOR "rendu")
+set(CPACK_PACKAGE_CONTACT "rendu developers <rendu@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CPU projective renderer: the OpenGL pipeline in plain C++, with a teaching viewer")
+set(CPACK_PACKAGE_DESCRIPTION "rendu runs the OpenGL pipeline on the CPU: lines, triangles, depth, projection, Phong
+ lighting and textures, with the same pixel coverage as OpenGL. A GLFW and Dear ImGui viewer shows each algorithm
+ step by step; a headless mode writes frames, frame ranges of an orbit, or a PPM stream.")
+set(CPACK_GENERATOR DEB)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from dpkg-shlibdeps (dpkg-dev)
+# The OpenGL driver the viewer needs is loaded at run time, so dpkg-shlibdeps cannot see it.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+include(CPack)

@@ -8,12 +8,14 @@ packages=(
   libglm-dev libglfw3-dev libimgui-dev libstb-dev libtinygltf-dev libtinyobjloader-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev libspng-dev
   libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
+  help2man
 )
-# --test: what the tests need; --bench: that too (bench_vs_llvmpipe links tests/glref's library), plus the Stanford
+# help2man makes the man page that `cmake --install` installs. --test: what the tests need (dpkg-dev for the .deb
+# test, file to check outputs); --bench: that too (bench_vs_llvmpipe links tests/glref's library), plus the Stanford
 # bunny of glmark2-data (/usr/share/glmark2/models/bunny.obj) and matplotlib for scripts/bench_scaling_plot.py.
 case "${1:-}" in
   --test | --bench)
-    packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick)
+    packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick dpkg-dev file)
     ;;&
   --bench)
     packages+=(glmark2-data python3 python3-matplotlib)

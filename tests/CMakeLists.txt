@@ -19,6 +19,9 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
 add_test(NAME frame_range_and_stream
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/frame_range_and_stream.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(frame_range_and_stream PROPERTIES TIMEOUT 120)
+add_test(NAME package
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")
+set_tests_properties(package PROPERTIES TIMEOUT 300)
 add_test(NAME isa_agreement
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
 set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
