@@ -26,7 +26,7 @@ if ((run)); then
   # Tests stay configured because bench_vs_llvmpipe links tests/glref's library; only the benchmarks are built.
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_VIEWER=OFF -DRENDU_TESTS=ON -DRENDU_BENCH=ON >/dev/null
   targets=(bench_pipeline bench_scaling)
-  ninja -C "$build" error_vs_time
+  ninja -C "$build" error_vs_time rendu
   if ninja -C "$build" -t targets all | grep -q '^bench_vs_llvmpipe:'; then targets+=(bench_vs_llvmpipe); fi
   ninja -C "$build" "${targets[@]}"
 
@@ -51,6 +51,8 @@ if ((run)); then
   frames=15
   ((repetitions == 1)) && frames=3
   "$build/bench/error_vs_time" --frames "$frames" >"$out/error_vs_time.md"
+  echo "== headless_output" >&2
+  bash bench/headless_output.sh "$build/app/rendu" "$( ((repetitions == 1)) && echo 1 || echo 3)" >"$out/headless_output.md"
   echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$out/run.txt"
 fi
 
@@ -129,6 +131,10 @@ scaling = os.path.join(out, "scaling.md")
 if os.path.exists(scaling):
     print("\n### Scaling (bench_scaling; plot in " + os.path.join(out, "scaling.png") + ")")
     print(open(scaling).read().rstrip())
+headless = os.path.join(out, "headless_output.md")
+if os.path.exists(headless):
+    print("\n### Headless output against the render (bench/headless_output.sh)")
+    print(open(headless).read().rstrip())
 error_tables = os.path.join(out, "error_vs_time.md")
 if os.path.exists(error_tables):
     print("\n### Image error against run time (error_vs_time)")
