@@ -25,6 +25,9 @@ class Node {
 
 public:
     Node(const json& value, std::string path, const std::string& file) : value_(value), path_(std::move(path)), file_(file) {}
+    // A node refers to its value and its file name, which must outlive it: temporaries are refused.
+    Node(json&&, std::string, const std::string&) = delete;
+    Node(const json&, std::string, std::string&&) = delete;
 
     [[noreturn]] void fail(const std::string& problem) const {
         throw InputError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + problem);

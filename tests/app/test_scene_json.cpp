@@ -2,6 +2,7 @@
 // the raster drawers would, and every malformed variant is an InputError that starts with the file name and names
 // the key path.
 #include "app/error.h"
+#include "app/json_node.h"
 #include "app/render_2d.h"
 #include "app/scene_json.h"
 #include "raster/drawer.h"
@@ -14,7 +15,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
+
+// app::Node keeps references to its JSON value and its file name: it must refuse temporaries, which would dangle.
+static_assert(std::is_constructible_v<app::Node, const nlohmann::json&, std::string, const std::string&>);
+static_assert(!std::is_constructible_v<app::Node, nlohmann::json&&, std::string, const std::string&>);
+static_assert(!std::is_constructible_v<app::Node, const nlohmann::json&, std::string, std::string&&>);
+static_assert(!std::is_constructible_v<app::Node, const nlohmann::json&, std::string, const char*>);
 
 namespace {
 
