@@ -13,6 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -41,10 +42,20 @@ struct Mesh {
 using Wrap = raster::TextureWrap;
 using Filter = raster::TextureFilter;
 
+// A number no other texture content has had in this process: what texture caches key on.
+inline std::uint64_t next_texture_version() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 struct TextureImage {
     std::string source;               // file path or "name.glb#image3", for messages
     raster::Image<raster::Rgba8> texels;  // top row first, as the file stores it
     bool srgb = true;                 // colour bytes are sRGB-encoded (base colour maps are, in glTF and in practice)
+    // Every TextureImage starts with a version of its own and a copy keeps it (same texels); code that edits the
+    // texels of an image already drawn calls changed(), so that caches build its texture again.
+    std::uint64_t version = next_texture_version();
+    void changed() { version = next_texture_version(); }
 };
 
 struct Material {

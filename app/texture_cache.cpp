@@ -6,24 +6,8 @@
 #include <algorithm>
 
 namespace app {
-namespace {
-
-// FNV-1a over 64 texels spread over the image: cheap enough per frame, and an edit in place almost always changes it.
-std::uint64_t fingerprint(const raster::Image<raster::Rgba8>& texels) {
-    std::uint64_t h = 1469598103934665603ull;
-    const std::size_t n = texels.size();
-    const std::size_t step = std::max<std::size_t>(1, n / 64);
-    for (std::size_t i = 0; i < n; i += step) {
-        const raster::Rgba8 t = texels.data()[i];
-        for (std::uint8_t b : {t.r, t.g, t.b, t.a}) h = (h ^ b) * 1099511628211ull;
-    }
-    return h;
-}
-
-}  // namespace
-
 std::shared_ptr<const raster::Texture2D> TextureCache::get(const TextureImage& image, raster::TexelEncoding encoding) {
-    const Key key{image.texels.data(), image.texels.width(), image.texels.height(), fingerprint(image.texels), encoding};
+    const Key key{image.version, encoding};
     std::lock_guard lock(mutex_);
     Entry& entry = entries_[key];
     if (!entry.texture) {

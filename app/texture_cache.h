@@ -11,12 +11,13 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <tuple>
+#include <utility>
 
 namespace app {
 
-// Keyed by the image's identity (its texel storage, size and a sample of its bytes) and the decoding, so a model
-// replaced or edited in place gets new textures. Thread-safe; what get() returns stays valid while it is held.
+// Keyed by the image's version (TextureImage::version: new for every image, and for an edit in place that says so) and
+// the decoding, so a model replaced or edited gets new textures, and copies of a scene share theirs. Thread-safe;
+// what get() returns stays valid while it is held.
 class TextureCache {
 public:
     std::shared_ptr<const raster::Texture2D> get(const TextureImage& image, raster::TexelEncoding encoding);
@@ -27,7 +28,7 @@ public:
     std::uint64_t builds() const;
 
 private:
-    using Key = std::tuple<const void*, int, int, std::uint64_t, raster::TexelEncoding>;
+    using Key = std::pair<std::uint64_t, raster::TexelEncoding>;
     struct Entry {
         std::shared_ptr<const raster::Texture2D> texture;
         std::uint64_t last_used = 0;

@@ -270,15 +270,43 @@ TEST(TexturePipeline, TexturesAreBuiltOncePerModel) {
     app::Scene scene = quad_scene(16, two_by_two(), {0, 0}, {1, 1}, app::Filter::Trilinear);
     for (int i = 0; i < 3; ++i) render(scene);
     EXPECT_EQ(scene.textures->builds(), 1u);
-    // A copy shares the cache but not the texel storage, which is what the cache keys on: one more, once.
+    // A copy of the scene holds the same texels under the same version: it shares the texture.
     const app::Scene copy = scene;
     render(copy);
     render(copy);
-    EXPECT_EQ(scene.textures->builds(), 2u);
+    EXPECT_EQ(scene.textures->builds(), 1u);
     scene.model.textures[0].srgb = true;
     scene.settings.srgb = true;  // another decoding is another texture
     render(scene);
+    EXPECT_EQ(scene.textures->builds(), 2u);
+    // An edit in place that says so is drawn at once; the copy keeps its own texels and its texture.
+    scene.model.textures[0].texels(0, 0) = raster::Rgba8{1, 2, 3, 255};
+    scene.model.textures[0].changed();
+    render(scene);
     EXPECT_EQ(scene.textures->builds(), 3u);
+    render(copy);
+    EXPECT_EQ(scene.textures->builds(), 3u);
+}
+
+TEST(TexturePipeline, ANewImageAtAFreedImagesAddressGetsItsOwnTexture) {
+    // The cache once keyed on the texel storage's address and a sample of 64 texels: an image allocated where a freed
+    // one was, of the same size and sample, got the freed one's texture. Versions never repeat.
+    app::TextureCache cache;
+    std::uint64_t first_version = 0;
+    const void* first_address = nullptr;
+    {
+        app::TextureImage a;
+        a.texels = raster::Image<raster::Rgba8>(64, 64, raster::Rgba8{10, 10, 10, 255});
+        first_version = a.version;
+        first_address = a.texels.data();
+        cache.get(a, raster::TexelEncoding::Linear);
+    }
+    app::TextureImage b;
+    b.texels = raster::Image<raster::Rgba8>(64, 64, raster::Rgba8{10, 10, 10, 255});
+    b.texels(1, 1) = raster::Rgba8{200, 0, 0, 255};  // off the old sample grid
+    EXPECT_NE(b.version, first_version);
+    cache.get(b, raster::TexelEncoding::Linear);
+    EXPECT_EQ(cache.builds(), 2u) << (b.texels.data() == first_address ? "same address reused" : "new address");
 }
 
 TEST(TexturePipeline, EveryShadingSamplesTheTexture) {
