@@ -20,9 +20,9 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -45,8 +45,9 @@ static CameraSettings orbit_step(CameraSettings camera, float degrees) {
 
 namespace {
 
-// Frames done, frames per second and the time left, on stderr, for runs expected to take over a second (judged after
-// the first frame): one line that updates in place on a terminal, else a line at every tenth of the run.
+// Frames done, frames per second and the time left, on stderr, once a run has taken a second: one line that updates in
+// place on a terminal, else a line at every tenth of the run. A frame is done when it is rendered and queued for the
+// writer, whose queue is short, so the rate is the writer's when encoding is the slower part.
 class Progress {
 public:
     Progress(int total, bool enabled) : total_(total), enabled_(enabled), tty_(::isatty(STDERR_FILENO) == 1) {}
@@ -54,8 +55,7 @@ public:
     void frame_done(int done) {
         if (!enabled_ || total_ < 2) return;
         const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-        if (done == 1) enabled_ = seconds * total_ > 1.0;
-        if (!enabled_) return;
+        if (seconds < 1.0) return;
         const int tenth = done * 10 / total_;
         if (!tty_ && tenth == last_tenth_) return;
         last_tenth_ = tenth;

@@ -41,17 +41,18 @@ set +e; "$rendu" --frame-range 0:1 2> "$d/err"; rc=$?; set -e
 set +e; "$rendu" --frames 50 --size $size --out - -q 2> "$d/err" | head -c 10 > /dev/null; rc=${PIPESTATUS[0]}; set -e
 [ $rc -eq 1 ] && grep -q "cannot write frame" "$d/err" || fail "a closed pipe gave exit $rc and: $(cat "$d/err")"
 
-# Progress, on a run long enough to show it (stderr is a file here: a line at every tenth).
+# Progress, on a run long enough to show it (over a second; stderr is a file here: a line at every tenth).
 start=$(date +%s%N)
-"$rendu" --frames 20 --size 1600x1200 --out "$d/long" 2> "$d/progress"
+"$rendu" --frames 10 --size 1600x1200 --compression small --out "$d/long" 2> "$d/progress"
 ms=$(( ($(date +%s%N) - start) / 1000000 ))
 if [ $ms -lt 1500 ]; then
-  echo "note: 20 frames took $ms ms here, too short to expect progress lines; not checked"
+  echo "note: 10 frames took $ms ms here, too short to expect progress lines; not checked"
 else
-  grep -Eq '^rendu: frame 20/20 \(100%\), [0-9.]+ fps, ETA 0\.0 s$' "$d/progress" || fail "no final progress line in: $(cat "$d/progress")"
+  grep -Eq '^rendu: frame 10/10 \(100%\), [0-9.]+ fps, ETA 0\.0 s$' "$d/progress" || fail "no final progress line in: $(cat "$d/progress")"
   lines=$(grep -c '^rendu: frame' "$d/progress")
-  [ "$lines" -ge 2 ] && [ "$lines" -le 10 ] || fail "$lines progress lines, expected one per tenth of the run"
+  [ "$lines" -le 10 ] || fail "$lines progress lines, expected at most one per tenth of the run"
+  ! grep -q '^rendu: frame 1/10 ' "$d/progress" || fail "a progress line before the first second: $(head -1 "$d/progress")"
 fi
-"$rendu" --frames 20 --size 1600x1200 --out "$d/long" -q 2> "$d/quiet"
+"$rendu" --frames 10 --size 1600x1200 --compression small --out "$d/long" -q 2> "$d/quiet"
 [ ! -s "$d/quiet" ] || fail "-q still printed: $(cat "$d/quiet")"
 echo "frame ranges, the P6 stream, range errors and progress: all as expected"
