@@ -12,6 +12,7 @@
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
+#include "shaders_cpu/textured.h"
 #include "shaders_cpu/unlit.h"
 
 #include <benchmark/benchmark.h>
@@ -52,6 +53,19 @@ const SphereScene& sphere_scene() {
     return scene;
 }
 
+// A 256 x 256 checker of 8 x 8 texels with its mip chain, for the textured shaders: the sphere's uvs repeat it
+// 4 x 2 times, so the far side minifies and trilinear blends two levels.
+const raster::Texture2D& checker_texture() {
+    static const raster::Texture2D texture = [] {
+        raster::Image<raster::Rgba8> image(256, 256);
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x)
+                image(x, y) = ((x / 8 + y / 8) % 2) ? raster::Rgba8{230, 220, 200, 255} : raster::Rgba8{40, 60, 90, 255};
+        return raster::Texture2D(image);
+    }();
+    return texture;
+}
+
 template <class S>
 S make_shader(const app::Mesh& mesh, const Resolution& r) {
     S s;
@@ -61,6 +75,10 @@ S make_shader(const app::Mesh& mesh, const Resolution& r) {
     s.transforms = shaders::Transforms::make(view, projection);
     s.base_color = {0.85f, 0.25f, 0.2f};
     if constexpr (requires { s.distance; }) s.distance = shaders::DepthShader::ndc_z();  // the handout's z-buffer view
+    if constexpr (requires { s.binding; }) {
+        s.binding.texture = &checker_texture();
+        s.binding.uv_matrix = glm::mat2(4.0f, 0.0f, 0.0f, 2.0f);
+    }
     return s;  // lighting: the defaults, a white headlight
 }
 
@@ -226,6 +244,11 @@ int main(int argc, char** argv) {
     register_draw<PhongShader<Albedo::Uniform, Specular::Phong>>("phong", false);
     register_draw<PhongShader<Albedo::VertexColor, Specular::Phong>>("phong_vertex_color", true);
     register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
+    using raster::TextureFilter;
+    register_draw<TexturedUnlitShader<Albedo::Uniform, TextureFilter::Nearest>>("textured_unlit_nearest", false);
+    register_draw<TexturedGouraudShader<TextureFilter::Bilinear>>("textured_gouraud_bilinear", false);
+    register_draw<TexturedPhongShader<Albedo::Uniform, Specular::Phong, TextureFilter::Bilinear>>("textured_phong_bilinear", false);
+    register_draw<TexturedPhongShader<Albedo::Uniform, Specular::Phong, TextureFilter::Trilinear>>("textured_phong_trilinear", false);
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
     // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.

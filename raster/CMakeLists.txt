@@ -5,6 +5,7 @@ add_library(raster
   drawer.cpp
   lines_points.cpp
   texture.cpp
+  texture_lanes.cpp
   isa.cpp
   framebuffer.cpp
   parallel.cpp

@@ -265,15 +265,32 @@ struct TileFill : CoarseDepthWalk {
         const auto& s = item->tri;
         const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
         std::array<Float8, N> f;
+        Float8 w = Float8{} + 1.0f;
         if constexpr (kPerspective && N > 0) {
-            const Float8 w = 1.0f / s.inv_w.at(ox, oy);
+            w = 1.0f / s.inv_w.at(ox, oy);
             for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
         } else {
             for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
         }
-        typename S::template VaryingsOf<Float8> v;
+        LaneVaryings<S> v;
         if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
-        const Int8 words = to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{z, s.front_facing}, item->face));
+        const FragmentOf<Float8> fragment{z, s.front_facing};
+        WideVec3<Float8> c;
+        if constexpr (WantsDerivatives<S>) {
+            // varying_derivatives, lane by lane.
+            std::array<Float8, N> dx, dy;
+            for (int k = 0; k < N; ++k) {
+                dx[k] = kPerspective ? (s.v[k].dx - f[k] * s.inv_w.dx) * w : Float8{} + s.v[k].dx;
+                dy[k] = kPerspective ? (s.v[k].dy - f[k] * s.inv_w.dy) * w : Float8{} + s.v[k].dy;
+            }
+            Derivatives<LaneVaryings<S>> d;
+            std::memcpy(&d.ddx, dx.data(), sizeof d.ddx);
+            std::memcpy(&d.ddy, dy.data(), sizeof d.ddy);
+            c = shade_lanes(shader, v, fragment, item->face, &d);
+        } else {
+            c = shade_lanes(shader, v, fragment, item->face);
+        }
+        const Int8 words = to_rgba8_words(c);
         const bool one_row = count == kLanes && sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu;
         if (one_row) {  // 8 pixels side by side: two wide stores
             std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
@@ -286,7 +303,7 @@ struct TileFill : CoarseDepthWalk {
         }
     }
 
-    // The fragment stage on one pixel, for shaders without lanes (textures, overdraw).
+    // The fragment stage on one pixel, for shaders without lanes (overdraw).
     void shade_one(int x, int y, float z) {
         const auto& s = item->tri;
         const float ox = static_cast<float>(x - s.bounds.x0), oy = static_cast<float>(y - s.bounds.y0);

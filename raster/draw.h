@@ -187,6 +187,12 @@ template <class Job>
 __attribute__((flatten, target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
     job.run(t);
 }
+// The other variants (the scanline rasterizer, depth off, affine varyings: the handout's teaching paths) are left to
+// the compiler's own inlining. Flattening them as well made the build of the textured shaders three times longer.
+template <class Job>
+void run_tile_plain(const Job& job, int t) {
+    job.run(t);
+}
 
 // One draw in three stages, each a list of independent tasks: vertices, then the front end and binning, then the
 // tiles. A stage may start once every task of the stage before it is done; draw() runs one draw's stages, a batch
@@ -219,8 +225,8 @@ public:
         outputs_ = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count_));
         bins_ = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count_));
         tile_fragments_ = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid_.count()));
-        // Only a shader with a lane form gains enough from the AVX2 copy to be worth compiling it twice.
-        if constexpr (LaneShader<S>) {
+        // The AVX2 copy is compiled only where it pays for its build time: a shader with a lane form on the hot path.
+        if constexpr (LaneShader<S> && kHotPath) {
             if (active_isa() == Isa::Avx2) run_tile_ = &run_tile_avx2<Tiles>;
         }
     }
@@ -285,7 +291,13 @@ private:
     ChunkOutput<Item>* outputs_ = nullptr;
     TileBins* bins_ = nullptr;
     unsigned long long* tile_fragments_ = nullptr;
-    void (*run_tile_)(const Tiles&, int) = &run_tile_baseline<Tiles>;
+    // The halfspace rasterizer with depth and perspective-correct varyings: what every frame but a teaching view draws.
+    static constexpr bool kHotPath = R == Rasterizer::Halfspace && kDepth && kPerspective;
+    static constexpr auto default_run_tile() {
+        if constexpr (kHotPath) return &run_tile_baseline<Tiles>;
+        else return &run_tile_plain<Tiles>;
+    }
+    void (*run_tile_)(const Tiles&, int) = default_run_tile();
 };
 
 // Picks the DrawJob instantiation for the draw's runtime state and hands it to f.

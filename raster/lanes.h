@@ -34,7 +34,23 @@ inline unsigned sign_bits(Int8 v) {
 #endif
 }
 
+// Lane-wise choice: where mask is all ones, a; elsewhere b. Comparisons make such masks.
+inline Float8 select(Int8 mask, Float8 a, Float8 b) { return mask ? a : b; }
+inline Int8 select(Int8 mask, Int8 a, Int8 b) { return mask ? a : b; }
+
 inline Float8 to_float8(Int8 v) { return __builtin_convertvector(v, Float8); }
+// Towards zero, as static_cast<int> (lanes outside the int range are undefined, as there).
+inline Int8 to_int8(Float8 v) { return __builtin_convertvector(v, Int8); }
+
+inline Float8 abs(Float8 v) { return reinterpret_cast<Float8>(reinterpret_cast<Int8>(v) & 0x7fffffff); }
+
+// std::floor lane by lane, signed zeros, NaN and infinities included. Below 2^23 in magnitude a float has a fraction:
+// truncate, then step down where that went up; from 2^23 on every float is an integer.
+inline Float8 floor(Float8 v) {
+    const Float8 t = to_float8(to_int8(select(abs(v) < 8388608.0f, v, Float8{})));
+    const Float8 down = select(t > v, t - 1.0f, t);
+    return select(abs(v) < 8388608.0f, select(v == 0.0f, v, down), v);
+}
 
 inline Float8 load8(const float* p) {
     Float8 v;
@@ -52,8 +68,6 @@ inline Float8 load_partial8(const float* p, int count, float fill) {
 // Lanes [0, count) of an 8-bit mask.
 inline unsigned first_lanes(int count) { return count >= kLanes ? 0xffu : (1u << count) - 1u; }
 
-// Lane-wise choice: where mask is all ones, a; elsewhere b. Comparisons make such masks.
-inline Float8 select(Int8 mask, Float8 a, Float8 b) { return mask ? a : b; }
 
 // IEEE square root, correctly rounded, as std::sqrt is.
 inline Float8 sqrt(Float8 v) {

@@ -69,7 +69,7 @@ concept WantsDerivatives = requires { requires S::kNeedsDerivatives; };
 // The fragment stage over lanes: a shader that declares its varyings over a lane type F,
 //   template <class F> using VaryingsOf = ...;    VaryingsOf<float> is Varyings; VaryingsOf<Float8> the same fields in
 //                                                  lanes, so its floats are Varyings' floats, 8 at a time
-//   template <class F> Vec3<F> shade(const VaryingsOf<F>&, const FragmentOf<F>&[, const Face&]) const;
+//   template <class F> Vec3<F> shade(const VaryingsOf<F>&, const FragmentOf<F>&[, const Face&][, const Derivatives&]) const;
 // is run on 8 fragments at once by the pipeline, from the very source its scalar fragment() runs.
 template <class F>
 struct FragmentOf {
@@ -78,16 +78,20 @@ struct FragmentOf {
 };
 
 template <class S>
-concept LaneShader = requires { typename S::template VaryingsOf<Float8>; } && !WantsDerivatives<S> &&
-                     (color_write_of<S>() == ColorWrite::Replace) &&
+concept LaneShader = requires { typename S::template VaryingsOf<Float8>; } && (color_write_of<S>() == ColorWrite::Replace) &&
                      (kFloatCount<typename S::Varyings> == 0 ? std::is_empty_v<typename S::template VaryingsOf<Float8>>
                                                              : sizeof(typename S::template VaryingsOf<Float8>) ==
                                                                    kFloatCount<typename S::Varyings> * sizeof(Float8));
 
 template <LaneShader S>
-WideVec3<Float8> shade_lanes(const S& s, const typename S::template VaryingsOf<Float8>& v, const FragmentOf<Float8>& f,
-                             const typename FaceOf<S>::type& face) {
-    if constexpr (HasFace<S>) return s.template shade<Float8>(v, f, face);
+using LaneVaryings = typename S::template VaryingsOf<Float8>;
+
+template <LaneShader S>
+WideVec3<Float8> shade_lanes(const S& s, const LaneVaryings<S>& v, const FragmentOf<Float8>& f, const typename FaceOf<S>::type& face,
+                             const Derivatives<LaneVaryings<S>>* derivatives = nullptr) {
+    if constexpr (HasFace<S> && WantsDerivatives<S>) return s.template shade<Float8>(v, f, face, *derivatives);
+    else if constexpr (HasFace<S>) return s.template shade<Float8>(v, f, face);
+    else if constexpr (WantsDerivatives<S>) return s.template shade<Float8>(v, f, *derivatives);
     else return s.template shade<Float8>(v, f);
 }
 

@@ -6,6 +6,8 @@
 
 #include "raster/color.h"
 #include "raster/image.h"
+#include "raster/lanes.h"
+#include "raster/vec3.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -67,6 +69,13 @@ public:
         else if constexpr (F == TextureFilter::Bilinear) return bilinear(levels_.front(), uv, sampler);
         else return trilinear(uv, lod_from_derivatives(duv_dx, duv_dy), sampler);
     }
+    // The same on 8 lanes of coordinates, for the 8-lane fragment stage: each lane gets the bits that sample_as gives
+    // it alone (tests/pipeline/test_lanes.cpp). Colour only: no shader reads a texel's alpha. Out of line
+    // (texture_lanes.cpp, built for baseline and for AVX2): inlined, it made every textured draw variant's tile
+    // function several times larger, and the build of the textured shaders 6 times longer.
+    template <TextureFilter F>
+    WideVec3<Float8> sample_as(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
+                               const Sampler& sampler) const;
 
 private:
     struct Level {
@@ -78,6 +87,23 @@ private:
     glm::vec4 nearest(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
     glm::vec4 bilinear(const Level& level, glm::vec2 uv, const Sampler& sampler) const;
     glm::vec4 trilinear(glm::vec2 uv, float lod, const Sampler& sampler) const;  // not empty
+
+    // The lane forms of the above, operation for operation (texture_lanes.cpp).
+    struct LevelLanes {
+        Int8 width, height, offset;
+    };
+    LevelLanes level_lanes(Int8 index) const;
+    WideVec3<Float8> fetch_lanes(Int8 texel_index) const;
+    WideVec3<Float8> nearest_lanes(const LevelLanes& level, const WideVec2<Float8>& uv, const Sampler& sampler) const;
+    WideVec3<Float8> bilinear_lanes(const LevelLanes& level, const WideVec2<Float8>& uv, const Sampler& sampler) const;
+    WideVec3<Float8> trilinear_lanes(const WideVec2<Float8>& uv, Float8 lod, const Sampler& sampler) const;
+    Float8 lod_lanes(const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy) const;
+    template <TextureFilter F>
+    WideVec3<Float8> lanes_of(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
+                              const Sampler& sampler) const;
+    template <TextureFilter F>
+    WideVec3<Float8> lanes_avx2(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
+                                const Sampler& sampler) const;
 
     std::vector<Rgba8> texels_;
     std::vector<Level> levels_;

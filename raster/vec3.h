@@ -5,6 +5,7 @@
 #include "raster/lanes.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -35,6 +36,18 @@ struct WideVec3 {
 
 template <class F>
 using Vec3 = std::conditional_t<std::is_same_v<F, float>, glm::vec3, WideVec3<F>>;
+
+// Texture coordinates over lanes: only stored and read lane by lane, so no arithmetic of its own. The constructors
+// keep it trivial and let `{}` zero it (GCC rejects that for an aggregate of vector-typed members).
+template <class F>
+struct WideVec2 {
+    F x, y;
+    WideVec2() = default;
+    WideVec2(F a, F b) : x(a), y(b) {}
+};
+
+template <class F>
+using Vec2 = std::conditional_t<std::is_same_v<F, float>, glm::vec2, WideVec2<F>>;
 
 // glm's dot and normalize, in glm's order of operations.
 inline float dot(const glm::vec3& a, const glm::vec3& b) { return glm::dot(a, b); }

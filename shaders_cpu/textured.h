@@ -11,7 +11,11 @@
 #include <glm/mat2x2.hpp>
 #include <glm/vec2.hpp>
 
+#include <type_traits>
+
 namespace shaders {
+
+using raster::Vec2;
 
 template <Albedo A>
 inline constexpr bool kVertexColored = A == Albedo::VertexColor || A == Albedo::TextureVertexColor;
@@ -25,10 +29,12 @@ struct TextureBinding {
     glm::vec2 uv_offset{0.0f};
 
     glm::vec2 transform(glm::vec2 uv) const { return uv_offset + uv_matrix * uv; }
-    template <raster::TextureFilter F>
-    glm::vec3 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const {
-        if (texture == nullptr) return glm::vec3(1.0f);
-        return glm::vec3(texture->sample_as<F>(uv, duv_dx, duv_dy, sampler));
+    // One fragment (L = float) or 8 (L = Float8), the same bits per lane.
+    template <raster::TextureFilter F, class L>
+    Vec3<L> sample(const Vec2<L>& uv, const Vec2<L>& duv_dx, const Vec2<L>& duv_dy) const {
+        if (texture == nullptr) return Vec3<L>(1.0f);
+        if constexpr (std::is_same_v<L, float>) return glm::vec3(texture->sample_as<F>(uv, duv_dx, duv_dy, sampler));
+        else return texture->sample_as<F>(uv, duv_dx, duv_dy, sampler);
     }
 };
 
@@ -40,7 +46,8 @@ struct TexturedShaderBase : MeshShaderBase {
 
 // Each textured shader takes the filter F as a type parameter: only trilinear asks the pipeline for derivatives (a
 // shader that samples nearest or bilinear pays for none), and no fragment branches on the filter. Without
-// derivatives the pipeline calls fragment() without its last argument: the shaders below default it to zero.
+// derivatives the pipeline calls shade() without its last argument: the shaders below default it to zero. Each is
+// written once over a lane type L, as the untextured shaders are; the texture is sampled 8 lanes at a time too.
 template <raster::TextureFilter F>
 inline constexpr bool kFilterNeedsDerivatives = F == raster::TextureFilter::Trilinear;
 
@@ -48,18 +55,23 @@ inline constexpr bool kFilterNeedsDerivatives = F == raster::TextureFilter::Tril
 template <Albedo A, raster::TextureFilter F>
 struct TexturedUnlitShader : TexturedShaderBase {
     static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
-    struct Plain { glm::vec2 uv; };
-    struct Colored { glm::vec2 uv; glm::vec3 color; };
-    using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
+    template <class L> struct Plain { Vec2<L> uv; };
+    template <class L> struct Colored { Vec2<L> uv; Vec3<L> color; };
+    template <class L> using VaryingsOf = std::conditional_t<kVertexColored<A>, Colored<L>, Plain<L>>;
+    using Varyings = VaryingsOf<float>;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         if constexpr (kVertexColored<A>) return {pos_clip(pos_view(i)), {uv(i), albedo<A>(i)}};
         else return {pos_clip(pos_view(i)), {uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
-        const glm::vec3 t = binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv);
+    template <class L>
+    Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
+        const Vec3<L> t = binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) return t * in.color;
-        else return t * base_color;
+        else return t * Vec3<L>(base_color);
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
+        return shade<float>(in, {f.depth, f.front_facing}, d);
     }
 };
 
@@ -69,7 +81,8 @@ struct TexturedUnlitShader : TexturedShaderBase {
 template <raster::TextureFilter F>
 struct TexturedGouraudShader : TexturedShaderBase {
     static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
-    struct Varyings { glm::vec3 albedo_scale, specular; glm::vec2 uv; };
+    template <class L> struct VaryingsOf { Vec3<L> albedo_scale, specular; Vec2<L> uv; };
+    using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
     bool vertex_colors = false;
 
@@ -79,8 +92,12 @@ struct TexturedGouraudShader : TexturedShaderBase {
         const glm::vec3 a = vertex_colors ? albedo<Albedo::VertexColor>(i) : base_color;
         return {pos_clip(p), {l.albedo_scale * a, l.specular, uv(i)}};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const raster::Derivatives<Varyings>& d = {}) const {
-        return in.albedo_scale * binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+    template <class L>
+    Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
+        return in.albedo_scale * binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
+        return shade<float>(in, {f.depth, f.front_facing}, d);
     }
 };
 
@@ -88,7 +105,8 @@ struct TexturedGouraudShader : TexturedShaderBase {
 template <raster::TextureFilter F>
 struct TexturedFlatShader : TexturedShaderBase {
     static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
-    struct Varyings { glm::vec2 uv; };
+    template <class L> struct VaryingsOf { Vec2<L> uv; };
+    using Varyings = VaryingsOf<float>;
     struct Face { glm::vec3 albedo_scale, specular; };
     LightingUniforms lighting;
     bool vertex_colors = false;
@@ -103,9 +121,13 @@ struct TexturedFlatShader : TexturedShaderBase {
         const SplitLighting l = phong_split(n, (p0 + p1 + p2) / 3.0f, lighting);
         return {l.albedo_scale * albedo_mean, l.specular};
     }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&, const Face& face,
-                       const raster::Derivatives<Varyings>& d = {}) const {
-        return face.albedo_scale * binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv) + face.specular;
+    template <class L>
+    Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const Face& face,
+                  const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
+        return Vec3<L>(face.albedo_scale) * binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv) + Vec3<L>(face.specular);
+    }
+    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const Face& face, const raster::Derivatives<Varyings>& d = {}) const {
+        return shade<float>(in, {f.depth, f.front_facing}, face, d);
     }
 };
 
@@ -113,9 +135,10 @@ struct TexturedFlatShader : TexturedShaderBase {
 template <Albedo A, Specular M, raster::TextureFilter F>
 struct TexturedPhongShader : TexturedShaderBase {
     static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
-    struct Plain { glm::vec3 normal_view, pos_view; glm::vec2 uv; };
-    struct Colored { glm::vec3 normal_view, pos_view; glm::vec2 uv; glm::vec3 color; };
-    using Varyings = std::conditional_t<kVertexColored<A>, Colored, Plain>;
+    template <class L> struct Plain { Vec3<L> normal_view, pos_view; Vec2<L> uv; };
+    template <class L> struct Colored { Vec3<L> normal_view, pos_view; Vec2<L> uv; Vec3<L> color; };
+    template <class L> using VaryingsOf = std::conditional_t<kVertexColored<A>, Colored<L>, Plain<L>>;
+    using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
@@ -123,12 +146,16 @@ struct TexturedPhongShader : TexturedShaderBase {
         if constexpr (kVertexColored<A>) return {pos_clip(p), {normal_view(i), p, uv(i), albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p, uv(i)}};
     }
+    template <class L>
+    Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>& f, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
+        const Vec3<L> n = facing(safe_normalize(in.normal_view), f.front_facing);
+        Vec3<L> color = binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv);
+        if constexpr (kVertexColored<A>) color = color * in.color;
+        else color = color * Vec3<L>(base_color);
+        return lit<M, L>(n, in.pos_view, color, lighting);
+    }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
-        const glm::vec3 n = facing(safe_normalize(in.normal_view), f.front_facing);
-        glm::vec3 color = binding.sample<F>(in.uv, d.ddx.uv, d.ddy.uv);
-        if constexpr (kVertexColored<A>) color *= in.color;
-        else color *= base_color;
-        return lit<M>(n, in.pos_view, color, lighting);
+        return shade<float>(in, {f.depth, f.front_facing}, d);
     }
 };
 

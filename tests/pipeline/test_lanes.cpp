@@ -4,6 +4,7 @@
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
+#include "shaders_cpu/textured.h"
 #include "shaders_cpu/unlit.h"
 #include "raster/color.h"
 
@@ -73,34 +74,60 @@ TEST(Lanes, SpecularPowerAndNormalisationAsScalar) {
     }
 }
 
-// Random varyings in every lane, then each lane's colour from shade<Float8> against fragment() on that lane.
+// Lane l of the result holds the floats of block[l]: scalar blocks side by side become one block of lanes.
+template <class Wide, class V>
+Wide to_lanes(const std::array<V, kLanes>& block) {
+    constexpr int N = raster::kFloatCount<V>;
+    Wide wide{};
+    if constexpr (N > 0) {
+        std::array<Float8, N> f;
+        for (int l = 0; l < kLanes; ++l) {
+            const auto fl = raster::to_floats(block[l]);
+            for (int k = 0; k < N; ++k) f[k][l] = fl[k];
+        }
+        static_assert(sizeof wide == sizeof f);
+        std::memcpy(&wide, f.data(), sizeof wide);
+    }
+    return wide;
+}
+
+// A derivative from 1e-5 to 10 per pixel, either sign: magnification to far minification.
+float random_derivative(std::mt19937& rng) {
+    const float magnitude = std::pow(10.0f, std::uniform_real_distribution<float>(-5.0f, 1.0f)(rng));
+    return rng() % 2 ? magnitude : -magnitude;
+}
+
+// Random varyings in every lane, then each lane's colour from shade<Float8> against fragment() on that lane; random
+// derivatives too, for a shader that asks for them.
 template <class S, class Make>
 void expect_lanes_match_scalar(const S& shader, Make&& make_lane, const typename raster::FaceOf<S>::type& face = {}) {
     using V = typename S::Varyings;
+    using Wide = raster::LaneVaryings<S>;
     constexpr int N = raster::kFloatCount<V>;
     std::mt19937 rng(3);
     for (int n = 0; n < 500; ++n) {
-        std::array<V, kLanes> lane;
+        std::array<V, kLanes> lane, ddx, ddy;
         std::array<float, kLanes> depth;
         for (int l = 0; l < kLanes; ++l) {
-            lane[l] = make_lane(rng);
+            lane[l] = std::bit_cast<V>(make_lane(rng));  // the same fields, maybe another shader's type
             depth[l] = std::uniform_real_distribution<float>(0.0f, 1.0f)(rng);
+            std::array<float, N> dx, dy;
+            for (int k = 0; k < N; ++k) {
+                dx[k] = random_derivative(rng);
+                dy[k] = random_derivative(rng);
+            }
+            ddx[l] = raster::from_floats<V>(dx);
+            ddy[l] = raster::from_floats<V>(dy);
         }
         const bool front = n % 3 != 0;
-        typename S::template VaryingsOf<Float8> wide{};
-        if constexpr (N > 0) {
-            std::array<Float8, N> f;
-            for (int l = 0; l < kLanes; ++l) {
-                const auto fl = raster::to_floats(lane[l]);
-                for (int k = 0; k < N; ++k) f[k][l] = fl[k];
-            }
-            std::memcpy(&wide, f.data(), sizeof wide);
-        }
+        const Wide wide = to_lanes<Wide>(lane);
+        const raster::Derivatives<Wide> wide_d{to_lanes<Wide>(ddx), to_lanes<Wide>(ddy)};
         Float8 z;
         std::memcpy(&z, depth.data(), sizeof z);
-        const raster::WideVec3<Float8> c = raster::shade_lanes(shader, wide, raster::FragmentOf<Float8>{z, front}, face);
+        const raster::WideVec3<Float8> c = raster::shade_lanes(shader, wide, raster::FragmentOf<Float8>{z, front}, face, &wide_d);
         for (int l = 0; l < kLanes; ++l) {
-            const glm::vec3 want = raster::shade_fragment(shader, lane[l], raster::FragmentInput{0, 0, depth[l], front}, face);
+            const raster::Derivatives<V> d{ddx[l], ddy[l]};
+            const glm::vec3 want = raster::shade_fragment(shader, lane[l], raster::FragmentInput{0, 0, depth[l], front}, face, &d);
             ASSERT_EQ(bits(c.x[l]), bits(want.x)) << "lane " << l;
             ASSERT_EQ(bits(c.y[l]), bits(want.y)) << "lane " << l;
             ASSERT_EQ(bits(c.z[l]), bits(want.z)) << "lane " << l;
@@ -159,6 +186,143 @@ TEST(Lanes, EveryLaneShaderGivesTheScalarBits) {
     expect_lanes_match_scalar(depth, [](std::mt19937&) { return DepthShader::Varyings{}; });
     expect_lanes_match_scalar(FlatShader<Albedo::Uniform>{}, [](std::mt19937&) { return FlatShader<Albedo::Uniform>::Varyings{}; },
                               FlatShader<Albedo::Uniform>::Face{{0.1f, 0.7f, 0.3f}});
+}
+
+// Coordinates that stress the wrap and the floor: integers and halves on texel edges, far repeats, signed zeros,
+// tiny and huge values, NaN and infinities.
+float random_coordinate(std::mt19937& rng) {
+    switch (rng() % 8) {
+        case 0: return static_cast<float>(static_cast<int>(rng() % 9) - 4) * 0.5f;
+        case 1: return std::uniform_real_distribution<float>(-1e6f, 1e6f)(rng);
+        case 2: {
+            const float special[] = {0.0f, -0.0f, 1e-30f, -1e-30f, 1.0f - 1e-7f, -1e-8f, std::nanf(""),
+                                     std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(), 8388608.5f};
+            return special[rng() % std::size(special)];
+        }
+        default: return std::uniform_real_distribution<float>(-3.0f, 3.0f)(rng);
+    }
+}
+
+TEST(Lanes, FloorAsStd) {
+    std::mt19937 rng(4);
+    for (int n = 0; n < 20000; ++n) {
+        Float8 v;
+        for (int l = 0; l < kLanes; ++l) v[l] = n % 2 ? random_coordinate(rng) : std::uniform_real_distribution<float>(-2e7f, 2e7f)(rng);
+        const Float8 f = raster::floor(v);
+        for (int l = 0; l < kLanes; ++l) ASSERT_EQ(bits(f[l]), bits(std::floor(v[l]))) << v[l];
+    }
+}
+
+// An odd-sized texture of random texels, each wrap mode on each axis, both encodings, with and without mips, a single
+// texel too: every lane of the 8-lane sampler against the scalar one.
+TEST(Lanes, TextureSamplingAsScalar) {
+    std::mt19937 rng(5);
+    using raster::TextureFilter;
+    using raster::TextureWrap;
+    const auto make = [&](int w, int h) {
+        raster::Image<raster::Rgba8> image(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                image(x, y) = {static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), 255};
+        return image;
+    };
+    const raster::Image<raster::Rgba8> odd = make(37, 20), one = make(1, 1);
+    const raster::Texture2D textures[] = {raster::Texture2D(odd), raster::Texture2D(odd, raster::TexelEncoding::Srgb),
+                                          raster::Texture2D(odd, raster::TexelEncoding::Linear, false), raster::Texture2D(one)};
+    const TextureWrap wraps[] = {TextureWrap::Repeat, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge};
+    int lanes_checked = 0;
+    const auto check = [&]<TextureFilter F>(const raster::Texture2D& texture, const raster::Sampler& sampler) {
+        for (int n = 0; n < 300; ++n) {
+            raster::WideVec2<Float8> uv, dx, dy;
+            for (int l = 0; l < kLanes; ++l) {
+                uv.x[l] = random_coordinate(rng);
+                uv.y[l] = random_coordinate(rng);
+                dx.x[l] = random_derivative(rng) * 0.1f;
+                dx.y[l] = random_derivative(rng) * 0.1f;
+                dy.x[l] = n % 7 == 0 ? 0.0f : random_derivative(rng) * 0.1f;
+                dy.y[l] = random_derivative(rng) * 0.1f;
+            }
+            const raster::WideVec3<Float8> c = texture.sample_as<F>(uv, dx, dy, sampler);
+            for (int l = 0; l < kLanes; ++l) {
+                const glm::vec4 want = texture.sample_as<F>({uv.x[l], uv.y[l]}, {dx.x[l], dx.y[l]}, {dy.x[l], dy.y[l]}, sampler);
+                ASSERT_EQ(bits(c.x[l]), bits(want.x)) << "uv " << uv.x[l] << ", " << uv.y[l];
+                ASSERT_EQ(bits(c.y[l]), bits(want.y)) << "uv " << uv.x[l] << ", " << uv.y[l];
+                ASSERT_EQ(bits(c.z[l]), bits(want.z)) << "uv " << uv.x[l] << ", " << uv.y[l];
+                ++lanes_checked;
+            }
+        }
+    };
+    for (const raster::Texture2D& texture : textures)
+        for (const TextureWrap s : wraps)
+            for (const TextureWrap t : wraps) {
+                const raster::Sampler sampler{TextureFilter::Bilinear, s, t};
+                check.operator()<TextureFilter::Nearest>(texture, sampler);
+                check.operator()<TextureFilter::Bilinear>(texture, sampler);
+                check.operator()<TextureFilter::Trilinear>(texture, sampler);
+            }
+    EXPECT_EQ(lanes_checked, 4 * 9 * 3 * 300 * kLanes);
+}
+
+template <raster::TextureFilter F>
+using PhongVertexColor = shaders::TexturedPhongShader<shaders::Albedo::TextureVertexColor, shaders::Specular::Phong, F>;
+template <raster::TextureFilter F>
+using BlinnTexture = shaders::TexturedPhongShader<shaders::Albedo::Texture, shaders::Specular::Blinn, F>;
+template <raster::TextureFilter F>
+using UnlitVertexColor = shaders::TexturedUnlitShader<shaders::Albedo::TextureVertexColor, F>;
+template <raster::TextureFilter F>
+using UnlitTexture = shaders::TexturedUnlitShader<shaders::Albedo::Texture, F>;
+
+TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
+    using namespace shaders;
+    using raster::TextureFilter;
+    raster::Image<raster::Rgba8> image(64, 48);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x)
+            image(x, y) = {static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 5), static_cast<std::uint8_t>((x ^ y) * 3), 255};
+    const raster::Texture2D texture(image, raster::TexelEncoding::Srgb);
+    LightingUniforms lighting;
+    lighting.light.position_view = {1.0f, 2.0f, 0.5f};
+    lighting.material.shininess = 16.0f;
+    const auto bind = [&](auto& shader) {
+        shader.binding.texture = &texture;
+        shader.binding.sampler.wrap_t = raster::TextureWrap::MirroredRepeat;
+        shader.base_color = {0.9f, 0.8f, 0.7f};
+        if constexpr (requires { shader.lighting; }) shader.lighting = lighting;
+    };
+    const auto uv = [](std::mt19937& rng) { return glm::vec2(random_coordinate(rng), random_coordinate(rng)); };
+    const auto for_each_filter = [&]<template <TextureFilter> class Shader>(auto&& make_lane, auto&&... face) {
+        const auto one = [&]<TextureFilter F>() {
+            Shader<F> shader;
+            bind(shader);
+            shader.two_sided = true;
+            expect_lanes_match_scalar(shader, make_lane, std::bit_cast<typename raster::FaceOf<Shader<F>>::type>(face)...);
+        };
+        one.template operator()<TextureFilter::Nearest>();
+        one.template operator()<TextureFilter::Bilinear>();
+        one.template operator()<TextureFilter::Trilinear>();
+    };
+    static_assert(raster::LaneShader<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>);
+    static_assert(raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>);
+    static_assert(!raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Bilinear>>);
+
+    for_each_filter.operator()<TexturedGouraudShader>([&](std::mt19937& rng) {
+        return typename TexturedGouraudShader<TextureFilter::Nearest>::Varyings{random_vec3(rng, 0.0f, 1.2f), random_vec3(rng, 0.0f, 0.5f), uv(rng)};
+    });
+    for_each_filter.operator()<TexturedFlatShader>([&](std::mt19937& rng) { return TexturedFlatShader<TextureFilter::Nearest>::Varyings{uv(rng)}; },
+                                                   TexturedFlatShader<TextureFilter::Nearest>::Face{{0.7f, 0.6f, 0.5f}, {0.1f, 0.1f, 0.1f}});
+    auto phong_lane = [&](std::mt19937& rng) {
+        return typename TexturedPhongShader<Albedo::TextureVertexColor, Specular::Phong, TextureFilter::Nearest>::Varyings{
+            random_vec3(rng, -1.0f, 1.0f), random_vec3(rng, -2.0f, 2.0f) - glm::vec3(0.0f, 0.0f, 3.0f), uv(rng), random_vec3(rng, 0.0f, 1.0f)};
+    };
+    for_each_filter.operator()<PhongVertexColor>(phong_lane);
+    for_each_filter.operator()<BlinnTexture>([&](std::mt19937& rng) {
+        const auto p = phong_lane(rng);
+        return typename BlinnTexture<TextureFilter::Nearest>::Varyings{p.normal_view, p.pos_view, p.uv};
+    });
+    for_each_filter.operator()<UnlitVertexColor>([&](std::mt19937& rng) {
+        return typename UnlitVertexColor<TextureFilter::Nearest>::Varyings{uv(rng), random_vec3(rng, 0.0f, 1.0f)};
+    });
+    for_each_filter.operator()<UnlitTexture>([&](std::mt19937& rng) { return typename UnlitTexture<TextureFilter::Nearest>::Varyings{uv(rng)}; });
 }
 
 }  // namespace

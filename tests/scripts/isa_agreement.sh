@@ -13,6 +13,8 @@ for s in unlit flat gouraud phong blinn; do cases+=("--shading $s" "--shading $s
 for v in wireframe shaded+wireframe depth normals overdraw; do cases+=("--view $v"); done
 cases=("${cases[@]/%/ --size 480x320}")
 cases+=("--size 333x257" "--size 1000x701 --fov 120" "$scenes/textured_checker.json --filter trilinear" "$scenes/textured_checker.json --filter nearest")
+# The textured shaders each have a lane form of their own, and the texture is sampled in lanes.
+for s in unlit flat gouraud phong blinn; do cases+=("$scenes/textured_checker.json --filter bilinear --shading $s --size 400x300"); done
 n=0
 for c in "${cases[@]}"; do
   n=$((n + 1))
