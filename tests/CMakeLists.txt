@@ -25,6 +25,12 @@ set_tests_properties(package PROPERTIES TIMEOUT 300)
 add_test(NAME isa_agreement
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
 set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
+add_test(NAME limits
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/limits.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(limits PROPERTIES TIMEOUT 180)
+add_test(NAME full_disk
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/full_disk.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(full_disk PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 add_subdirectory(glref)
 add_subdirectory(pipeline)
 add_subdirectory(io)

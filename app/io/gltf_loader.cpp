@@ -174,6 +174,31 @@ std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
+// The largest file rendu reads, the glTF itself or a buffer or image it names: tinygltf counts bytes in 32 bits.
+constexpr std::uintmax_t kMaxFileBytes = std::numeric_limits<unsigned int>::max();
+
+// File callback for the buffers and images a glTF names: tinygltf's own reads the whole file whatever its size (a
+// 4 GiB buffer took 82 s and 4 GiB of memory to read). This one asks the size first and reads in one call.
+bool read_named_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (ec) {
+        *err = ec.message();
+        return false;
+    }
+    if (size > kMaxFileBytes) {
+        *err = "larger than the 4 GiB rendu reads";
+        return false;
+    }
+    std::ifstream file(path, std::ios::binary);
+    out->resize(static_cast<std::size_t>(size));
+    if (!file || !file.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size))) {
+        *err = std::string("cannot read: ") + std::strerror(errno);
+        return false;
+    }
+    return true;
+}
+
 // Image callback: keep the encoded bytes, decode later only what a material uses. A bufferView image is read later
 // from the validated view, because tinygltf hands over a pointer it has not range-checked.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
@@ -223,15 +248,17 @@ private:
         if (fs::is_directory(path_, ec)) fail("is a directory, not a file");
         std::ifstream file(path_, std::ios::binary);
         if (!file) fail(std::string("cannot open: ") + std::strerror(errno));
+        if (const std::uintmax_t size = fs::file_size(path_, ec); !ec && size > kMaxFileBytes) fail("file larger than 4 GiB");
         std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
         if (bytes.empty()) fail("empty file");
-        if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file larger than 4 GiB");
+        if (bytes.size() > kMaxFileBytes) fail("file larger than 4 GiB");  // a file that grew, or no size to ask
         std::string extension = path_.extension().string();
         std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         const bool binary = extension == ".glb" || (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0);
 
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(keep_encoded_image, nullptr);
+        loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_named_file, &tinygltf::WriteWholeFile, nullptr});
         std::string err, warnings;
         const std::string base_dir = path_.parent_path().string();
         bool ok = false;
