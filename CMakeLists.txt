@@ -23,8 +23,9 @@ if(RENDU_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# Frame pointers keep the crash log's stack trace readable in Release builds.
-add_compile_options(-fno-omit-frame-pointer)
+# Frame pointers keep the crash log's stack trace readable in Release builds, and line tables (-g1: no types, no
+# variables; the code generated is the same) let it name each frame's file and line. The package is stripped.
+add_compile_options(-fno-omit-frame-pointer -g1)
 # Nothing reads errno after a maths call: without it sqrt is one instruction, not an instruction and a libm fallback.
 add_compile_options(-fno-math-errno)
 # Contracting a * b + c into one FMA changes its rounding: the SIMD lanes and the scalar path must compute the same bits.

@@ -52,6 +52,7 @@ int run_main_job(app::Options options) {
 
 int main(int argc, char** argv) {
     app::install_crash_handlers();
+    if (const char* kind = std::getenv("RENDU_CRASH_TEST")) app::crash_on_purpose(kind);  // tests/scripts/cli_end_to_end.sh
     try {
         const auto options = app::parse_cli(argc, argv);
         if (!options) return 0;

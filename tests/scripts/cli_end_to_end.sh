@@ -106,6 +106,31 @@ log="crash_tmp/rendu-backtrace-$crash_pid.txt"
 grep -q "^fatal signal: Segmentation fault" "$log" 2>/dev/null || fail "the crash log does not say the signal"
 [ "$(wc -l <"$log" 2>/dev/null || echo 0)" -ge 3 ] || fail "the crash log holds no stack: $(cat "$log" 2>/dev/null)"
 
+# A stack overflow is logged too (the handler runs on its own stack), and the log names each rendu frame's function,
+# file and line. RENDU_CRASH_TEST makes rendu crash that way on purpose.
+for kind in stack-overflow abort; do
+  TMPDIR="$PWD/crash_tmp" RENDU_CRASH_TEST=$kind "$rendu" -q --frames 1 --out crash_$kind.png 2>crash_$kind.err &
+  crash_pid=$!
+  wait "$crash_pid"
+  rc=$?
+  want=$([ $kind = abort ] && echo 134 || echo 139)
+  [ $rc -eq "$want" ] || fail "$kind exited $rc, expected $want: $(cat crash_$kind.err)"
+  log="crash_tmp/rendu-backtrace-$crash_pid.txt"
+  grep -q "^rendu: crashed (.*); stack trace in $PWD/$log$" crash_$kind.err || fail "$kind: the message does not name the log: $(cat crash_$kind.err)"
+  if command -v addr2line >/dev/null; then
+    # The overflow's 64 frames are all the recursion; an abort's reach main.
+    if [ $kind = stack-overflow ]; then
+      grep -q "^fatal signal: Segmentation fault" "$log" || fail "the overflow's log does not say the signal"
+      expect=("overflow_stack.* at .*/app/crash_log\.cpp:[0-9]+")
+    else
+      expect=("crash_on_purpose.* at .*/app/crash_log\.cpp:[0-9]+" "main at .*/app/main\.cpp:[0-9]+")
+    fi
+    for e in "${expect[@]}"; do
+      grep -qE "$e" "$log" || fail "$kind: the log has no frame matching '$e': $(head -c 2000 "$log")"
+    done
+  fi
+done
+
 # --frames without --out is a usage error too.
 "$rendu" --frames 1 scene.json >/dev/null 2>frames_no_out.err
 rc=$?
