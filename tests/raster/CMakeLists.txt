@@ -6,6 +6,7 @@ add_executable(test_raster
   test_drawer.cpp
   test_image.cpp
   test_block_raster.cpp
+  test_parallel.cpp
 )
 target_link_libraries(test_raster PRIVATE raster GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_raster DISCOVERY_TIMEOUT 30)
