@@ -135,8 +135,11 @@ __attribute__((always_inline)) inline WideVec3<Float8> Texture2D::lanes_of(const
         }
         return c;
     }
-    if constexpr (F == TextureFilter::Nearest) return nearest_lanes(level_lanes(Int8{}), uv, sampler);
-    else if constexpr (F == TextureFilter::Bilinear) return bilinear_lanes(level_lanes(Int8{}), uv, sampler);
+    // Nearest and bilinear read level 0 in every lane: its size is broadcast, not gathered.
+    const Level& base = levels_.front();
+    const LevelLanes level0{Int8{} + base.width, Int8{} + base.height, Int8{} + static_cast<std::int32_t>(base.offset)};
+    if constexpr (F == TextureFilter::Nearest) return nearest_lanes(level0, uv, sampler);
+    else if constexpr (F == TextureFilter::Bilinear) return bilinear_lanes(level0, uv, sampler);
     else return trilinear_lanes(uv, lod_lanes(duv_dx, duv_dy), sampler);
 }
 
