@@ -18,6 +18,9 @@ enum class Shading { Unlit, Flat, Gouraud, Phong, Blinn };
 enum class ViewMode { Shaded, Wireframe, ShadedWireframe, Depth, Normals, Overdraw };
 enum class RasterizerKind { Halfspace, Scanline };
 enum class DepthView { Linear, Handout };
+// Standard: OpenGL's default, window depth in [0, 1] with near at 0 and a less-than test. Reversed: reversed-Z, near at
+// 1 and far at 0 with a greater-than test, which keeps the float z-buffer's precision where distances are large.
+enum class DepthMode { Standard, Reversed };
 
 // The handout's Phong coefficients and their defaults (docs/conventions.md, "Phong lighting").
 struct PhongParams {
@@ -45,6 +48,7 @@ struct CameraSettings {
     bool perspective = true;
     float fov_deg = 60.0f, near_plane = 0.1f, far_plane = 100.0f;
     float ortho_height = 2.0f;         // for orthographic projection
+    bool infinite_far = false;         // perspective: no far plane (far_plane is then unused)
 };
 
 // How varyings are interpolated. Each rasterizer has its own: halfspace is perspective-correct, as OpenGL; scanline
@@ -67,6 +71,9 @@ struct RenderSettings {
     bool srgb = false;                // decode colour textures from sRGB, encode the shaded frame to sRGB
     DepthView depth_view = DepthView::Linear;
     raster::Color wireframe_color{1.0f, 1.0f, 1.0f};
+    int msaa = 1;                     // samples per pixel: 1, 2, 4, 8 or 16
+    bool sample_shading = false;      // with msaa > 1: shade every sample (supersampling), not once per pixel and triangle
+    DepthMode depth = DepthMode::Standard;
 };
 
 inline bool perspective_correct(const RenderSettings& settings) {
