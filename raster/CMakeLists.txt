@@ -8,6 +8,7 @@ add_library(raster
   texture_lanes.cpp
   isa.cpp
   framebuffer.cpp
+  multisample.cpp
   parallel.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "raster/framebuffer.h"
 #include "raster/front_end.h"
 #include "raster/line_interpolation.h"
+#include "raster/multisample.h"
 #include "raster/scanline_raster.h"
 
 #include <bit>
@@ -169,6 +170,56 @@ struct DepthPass : CoarseDepthWalk {
             depth[i] = z[i];
             won[i] = id;
         }
+    }
+};
+
+// Multisampling: which samples of each pixel of a tile the triangle being drawn has won. Zero between triangles.
+struct SampleMasks {
+    alignas(32) std::array<std::uint16_t, kTileSize * kTileSize> bits{};
+    std::uint16_t* row(const PixelRect& tile, int y) { return bits.data() + (y - tile.y0) * kTileSize; }
+    // Bit i: pixel (x + i, y) has a sample won (x within the tile, 8 pixels from it inside the tile's row).
+    unsigned pixels_won(const PixelRect& tile, int x, int y) const {
+        const std::uint16_t* m = bits.data() + (y - tile.y0) * kTileSize + (x - tile.x0);
+        unsigned lanes = 0;
+        for (int i = 0; i < kLanes; ++i) lanes |= (m[i] != 0 ? 1u : 0u) << i;
+        return lanes;
+    }
+};
+
+// Multisampling, a triangle's first pass at one sample: coverage and depth test there (the setup moved to the sample,
+// setup_at_sample), the depth written, and the sample marked won in the masks.
+template <int N, bool kDepth>
+struct SampleCoverage : CoarseDepthWalk {
+    SampleCoverage(Framebuffer& f, const PixelRect& t, CoarseDepth& c, const TriangleSetup<N>& s, SampleMasks& m, int sample)
+        : CoarseDepthWalk(f, t, c), tri(s), masks(m), bit(static_cast<std::uint16_t>(1u << sample)) {}
+    const TriangleSetup<N>& tri;
+    SampleMasks& masks;
+    std::uint16_t bit;
+    bool won_any = false;
+
+    bool enter(const PixelRect& b, bool covered) {
+        if constexpr (kDepth) return enter_block(tri, b, covered);
+        return true;
+    }
+    void leave() {
+        if constexpr (kDepth) leave_block();
+    }
+    void row(int x, int y, unsigned mask) {
+        unsigned pass = mask;
+        if constexpr (kDepth) {
+            const Float8 ox = to_float8(Int8{} + (x - tri.bounds.x0) + kLaneIndex);
+            const Float8 z = tri.z.at(ox, static_cast<float>(y - tri.bounds.y0));
+            float* depth = fb.depth.row(y).data() + x;
+            const int lanes = fb.width() - x;
+            const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
+            pass &= sign_bits(z < stored);
+            if (!pass) return;
+            note_written(pass, z);
+            for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = z[std::countr_zero(m)];
+        }
+        won_any = true;
+        std::uint16_t* won = masks.row(tile, y) + (x - tile.x0);
+        for (unsigned m = pass; m; m &= m - 1) won[std::countr_zero(m)] |= bit;
     }
 };
 
@@ -341,14 +392,17 @@ void draw_edge(glm::ivec2 a, glm::ivec2 b, float za, float zb, const PixelRect& 
 }
 
 // After all fills, so that no later triangle covers an earlier one's edges. Over shading, an edge shows where it is
-// not behind the surface (a small depth tolerance, as its pixels are not the fill's pixel centres).
-inline void draw_triangle_edges(const TriangleEdges& e, const PixelRect& rect, bool over_fill, Rgba8 color, Framebuffer& fb) {
+// not behind the surface (a small depth tolerance, as its pixels are not the fill's pixel centres: a fraction of the
+// distance to the far plane in depth, so that reversed-Z keeps it relative).
+inline void draw_triangle_edges(const TriangleEdges& e, const PixelRect& rect, bool over_fill, Rgba8 color, DepthMode depth_mode,
+                                Framebuffer& fb) {
+    const float far = far_depth(depth_mode), least_slack = depth_mode == DepthMode::Reversed ? 0.0f : 1e-5f;
     for (int k = 0; k < 3; ++k) {
         if (!(e.mask & (1u << k))) continue;
         const int j = (k + 1) % 3;
         draw_edge(e.pixel[k], e.pixel[j], e.z[k], e.z[j], rect, [&](int x, int y, float zl) {
             const float stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
-            if (over_fill && !(zl <= stored + 2e-3f * (1.0f - stored) + 1e-5f)) return;
+            if (over_fill && !(zl <= stored + 2e-3f * std::abs(far - stored) + least_slack)) return;
             fb.color.row(y)[static_cast<std::size_t>(x)] = color;
         });
     }

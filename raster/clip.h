@@ -20,15 +20,17 @@ struct ClipVertex {
 inline constexpr int kClipPlaneCount = 6;
 inline constexpr int kMaxClipVertices = 3 + kClipPlaneCount;
 
-struct GuardBand {
+// The clip volume: the depth planes exact, the sides pushed out to the guard band.
+struct ClipVolume {
     double x = 1.0, y = 1.0;  // clip where |x| > x * w or |y| > y * w
+    double z_low = 1.0;       // clip where z < -z_low * w: -w in OpenGL's [-1, 1] depth, 0 in reversed-Z's [0, 1]
 };
 
-// Signed distance to plane `plane`, >= 0 inside: near z + w, far w - z, then the four guard-band sides.
-inline double clip_distance(const glm::vec4& p, int plane, const GuardBand& g) {
+// Signed distance to plane `plane`, >= 0 inside: low depth z + z_low w, high depth w - z, then the four sides.
+inline double clip_distance(const glm::vec4& p, int plane, const ClipVolume& g) {
     const double x = p.x, y = p.y, z = p.z, w = p.w;
     switch (plane) {
-        case 0: return z + w;
+        case 0: return z + g.z_low * w;
         case 1: return w - z;
         case 2: return g.x * w - x;
         case 3: return g.x * w + x;
@@ -37,7 +39,7 @@ inline double clip_distance(const glm::vec4& p, int plane, const GuardBand& g) {
     }
 }
 
-inline unsigned outcode(const glm::vec4& p, const GuardBand& g) {
+inline unsigned outcode(const glm::vec4& p, const ClipVolume& g) {
     unsigned code = 0;
     for (int plane = 0; plane < kClipPlaneCount; ++plane)
         if (!(clip_distance(p, plane, g) >= 0.0)) code |= 1u << plane;  // NaN counts as outside
@@ -59,7 +61,7 @@ ClipVertex<N> clip_intersection(const ClipVertex<N>& inside, double d_inside, co
 
 // Clips polygon `poly` (count vertices) against the planes in `planes_mask`; returns the new count (0 = gone).
 template <int N>
-int clip_polygon(std::array<ClipVertex<N>, kMaxClipVertices>& poly, int count, unsigned planes_mask, const GuardBand& g) {
+int clip_polygon(std::array<ClipVertex<N>, kMaxClipVertices>& poly, int count, unsigned planes_mask, const ClipVolume& g) {
     std::array<ClipVertex<N>, kMaxClipVertices> out;
     for (int plane = 0; plane < kClipPlaneCount && count > 0; ++plane) {
         if (!(planes_mask & (1u << plane))) continue;

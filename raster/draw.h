@@ -9,6 +9,7 @@
 #include "raster/back_end.h"
 #include "raster/front_end.h"
 #include "raster/isa.h"
+#include "raster/multisample.h"
 #include "raster/parallel.h"
 #include "raster/pipeline_state.h"
 #include "raster/scratch.h"
@@ -73,8 +74,11 @@ inline int chunk_count_for(std::size_t triangles, int threads) {
 // Everything a tile's back end reads.
 template <class S, Rasterizer R, bool kDepth, bool kPerspective, class Item>
 struct TileJob {
+    static constexpr int N = kFloatCount<typename S::Varyings>;
     const S& shader;
-    Framebuffer& fb;
+    const RenderTarget& target;
+    Framebuffer& fb;  // the target's first sample: the whole target when it has one
+    DepthMode depth_mode;
     const TileGrid& grid;
     const ChunkOutput<Item>* outputs;
     const TileBins* bins;
@@ -97,17 +101,26 @@ struct TileJob {
         unsigned long long shaded = 0;
         if (fill) {
             if constexpr (R == Rasterizer::Halfspace) {
-                if constexpr (kCanDefer) shaded = overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
+                if (target.samples() > 1) shaded = run_multisample(t, tile);
+                else if constexpr (kCanDefer) shaded = overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
                 else shaded = run_immediate(t, tile);
             } else {
-                for_each_item(t, [&](const Item& item) { shaded += fill_scanline<S, kDepth, kPerspective>(shader, item, tile, fb); });
+                // The handout's rasterizer has one sample per pixel: each sample of a multisampled target gets it.
+                for (Framebuffer& plane : target.planes) {
+                    unsigned long long n = 0;
+                    for_each_item(t, [&](const Item& item) { n += fill_scanline<S, kDepth, kPerspective>(shader, item, tile, plane); });
+                    if (&plane == &fb) shaded = n;
+                }
             }
         }
         if (lines) {
-            for (int c = 0; c < chunk_count; ++c) {
-                const auto [first, last] = bins[c].of(t);
-                for (const std::uint32_t* i = first; i != last; ++i) draw_triangle_edges(outputs[c].edges[*i], tile, fill, line_color, fb);
-            }
+            // Lines have no coverage of their own to sample: a line pixel is drawn in every sample of it.
+            for (Framebuffer& plane : target.planes)
+                for (int c = 0; c < chunk_count; ++c) {
+                    const auto [first, last] = bins[c].of(t);
+                    for (const std::uint32_t* i = first; i != last; ++i)
+                        draw_triangle_edges(outputs[c].edges[*i], tile, fill, line_color, depth_mode, plane);
+                }
         }
         tile_fragments[t] = shaded;
     }
@@ -119,6 +132,65 @@ struct TileJob {
             const auto [first, last] = bins[c].of(t);
             for (const std::uint32_t* i = first; i != last; ++i) f(outputs[c].items[*i]);
         }
+    }
+
+    // Multisampling (multisample.h), triangle by triangle: coverage and depth at each sample by the ordinary rasterizer on
+    // the setup moved there, then one shading per pixel with a sample won, at the pixel centre, into the shading plane,
+    // whose colour then goes to the samples won. Sample shading (and counting overdraw, which must count per sample)
+    // instead runs the one-sample fill at each sample with every plane moved there. Out of line: the flattened copies
+    // of the hot path stay as they were.
+    [[gnu::noinline]] unsigned long long run_multisample(int t, const PixelRect& tile) const {
+        const SamplePattern& pattern = *target.pattern;
+        const int samples = target.samples();
+        std::array<CoarseDepth, kMaxSamples> coarse;
+        unsigned long long shaded = 0;
+        if (target.sample_shading || target.shading == nullptr || color_write_of<S>() != ColorWrite::Replace) {
+            for_each_item(t, [&](const Item& item) {
+                for (int s = 0; s < samples; ++s) {
+                    Item at = item;
+                    at.tri = setup_at_sample(item.tri, pattern, s, true);
+                    TileFill<S, kDepth, kPerspective, Item> visit(shader, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
+                    visit.item = &at;
+                    rasterize_blocks(at.tri, tile, visit);
+                    visit.flush();
+                    shaded += visit.shaded;
+                }
+            });
+            return shaded;
+        }
+        thread_local SampleMasks masks;
+        CoarseDepth unused;
+        Framebuffer& shading = *target.shading;
+        for_each_item(t, [&](const Item& item) {
+            const PixelRect reach{std::max(item.tri.bounds.x0, tile.x0), std::max(item.tri.bounds.y0, tile.y0), std::min(item.tri.bounds.x1, tile.x1),
+                                  std::min(item.tri.bounds.y1, tile.y1)};
+            if (reach.empty()) return;
+            bool won = false;
+            for (int s = 0; s < samples; ++s) {
+                const TriangleSetup<N> at = setup_at_sample(item.tri, pattern, s, false);
+                SampleCoverage<N, kDepth> cover(target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)], at, masks, s);
+                rasterize_blocks(at, tile, cover);
+                won = won || cover.won_any;
+            }
+            if (!won) return;
+            TileFill<S, false, kPerspective, Item> shade(shader, shading, tile, unused);
+            shade.item = &item;
+            for (int y = reach.y0; y < reach.y1; ++y)
+                for (int x = block_floor(reach.x0); x < reach.x1; x += kLanes)
+                    if (const unsigned pixels = masks.pixels_won(tile, x, y)) shade.row(x, y, pixels);
+            shade.flush();
+            shaded += shade.shaded;
+            for (int y = reach.y0; y < reach.y1; ++y) {
+                const Rgba8* color = shading.color.row(y).data();
+                std::uint16_t* m = masks.row(tile, y) - tile.x0;
+                for (int x = reach.x0; x < reach.x1; ++x) {
+                    for (unsigned bits = m[x]; bits; bits &= bits - 1)
+                        target.planes[static_cast<std::size_t>(std::countr_zero(bits))].color.row(y)[static_cast<std::size_t>(x)] = color[x];
+                    m[x] = 0;
+                }
+            }
+        });
+        return shaded;
     }
 
     // More triangle area than 2.5 times the tile: enough hidden pixels that finding each pixel's winner first, and
@@ -206,17 +278,18 @@ class DrawJob {
     static constexpr std::uint32_t kVertexChunk = 4096;
 
 public:
-    DrawJob(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state, Framebuffer& fb,
-            int threads, DrawScratch& scratch)
+    DrawJob(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
+            const RenderTarget& target, int threads, DrawScratch& scratch)
         : shader_(shader),
           vertex_count_(vertex_count),
           triangles_(triangles),
           state_(state),
-          fb_(fb),
+          target_(target),
+          fb_(target.first()),
           scratch_(scratch),
-          viewport_{0, 0, fb.width(), fb.height()},
-          grid_(fb.width(), fb.height()),
-          empty_(fb.width() == 0 || fb.height() == 0 || triangles.empty()),
+          viewport_{0, 0, fb_.width(), fb_.height()},
+          grid_(fb_.width(), fb_.height()),
+          empty_(fb_.width() == 0 || fb_.height() == 0 || triangles.empty()),
           chunk_count_(empty_ ? 0 : chunk_count_for(triangles.size(), threads)) {
         if (empty_) return;
         vertices_ = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
@@ -237,7 +310,7 @@ public:
         const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
         for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
             vertices_[i] = shader_.vertex(i);
-            projected_[i] = project<kPerspective>(vertices_[i], viewport_);
+            projected_[i] = project<kPerspective>(vertices_[i], viewport_, state_.depth_mode);
         }
     }
 
@@ -250,16 +323,19 @@ public:
         ChunkOutput<Item>& out = *new (&outputs_[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
                                                                        ScratchVector<TileSpan>(buffers.spans, end - begin),
                                                                        ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
+        // Bounds reach every sample only where triangles are filled: a wireframe alone is the same at any sample count.
+        const bool multisample = R == Rasterizer::Halfspace && target_.samples() > 1 && state_.polygon_mode != PolygonMode::Line;
+        const FrontEndState front{state_.cull, state_.depth_mode, lines(), multisample};
         run_front_end<S, R, kPerspective>(shader_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
-                                          state_.cull, lines(), out);
+                                          front, out);
         bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     }
 
     // Stage 3: the back end of one tile, which walks the chunks in submission order.
     int tile_tasks() const { return empty_ ? 0 : grid_.count(); }
     void tile_task(int t) const {
-        const Tiles job{shader_, fb_, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line, lines(),
-                        to_rgba8(state_.line_color), tile_fragments_};
+        const Tiles job{shader_, target_, fb_, state_.depth_mode, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line,
+                        lines(), to_rgba8(state_.line_color), tile_fragments_};
         run_tile_(job, t);
     }
 
@@ -280,6 +356,7 @@ private:
     std::uint32_t vertex_count_;
     std::span<const glm::uvec3> triangles_;
     DrawState state_;
+    RenderTarget target_;
     Framebuffer& fb_;
     DrawScratch& scratch_;
     PixelRect viewport_;
@@ -325,14 +402,15 @@ struct ScratchLease {
 
 }  // namespace detail
 
-// Draws indexed triangles (indices into the shader's vertices [0, vertex_count)) into fb.
+// Draws indexed triangles (indices into the shader's vertices [0, vertex_count)) into a framebuffer, or into the samples
+// of a multisampled one (multisample.h).
 template <ShaderProgram S>
 DrawStats draw(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
-               Framebuffer& fb) {
+               const RenderTarget& target) {
     const int threads = std::max(1, state.threads);
     return detail::with_draw_job<S>(state, [&]<class Job>() {
         const detail::ScratchLease lease;
-        const Job job(shader, vertex_count, triangles, state, fb, threads, lease.scratch);
+        const Job job(shader, vertex_count, triangles, state, target, threads, lease.scratch);
         parallel_for(job.vertex_tasks(), threads, [&](int c) { job.vertex_task(c); });
         parallel_for(job.front_tasks(), threads, [&](int c) { job.front_task(c); });
         parallel_for(job.tile_tasks(), threads, [&](int t) { job.tile_task(t); });

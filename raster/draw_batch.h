@@ -14,8 +14,9 @@ namespace raster {
 
 class DrawBatch {
 public:
-    // Draws go into fb on up to `threads` threads when submitted.
-    DrawBatch(Framebuffer& fb, int threads) : fb_(fb), threads_(std::max(1, threads)) {}
+    // Draws go into the target (a framebuffer, or the samples of a multisampled one) on up to `threads` threads when
+    // submitted. The target's planes must outlive the batch.
+    DrawBatch(const RenderTarget& target, int threads) : target_(target), threads_(std::max(1, threads)) {}
     DrawBatch(const DrawBatch&) = delete;
     DrawBatch& operator=(const DrawBatch&) = delete;
     ~DrawBatch() { clear(); }
@@ -25,7 +26,7 @@ public:
     template <ShaderProgram S>
     void add(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state) {
         detail::with_draw_job<S>(state, [&]<class Job>() {
-            draws_.push_back(std::make_unique<Queued<S, Job>>(shader, vertex_count, triangles, state, fb_, threads_));
+            draws_.push_back(std::make_unique<Queued<S, Job>>(shader, vertex_count, triangles, state, target_, threads_));
         });
     }
 
@@ -34,7 +35,7 @@ public:
         run_together(&Draw::vertex_tasks, &Draw::vertex_task);
         run_together(&Draw::front_tasks, &Draw::front_task);
         // Every draw has the same tiles, those of fb: a tile goes through the draws in order.
-        const int tiles = draws_.empty() ? 0 : TileGrid(fb_.width(), fb_.height()).count();
+        const int tiles = draws_.empty() ? 0 : TileGrid(target_.first().width(), target_.first().height()).count();
         parallel_for(tiles, threads_, [&](int t) {
             for (const auto& d : draws_)
                 if (t < d->tile_tasks()) d->tile_task(t);
@@ -62,9 +63,9 @@ private:
     // A draw waiting for submit(): its own copy of the shader, its own scratch, its job.
     template <class S, class Job>
     struct Queued final : Draw {
-        Queued(const S& s, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state, Framebuffer& fb,
-               int threads)
-            : shader(s), job(shader, vertex_count, triangles, state, fb, threads, lease.scratch) {}
+        Queued(const S& s, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
+               const RenderTarget& target, int threads)
+            : shader(s), job(shader, vertex_count, triangles, state, target, threads, lease.scratch) {}
         S shader;
         detail::ScratchLease lease;
         Job job;
@@ -97,7 +98,7 @@ private:
         while (!draws_.empty()) draws_.pop_back();
     }
 
-    Framebuffer& fb_;
+    RenderTarget target_;
     int threads_;
     std::vector<std::unique_ptr<Draw>> draws_;
     std::vector<int> first_task_;

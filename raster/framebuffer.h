@@ -1,9 +1,11 @@
 // The render target of the 3D pipeline: RGBA8 colour (row 0 at the top, as a screen shows it and as PNG stores it)
-// and a float depth buffer holding window depth (NDC z / 2 + 1 / 2, as OpenGL's [0, 1] depth range), cleared to 1.
+// and a float depth buffer holding window depth (NDC z / 2 + 1 / 2, as OpenGL's [0, 1] depth range), cleared to 1;
+// or, with reversed-Z, minus the reversed depth, cleared to 0 (pipeline_state.h).
 #pragma once
 
 #include "raster/color.h"
 #include "raster/image.h"
+#include "raster/pipeline_state.h"
 
 namespace raster {
 
@@ -21,7 +23,7 @@ struct Framebuffer {
         depth.resize(width, height, 1.0f);
     }
     // Colour to the background and depth to the far plane, in bands of rows on up to `threads` threads.
-    void clear(const Color& background, int threads = 1);
+    void clear(const Color& background, int threads = 1, DepthMode depth_mode = DepthMode::Standard);
 };
 
 }  // namespace raster

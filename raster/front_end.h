@@ -78,44 +78,55 @@ struct ProjectedVertex {
 };
 inline constexpr unsigned kNotFinite = 1u << 31;
 
-inline GuardBand guard_band_of(const PixelRect& viewport) {
-    return {kGuardBandPixels / std::max(1, viewport.x1), kGuardBandPixels / std::max(1, viewport.y1)};
+inline ClipVolume clip_volume_of(const PixelRect& viewport, DepthMode depth) {
+    return {kGuardBandPixels / std::max(1, viewport.x1), kGuardBandPixels / std::max(1, viewport.y1), depth == DepthMode::Reversed ? 0.0 : 1.0};
 }
 
 // Divide and viewport of one clip-space vertex, in double: window x, y and depth, 1/w, and the varyings over w.
 template <int N, bool kPerspective>
-void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width, int height, WindowVertex& win,
+void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width, int height, DepthMode depth, WindowVertex& win,
                     std::array<float, N>& vary) {
     const double inv_w = 1.0 / static_cast<double>(p.w);
     const double x = p.x, y = p.y, z = p.z;
-    win = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(z * inv_w * 0.5 + 0.5),
+    win = {(x * inv_w + 1.0) * 0.5 * width, (1.0 - y * inv_w) * 0.5 * height, static_cast<float>(window_depth(z * inv_w, depth)),
            static_cast<float>(inv_w)};
     for (int k = 0; k < N; ++k) vary[k] = kPerspective ? static_cast<float>(static_cast<double>(v[k]) * inv_w) : v[k];
 }
 
 template <bool kPerspective, class V>
-ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect& viewport) {
+ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect& viewport, DepthMode depth) {
     ProjectedVertex<kFloatCount<V>> p;
     if (!all_finite(out.pos_clip)) {
         p.outcode = kNotFinite;
         p.usable = false;
         return p;
     }
-    p.outcode = outcode(out.pos_clip, guard_band_of(viewport));
+    p.outcode = outcode(out.pos_clip, clip_volume_of(viewport, depth));
     p.usable = out.pos_clip.w > 0.0f;
-    if (p.usable) project_vertex<kFloatCount<V>, kPerspective>(out.pos_clip, to_floats(out.varyings), viewport.x1, viewport.y1, p.win, p.vary);
+    if (p.usable)
+        project_vertex<kFloatCount<V>, kPerspective>(out.pos_clip, to_floats(out.varyings), viewport.x1, viewport.y1, depth, p.win, p.vary);
     return p;
 }
 
-// Runs the front end over triangles [begin, end) into out. `wireframe` also keeps each triangle's edges.
+// What the front end needs of the draw's state.
+struct FrontEndState {
+    Cull cull = Cull::Back;
+    DepthMode depth = DepthMode::Standard;
+    bool wireframe = false;    // also keep each triangle's edges
+    bool multisample = false;  // bounds reach every pixel any of whose samples a triangle may cover
+};
+
+// Runs the front end over triangles [begin, end) into out.
 template <class S, Rasterizer R, bool kPerspective, class Item>
 void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* vertices, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
-                   std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, Cull cull, bool wireframe,
+                   std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, const FrontEndState& state,
                    ChunkOutput<Item>& out) {
+    const Cull cull = state.cull;
+    const bool wireframe = state.wireframe;
     constexpr int N = kFloatCount<typename S::Varyings>;
     constexpr bool kDerivatives = WantsDerivatives<S>;
     const int width = viewport.x1, height = viewport.y1;
-    const GuardBand guard = guard_band_of(viewport);
+    const ClipVolume guard = clip_volume_of(viewport, state.depth);
     DrawStats& stats = out.stats;
     for (const glm::uvec3& t : triangles) {
         ++stats.triangles_in;
@@ -139,7 +150,7 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             bool usable = true;
             for (int i = 0; i < count && usable; ++i) {
                 usable = poly[i].pos.w > 0.0f;
-                if (usable) project_vertex<N, kPerspective>(poly[i].pos, poly[i].v, width, height, win[i], vary[i]);
+                if (usable) project_vertex<N, kPerspective>(poly[i].pos, poly[i].v, width, height, state.depth, win[i], vary[i]);
             }
             if (!usable) continue;
         } else {
@@ -184,7 +195,7 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             PixelRect reach;
             if constexpr (R == Rasterizer::Halfspace) {
                 const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
-                if (!setup_triangle<N>(w3, v3, viewport, item.tri)) continue;
+                if (!setup_triangle<N>(w3, v3, viewport, item.tri, state.multisample)) continue;
                 reach = item.tri.bounds;
             } else {
                 item.tri.p = classic_p;

@@ -11,11 +11,11 @@
 namespace raster {
 namespace {
 
-// Signed distances to the six clip planes, -w <= x, y, z <= w: inside where all are >= 0. Double, so that large
-// finite coordinates do not overflow.
-std::array<double, 6> plane_distances(const glm::vec4& p) {
+// Signed distances to the six clip planes, -w <= x, y <= w and the depth range (-w or 0) <= z <= w: inside where all
+// are >= 0. Double, so that large finite coordinates do not overflow.
+std::array<double, 6> plane_distances(const glm::vec4& p, DepthMode depth) {
     const double x = p.x, y = p.y, z = p.z, w = p.w;
-    return {w + x, w - x, w + y, w - y, w + z, w - z};
+    return {w + x, w - x, w + y, w - y, depth == DepthMode::Reversed ? z : w + z, w - z};
 }
 
 struct WindowPoint {
@@ -25,12 +25,12 @@ struct WindowPoint {
 
 // The pixel that holds a clipped point, as the half-space rasterizer maps and snaps a vertex (y down, 8 sub-pixel
 // bits, the pixel a wireframe edge starts from); NDC +1 on the far edge belongs to the last pixel.
-WindowPoint to_window(const glm::dvec4& p, int width, int height) {
+WindowPoint to_window(const glm::dvec4& p, int width, int height, DepthMode depth) {
     const double inv_w = 1.0 / p.w;
     const double x = (p.x * inv_w + 1.0) * 0.5 * width, y = (1.0 - p.y * inv_w) * 0.5 * height;
     const int px = std::clamp(static_cast<int>(snap(x) >> kSubpixelBits), 0, width - 1);
     const int py = std::clamp(static_cast<int>(snap(y) >> kSubpixelBits), 0, height - 1);
-    return {{px, py}, static_cast<float>(p.z * inv_w * 0.5 + 0.5)};
+    return {{px, py}, static_cast<float>(window_depth(p.z * inv_w, depth))};
 }
 
 bool finite(const glm::vec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
@@ -47,7 +47,7 @@ bool plot(Framebuffer& fb, int x, int y, float depth, const Color& color, bool d
 }  // namespace
 
 DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<const glm::uvec2> lines, bool depth_test,
-                     Framebuffer& fb) {
+                     Framebuffer& fb, DepthMode depth_mode) {
     DrawStats stats;
     const int width = fb.width(), height = fb.height();
     if (width == 0 || height == 0) return stats;
@@ -57,7 +57,7 @@ DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<cons
         const ColoredClipVertex& b = vertices[line.y];
         if (!finite(a.clip) || !finite(b.clip)) continue;
         // Liang-Barsky: the part of the segment inside every plane is [t0, t1].
-        const std::array<double, 6> da = plane_distances(a.clip), db = plane_distances(b.clip);
+        const std::array<double, 6> da = plane_distances(a.clip, depth_mode), db = plane_distances(b.clip, depth_mode);
         double t0 = 0.0, t1 = 1.0;
         bool outside = false;
         for (int i = 0; i < 6 && !outside; ++i) {
@@ -74,7 +74,7 @@ DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<cons
         // that recede steeply.
         const Color color0 = interpolate(a.color, b.color, static_cast<float>(t0));
         const Color color1 = interpolate(a.color, b.color, static_cast<float>(t1));
-        const WindowPoint w0 = to_window(c0, width, height), w1 = to_window(c1, width, height);
+        const WindowPoint w0 = to_window(c0, width, height, depth_mode), w1 = to_window(c1, width, height, depth_mode);
         const BresenhamWalk walk(w0.pixel, w1.pixel);
         const LineAlpha alpha(walk.front(), walk.back());
         for (std::int64_t k = 0; k < walk.size(); ++k) {
@@ -87,15 +87,15 @@ DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<cons
 }
 
 DrawStats draw_points(std::span<const ColoredClipVertex> vertices, std::span<const std::uint32_t> points, bool depth_test,
-                      Framebuffer& fb) {
+                      Framebuffer& fb, DepthMode depth_mode) {
     DrawStats stats;
     const int width = fb.width(), height = fb.height();
     if (width == 0 || height == 0) return stats;
     for (std::uint32_t i : points) {
         if (i >= vertices.size() || !finite(vertices[i].clip)) continue;
-        const std::array<double, 6> d = plane_distances(vertices[i].clip);
+        const std::array<double, 6> d = plane_distances(vertices[i].clip, depth_mode);
         if (std::any_of(d.begin(), d.end(), [](double v) { return v < 0.0; }) || !(vertices[i].clip.w > 0.0f)) continue;
-        const WindowPoint w = to_window(glm::dvec4(vertices[i].clip), width, height);
+        const WindowPoint w = to_window(glm::dvec4(vertices[i].clip), width, height, depth_mode);
         stats.fragments_shaded += plot(fb, w.pixel.x, w.pixel.y, w.depth, vertices[i].color, depth_test);
     }
     return stats;

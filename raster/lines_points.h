@@ -23,8 +23,8 @@ struct ColoredClipVertex {
 
 // fragments_shaded counts the pixels written; the triangle counters stay 0.
 DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<const glm::uvec2> lines, bool depth_test,
-                     Framebuffer& fb);
+                     Framebuffer& fb, DepthMode depth_mode = DepthMode::Standard);
 DrawStats draw_points(std::span<const ColoredClipVertex> vertices, std::span<const std::uint32_t> points, bool depth_test,
-                      Framebuffer& fb);
+                      Framebuffer& fb, DepthMode depth_mode = DepthMode::Standard);
 
 }  // namespace raster

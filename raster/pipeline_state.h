@@ -6,9 +6,25 @@ namespace raster {
 
 enum class Cull { None, Back };
 
+// How clip-space z becomes the stored depth. Standard: OpenGL's default, clip z in [-w, w], window depth
+// z / w / 2 + 1 / 2 in [0, 1], near at 0. Reversed: reversed-Z as glClipControl(GL_ZERO_TO_ONE) with a greater-than
+// test: clip z in [0, w], window depth z / w with near at 1 and far at 0, where floats are densest, so that far
+// distances keep their precision. It is stored negated, -z / w: the pipeline's less-than test on the stored value is
+// then the greater-than test on the depth, the depth buffer clears to 0 (the far plane), and negation is exact.
+enum class DepthMode { Standard, Reversed };
+
+// The value a depth buffer clears to: the far plane, as stored.
+inline constexpr float far_depth(DepthMode mode) { return mode == DepthMode::Reversed ? 0.0f : 1.0f; }
+
+// Window depth (as stored) of clip-space z over w, in double.
+inline double window_depth(double z_over_w, DepthMode mode) {
+    return mode == DepthMode::Reversed ? -z_over_w : z_over_w * 0.5 + 0.5;
+}
+
 struct PipelineState {
     Cull cull = Cull::Back;           // counter-clockwise is the front face, as in OpenGL and glTF
     bool depth_test = true;           // less-than on window depth, and depth writes
+    DepthMode depth_mode = DepthMode::Standard;
     bool perspective_correct = true;  // false: screen-space (affine) varyings, as the handout
     int threads = 1;
 };

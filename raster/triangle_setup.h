@@ -93,9 +93,11 @@ inline Plane make_plane(const std::array<double, 3>& x, const std::array<double,
 
 // Builds the setup of a triangle whose vertices run clockwise on screen (positive doubled area), or returns false when
 // it covers no pixel centre of `viewport`. `vary` holds the three vertices' interpolated values (v/w when perspective).
+// multisample: the bounds hold every pixel whose square the triangle's box meets, as a sample anywhere in the pixel
+// may be covered (multisample.h); the edge functions stay those of the pixel centre.
 template <int N>
 bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::array<float, N>, 3>& vary,
-                    const PixelRect& viewport, TriangleSetup<N>& s) {
+                    const PixelRect& viewport, TriangleSetup<N>& s, bool multisample = false) {
     std::array<std::int64_t, 3> X, Y;
     for (int i = 0; i < 3; ++i) {
         X[i] = snap(w[i].x);
@@ -110,9 +112,17 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
     auto last_centre = [](std::int64_t v) { return static_cast<int>((v - half) >> kSubpixelBits); };
     const std::int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
     const std::int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
-    if (max_x < half || max_y < half) return false;
-    s.bounds = {std::max(viewport.x0, first_centre(min_x)), std::max(viewport.y0, first_centre(min_y)),
-                std::min(viewport.x1, last_centre(max_x) + 1), std::min(viewport.y1, last_centre(max_y) + 1)};
+    if (multisample) {
+        if (max_x < 0 || max_y < 0) return false;
+        auto first_pixel = [](std::int64_t v) { return static_cast<int>(std::max<std::int64_t>(0, v >> kSubpixelBits)); };
+        auto last_pixel = [](std::int64_t v) { return static_cast<int>(v >> kSubpixelBits); };
+        s.bounds = {std::max(viewport.x0, first_pixel(min_x)), std::max(viewport.y0, first_pixel(min_y)),
+                    std::min(viewport.x1, last_pixel(max_x) + 1), std::min(viewport.y1, last_pixel(max_y) + 1)};
+    } else {
+        if (max_x < half || max_y < half) return false;
+        s.bounds = {std::max(viewport.x0, first_centre(min_x)), std::max(viewport.y0, first_centre(min_y)),
+                    std::min(viewport.x1, last_centre(max_x) + 1), std::min(viewport.y1, last_centre(max_y) + 1)};
+    }
     if (s.bounds.empty()) return false;
     s.area = static_cast<float>(static_cast<double>(area) / (2.0 * kSubpixelScale * kSubpixelScale));
 

@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <tuple>
 #include <stdexcept>
 #include <utility>
 
@@ -265,12 +267,14 @@ struct GlReference::State {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     GLuint framebuffer = 0, color_buffer = 0, depth_buffer = 0;
+    GLuint ms_framebuffer = 0, ms_color_buffer = 0, ms_depth_buffer = 0;  // multisampled; resolved into the above
+    int ms_width = 0, ms_height = 0, ms_samples = 0;
     GLuint vertex_array = 0, index_buffer = 0;
     std::array<GLuint, 4> attribute_buffers{};  // by attribute location
     int framebuffer_width = 0, framebuffer_height = 0;
     std::map<Shading, GLuint> programs;
     // (shading, cull) pairs drawn once already: llvmpipe has JIT-compiled their variants.
-    std::set<std::pair<Shading, bool>> warmed_up;
+    std::set<std::tuple<Shading, bool, int>> warmed_up;
 
     void make_current() const {
         if (eglGetCurrentContext() != context && !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
@@ -293,6 +297,32 @@ struct GlReference::State {
         framebuffer_height = height;
     }
 
+    void resize_multisample(int width, int height, int samples) {
+        if (ms_framebuffer == 0) {
+            glGenFramebuffers(1, &ms_framebuffer);
+            glGenRenderbuffers(1, &ms_color_buffer);
+            glGenRenderbuffers(1, &ms_depth_buffer);
+        }
+        if (width == ms_width && height == ms_height && samples == ms_samples) return;
+        glBindRenderbuffer(GL_RENDERBUFFER, ms_color_buffer);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, ms_depth_buffer);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, ms_framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color_buffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth_buffer);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("multisampled framebuffer " + std::to_string(width) + " x " + std::to_string(height) + " with " +
+                                     std::to_string(samples) + " samples is incomplete");
+        GLint granted = 0;
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &granted);
+        if (granted != samples)
+            throw std::runtime_error("asked for " + std::to_string(samples) + " samples, the driver gave " + std::to_string(granted));
+        ms_width = width;
+        ms_height = height;
+        ms_samples = samples;
+    }
+
     GLuint program(Shading shading) {
         auto found = programs.find(shading);
         if (found == programs.end()) found = programs.emplace(shading, link_program(shading)).first;
@@ -312,6 +342,11 @@ GlReference::~GlReference() {
         glDeleteRenderbuffers(1, &s.color_buffer);
         glDeleteRenderbuffers(1, &s.depth_buffer);
         glDeleteFramebuffers(1, &s.framebuffer);
+        if (s.ms_framebuffer != 0) {
+            glDeleteRenderbuffers(1, &s.ms_color_buffer);
+            glDeleteRenderbuffers(1, &s.ms_depth_buffer);
+            glDeleteFramebuffers(1, &s.ms_framebuffer);
+        }
         eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
     eglDestroyContext(s.display, s.context);
@@ -385,6 +420,8 @@ Image GlReference::render(const GlScene& scene) {
     State& s = *state_;
     s.make_current();
     s.resize_framebuffer(scene.width, scene.height);
+    const bool multisample = scene.samples > 1;
+    if (multisample) s.resize_multisample(scene.width, scene.height, scene.samples);
 
     // Every attribute is always an array (defaults filled in here), so the vertex layout, and with it
     // llvmpipe's JIT-compiled fetch code, is the same for every scene.
@@ -426,7 +463,7 @@ Image GlReference::render(const GlScene& scene) {
     glUniform3f(uniform("u_terms"), l.ambient ? 1.0f : 0.0f, l.diffuse ? 1.0f : 0.0f, l.specular ? 1.0f : 0.0f);
 
     // The recipe's state: depth range [0, 1], LESS, depth cleared to 1, no dither, no blend, CCW front.
-    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, multisample ? s.ms_framebuffer : s.framebuffer);
     glViewport(0, 0, scene.width, scene.height);
     glDepthRange(0.0, 1.0);
     glEnable(GL_DEPTH_TEST);
@@ -434,7 +471,8 @@ Image GlReference::render(const GlScene& scene) {
     glDepthMask(GL_TRUE);
     glDisable(GL_DITHER);
     glDisable(GL_BLEND);
-    glDisable(GL_MULTISAMPLE);
+    if (multisample) glEnable(GL_MULTISAMPLE);
+    else glDisable(GL_MULTISAMPLE);
     glFrontFace(GL_CCW);
     if (scene.cull_back) {
         glEnable(GL_CULL_FACE);
@@ -451,7 +489,7 @@ Image GlReference::render(const GlScene& scene) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
     };
-    if (s.warmed_up.insert({scene.shading, scene.cull_back}).second) {
+    if (s.warmed_up.insert({scene.shading, scene.cull_back, scene.samples}).second) {
         clear_and_draw();
         glFinish();
     }
@@ -462,6 +500,13 @@ Image GlReference::render(const GlScene& scene) {
     const auto t1 = std::chrono::steady_clock::now();
     last_draw_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     check_gl("drawing");
+    if (multisample) {  // the resolve: OpenGL's box filter of the samples
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s.ms_framebuffer);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.framebuffer);
+        glBlitFramebuffer(0, 0, scene.width, scene.height, 0, 0, scene.width, scene.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+        check_gl("resolving the samples");
+    }
 
     Image image{scene.width, scene.height, std::vector<std::uint8_t>(std::size_t(scene.width) * scene.height * 4)};
     std::vector<std::uint8_t> bottom_up(image.rgba.size());
@@ -472,6 +517,17 @@ Image GlReference::render(const GlScene& scene) {
     for (int y = 0; y < scene.height; ++y)  // GL's row 0 is the bottom of the view
         std::memcpy(image.rgba.data() + row_bytes * y, bottom_up.data() + row_bytes * (scene.height - 1 - y), row_bytes);
     return image;
+}
+
+std::vector<glm::vec2> GlReference::sample_positions(int samples) {
+    State& s = *state_;
+    s.make_current();
+    s.resize_multisample(std::max(1, s.framebuffer_width), std::max(1, s.framebuffer_height), samples);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.ms_framebuffer);
+    std::vector<glm::vec2> positions(static_cast<std::size_t>(samples));
+    for (int i = 0; i < samples; ++i) glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[static_cast<std::size_t>(i)].x);
+    check_gl("reading the sample positions");
+    return positions;
 }
 
 DepthImage GlReference::read_depth() {

@@ -49,6 +49,7 @@ struct GlScene {
     glm::vec3 clear_color{0.0f, 0.0f, 0.0f};
     Shading shading = Shading::Unlit;
     Lighting lighting;
+    int samples = 1;                     // > 1: a multisampled framebuffer, resolved by glBlitFramebuffer
 };
 
 // RGBA8, row 0 at the top of the view (glReadPixels' rows flipped), offset = 4 * (x + width * y).
@@ -84,8 +85,11 @@ public:
     // Draws the scene (clear, then one glDrawElements) and reads the colour back. Throws std::runtime_error on a
     // GL error or a shader that does not compile, std::invalid_argument on a malformed scene.
     Image render(const GlScene& scene);
-    // The depth buffer of the last render.
+    // The depth buffer of the last render (of a single-sampled one).
     DepthImage read_depth();
+    // The sample positions of a multisampled framebuffer as GL_SAMPLE_POSITION gives them: in [0, 1] across the pixel,
+    // y up (OpenGL's window space).
+    std::vector<glm::vec2> sample_positions(int samples);
 
     // glFinish(); t0; clear + draw; glFinish(); t1 of the last render, in milliseconds. A scene's first draw in a
     // new state is run once untimed before, because llvmpipe JIT-compiles its shader variants there.

@@ -2,6 +2,7 @@
 // the same pixels covered, exactly, and the same colours up to rounding. Each case prints its figures: coverage
 // mismatches, max colour difference, RMSE, PSNR, pixels that differ, and the largest depth difference.
 #include "raster/draw.h"
+#include "raster/multisample.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -181,6 +182,7 @@ struct Case {
     bool cull_back;
     float azimuth_deg, elevation_deg;
     bool ndc_positions = false;  // positions are NDC already: identity matrices (the pixel-centre probes)
+    int samples = 1;             // > 1: multisampled on both sides, then resolved
 };
 
 // gtest names a failing case by this instead of its bytes.
@@ -215,14 +217,15 @@ Rendered render_gl(glref::GlReference& gl, const Case& c) {
     scene.view_from_model = view_from_model(c);
     scene.cull_back = c.cull_back;
     scene.shading = c.shading;
+    scene.samples = c.samples;
     Rendered out;
     out.rgba = gl.render(scene).rgba;
-    out.depth = gl.read_depth().depth;
+    if (c.samples == 1) out.depth = gl.read_depth().depth;
     return out;
 }
 
 template <class S>
-void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangles, raster::Framebuffer& fb) {
+void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangles, const raster::RenderTarget& fb) {
     const Mesh& m = *c.mesh;
     shader.mesh = raster::MeshView{m.positions, m.normals, m.colors, {}, triangles};
     shader.transforms = shaders::Transforms::make(view_from_model(c), clip_from_view(c));
@@ -233,7 +236,7 @@ void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangle
 }
 
 template <shaders::Albedo A>
-void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triangles, raster::Framebuffer& fb) {
+void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triangles, const raster::RenderTarget& fb) {
     using shaders::Specular;
     switch (c.shading) {
         case Shading::Unlit: return draw_rendu(shaders::UnlitShader<A>{}, c, triangles, fb);
@@ -258,8 +261,15 @@ Rendered render_rendu(const Case& c) {
     for (std::size_t i = 0; i < m.indices.size(); i += 3) triangles.push_back({m.indices[i], m.indices[i + 1], m.indices[i + 2]});
     raster::Framebuffer fb(c.width, c.height);
     fb.clear(raster::Color(0.0f));
-    if (m.colors.empty()) draw_rendu_with_albedo<shaders::Albedo::Uniform>(c, triangles, fb);
-    else draw_rendu_with_albedo<shaders::Albedo::VertexColor>(c, triangles, fb);
+    raster::MultisampleFramebuffer multisampled;
+    if (c.samples > 1) {
+        multisampled.resize(c.width, c.height, c.samples);
+        multisampled.load(fb, 1);
+    }
+    const raster::RenderTarget target = c.samples > 1 ? multisampled.target(false) : raster::RenderTarget(fb);
+    if (m.colors.empty()) draw_rendu_with_albedo<shaders::Albedo::Uniform>(c, triangles, target);
+    else draw_rendu_with_albedo<shaders::Albedo::VertexColor>(c, triangles, target);
+    if (c.samples > 1) multisampled.resolve(fb, 1);
     Rendered out;
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) {
@@ -415,6 +425,66 @@ std::vector<Case> cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, VsGl, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
+
+// [SECTION] Multisampling: 4 samples on both sides, resolved.
+
+class VsGlMultisample : public VsGl {};
+
+// rendu's 4-sample pattern is llvmpipe's: GL_SAMPLE_POSITION is y up and in [0, 1] across the pixel; rendu's is y down
+// in sixteenths from the centre.
+TEST_F(VsGlMultisample, FourSamplePatternIsOpenGLs) {
+    const std::vector<glm::vec2> gl = gl_->sample_positions(4);
+    const raster::SamplePattern& rendu = raster::standard_pattern(4);
+    ASSERT_EQ(gl.size(), 4u);
+    for (const glm::vec2 p : gl) {
+        const glm::ivec2 sixteenths{static_cast<int>(std::lround((p.x - 0.5f) * 16.0f)), static_cast<int>(std::lround((0.5f - p.y) * 16.0f))};
+        bool found = false;
+        for (int s = 0; s < 4; ++s) found = found || rendu.offset[static_cast<std::size_t>(s)] == sixteenths;
+        EXPECT_TRUE(found) << "GL sample (" << p.x << ", " << p.y << ") is not in rendu's pattern";
+    }
+}
+
+// The resolved colours agree within 2 steps on 99.5% of the pixels either side covered: edges are where the samples
+// decide, and each side shades an edge pixel at its centre from its own float planes.
+class VsGlMultisampleScenes : public VsGl {};
+
+TEST_P(VsGlMultisampleScenes, ResolvesToOpenGLsImage) {
+    const Case& c = GetParam();
+    const Rendered gl = render_gl(*gl_, c);
+    const Rendered rendu = render_rendu(c);
+    int covered = 0, within = 0, partial = 0, max_diff = 0;
+    for (std::size_t i = 0; i < gl.rgba.size(); i += 4) {
+        const bool in_gl = gl.rgba[i] | gl.rgba[i + 1] | gl.rgba[i + 2], in_rendu = rendu.rgba[i] | rendu.rgba[i + 1] | rendu.rgba[i + 2];
+        if (!in_gl && !in_rendu) continue;
+        ++covered;
+        int d = 0;
+        for (std::size_t k = 0; k < 3; ++k) d = std::max(d, std::abs(int(gl.rgba[i + k]) - int(rendu.rgba[i + k])));
+        max_diff = std::max(max_diff, d);
+        within += d <= 2;
+        // An unlit white mesh on black: a grey pixel is partly covered.
+        partial += c.shading == Shading::Unlit && gl.rgba[i] > 0 && gl.rgba[i] < 250;
+    }
+    std::printf("%-28s %4d x %-4d covered %6d, within 2/255 %6d (%.3f%%), max diff %d\n", c.name.c_str(), c.width, c.height, covered,
+                within, 100.0 * within / std::max(1, covered), max_diff);
+    ASSERT_GT(covered, 0);
+    EXPECT_GE(within, 0.995 * covered);
+    if (c.shading == Shading::Unlit) {
+        EXPECT_GT(partial, 20) << "no partly covered pixels: the case does not test multisampling";
+    }
+}
+
+std::vector<Case> multisample_cases() {
+    std::vector<Case> all;
+    for (const auto& [name, shading] : {std::pair{"unlit", Shading::Unlit}, std::pair{"gouraud", Shading::Gouraud}, std::pair{"phong", Shading::Phong}}) {
+        all.push_back({std::string("sphere_") + name + "_msaa4_128x128", &sphere_mesh(), 128, 128, shading, true, -40.0f, -10.0f, false, 4});
+        all.push_back({std::string("cube_") + name + "_msaa4_128x128", &cube_mesh(), 128, 128, shading, true, 35.0f, 25.0f, false, 4});
+        all.push_back({std::string("soup_") + name + "_msaa4_128x128", &soup_mesh(), 128, 128, shading, false, 10.0f, 10.0f, false, 4});
+    }
+    return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, VsGlMultisampleScenes, ::testing::ValuesIn(multisample_cases()),
                          [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 }  // namespace

@@ -7,6 +7,7 @@ add_executable(test_pipeline
   test_tiled_back_end.cpp
   test_draw_batch.cpp
   test_lines_points.cpp
+  test_multisample.cpp
 )
 target_link_libraries(test_pipeline PRIVATE raster shaders_cpu GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_pipeline)

@@ -1,0 +1,81 @@
+#include "raster/multisample.h"
+
+#include "raster/parallel.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace raster {
+namespace {
+
+SamplePattern make_pattern(std::initializer_list<glm::ivec2> offsets) {
+    SamplePattern p;
+    p.count = static_cast<int>(offsets.size());
+    std::copy(offsets.begin(), offsets.end(), p.offset.begin());
+    return p;
+}
+
+constexpr int kBandRows = 16;
+
+}  // namespace
+
+bool is_valid_sample_count(int count) { return count == 1 || count == 2 || count == 4 || count == 8 || count == 16; }
+
+const SamplePattern& standard_pattern(int count) {
+    static const SamplePattern one = make_pattern({{0, 0}});
+    static const SamplePattern two = make_pattern({{4, 4}, {-4, -4}});
+    static const SamplePattern four = make_pattern({{-2, -6}, {6, -2}, {-6, 2}, {2, 6}});
+    static const SamplePattern eight = make_pattern({{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}});
+    static const SamplePattern sixteen = make_pattern({{1, 1}, {-1, -3}, {-3, 2}, {4, -1}, {-5, -2}, {2, 5}, {5, 3}, {3, -5},
+                                                       {-2, 6}, {0, -7}, {-4, -6}, {-6, 4}, {-8, 0}, {7, -4}, {6, 7}, {-7, -8}});
+    switch (count) {
+        case 2: return two;
+        case 4: return four;
+        case 8: return eight;
+        case 16: return sixteen;
+        default: return one;
+    }
+}
+
+void MultisampleFramebuffer::resize(int width, int height, int count) {
+    planes_.resize(static_cast<std::size_t>(std::max(1, count)));
+    for (Framebuffer& p : planes_) p.resize(width, height);
+    shading_.resize(width, height);
+}
+
+void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
+    const int h = single.height();
+    const std::size_t w = static_cast<std::size_t>(single.width());
+    parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
+        for (int y = band * kBandRows; y < std::min(h, (band + 1) * kBandRows); ++y)
+            for (Framebuffer& p : planes_) {
+                std::memcpy(static_cast<void*>(p.color.row(y).data()), single.color.row(y).data(), w * sizeof(Rgba8));
+                std::memcpy(p.depth.row(y).data(), single.depth.row(y).data(), w * sizeof(float));
+            }
+    });
+}
+
+void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) const {
+    const int h = single.height(), w = single.width();
+    const unsigned n = static_cast<unsigned>(planes_.size()), half = n / 2;
+    parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
+        for (int y = band * kBandRows; y < std::min(h, (band + 1) * kBandRows); ++y) {
+            Rgba8* out = single.color.row(y).data();
+            for (int x = 0; x < w; ++x) {
+                unsigned r = half, g = half, b = half, a = half;
+                for (const Framebuffer& p : planes_) {
+                    const Rgba8 c = p.color.row(y)[static_cast<std::size_t>(x)];
+                    r += c.r;
+                    g += c.g;
+                    b += c.b;
+                    a += c.a;
+                }
+                out[x] = {static_cast<std::uint8_t>(r / n), static_cast<std::uint8_t>(g / n), static_cast<std::uint8_t>(b / n),
+                          static_cast<std::uint8_t>(a / n)};
+            }
+            std::memcpy(single.depth.row(y).data(), planes_[0].depth.row(y).data(), static_cast<std::size_t>(w) * sizeof(float));
+        }
+    });
+}
+
+}  // namespace raster

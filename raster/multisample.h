@@ -1,0 +1,95 @@
+// Multisampling: N samples per pixel, each with its own colour and depth. A triangle's coverage and depth are tested
+// at every sample; it is shaded once per pixel it covers (at the pixel centre, as OpenGL does without centroid
+// sampling), and that colour goes to the samples it won. Sample shading instead shades each sample at its own
+// position (supersampling). A box filter resolves the samples to one colour per pixel.
+#pragma once
+
+#include "raster/framebuffer.h"
+#include "raster/pipeline_state.h"
+#include "raster/triangle_setup.h"
+
+#include <glm/vec2.hpp>
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace raster {
+
+inline constexpr int kMaxSamples = 16;
+
+// Sample positions in sixteenths of a pixel from its centre, y down (x + 0.5 + dx / 16, y + 0.5 + dy / 16). Sixteenths
+// are whole sub-pixel steps (8 bits), so moving an edge function to a sample is exact.
+struct SamplePattern {
+    int count = 1;
+    std::array<glm::ivec2, kMaxSamples> offset{};
+};
+
+// The standard patterns for 1, 2, 4, 8 and 16 samples (those of Direct3D, which Mesa uses too: the 4-sample one is
+// llvmpipe's, checked against OpenGL in tests/glref). Other counts are not valid.
+const SamplePattern& standard_pattern(int count);
+bool is_valid_sample_count(int count);
+
+// Where a draw writes: one framebuffer per sample. A single framebuffer is a one-sample target.
+struct RenderTarget {
+    std::span<Framebuffer> planes;
+    const SamplePattern* pattern = &standard_pattern(1);
+    Framebuffer* shading = nullptr;  // multisampling without sample shading: where a pixel's one colour is shaded first
+    bool sample_shading = false;
+
+    RenderTarget(Framebuffer& fb) : planes(&fb, 1) {}  // NOLINT: a framebuffer is the common target
+    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, Framebuffer* s, bool per_sample)
+        : planes(p), pattern(&sp), shading(s), sample_shading(per_sample) {}
+    int samples() const { return static_cast<int>(planes.size()); }
+    Framebuffer& first() const { return planes[0]; }
+};
+
+// The samples of a multisampled frame, and its resolve.
+class MultisampleFramebuffer {
+public:
+    // count: 1, 2, 4, 8 or 16 (is_valid_sample_count).
+    void resize(int width, int height, int count);
+    int samples() const { return static_cast<int>(planes_.size()); }
+    // Every sample takes the pixel's colour and depth from `single` (what was drawn before multisampling began).
+    void load(const Framebuffer& single, int threads);
+    // The box filter: each pixel's colour is the mean of its samples (rounded); its depth is sample 0's.
+    void resolve(Framebuffer& single, int threads) const;
+    RenderTarget target(bool sample_shading) {
+        return {planes_, standard_pattern(samples()), sample_shading ? nullptr : &shading_, sample_shading};
+    }
+    const Framebuffer& plane(int s) const { return planes_[static_cast<std::size_t>(s)]; }
+
+private:
+    std::vector<Framebuffer> planes_;
+    Framebuffer shading_;
+};
+
+// A sample's offset from the pixel centre in sub-pixel steps.
+inline glm::ivec2 subpixel_offset(const SamplePattern& p, int s) {
+    constexpr int kStep = kSubpixelScale / 16;
+    return p.offset[static_cast<std::size_t>(s)] * kStep;
+}
+
+// A plane moved so that its value at a pixel centre is its value at the sample: f(x + dx, y + dy).
+inline Plane plane_at_offset(const Plane& p, glm::vec2 d) {
+    return {p.f0 + p.dx * d.x + p.dy * d.y, p.dx, p.dy};
+}
+
+// A triangle's setup whose edge functions and depth, at each pixel centre, are those at sample s: coverage and depth
+// test of that sample by the ordinary rasterizer. `all_planes`: the varyings and 1/w move too (sample shading).
+template <int N>
+TriangleSetup<N> setup_at_sample(const TriangleSetup<N>& s, const SamplePattern& pattern, int sample, bool all_planes) {
+    TriangleSetup<N> r = s;
+    const glm::ivec2 d = subpixel_offset(pattern, sample);
+    // E(P + d) = a (Px + dx) + b (Py + dy) + c: exact in the integers.
+    for (int e = 0; e < 3; ++e) r.edge_c[e] += std::int64_t{s.edge_a[e]} * d.x + std::int64_t{s.edge_b[e]} * d.y;
+    const glm::vec2 df = glm::vec2(d) / static_cast<float>(kSubpixelScale);
+    r.z = plane_at_offset(s.z, df);
+    if (all_planes) {
+        r.inv_w = plane_at_offset(s.inv_w, df);
+        for (int k = 0; k < N; ++k) r.v[k] = plane_at_offset(s.v[k], df);
+    }
+    return r;
+}
+
+}  // namespace raster
