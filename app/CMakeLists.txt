@@ -8,6 +8,7 @@ add_library(app_core
   file_camera_light.cpp
   frame_writer.cpp
   depth_image.cpp
+  depth_precision.cpp
   headless.cpp
   image_io.cpp
   model_loader.cpp

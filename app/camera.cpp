@@ -23,10 +23,52 @@ glm::mat4 view_from_world(const CameraSettings& camera) {
     return glm::lookAt(eye, camera.target, up);
 }
 
-glm::mat4 clip_from_view(const CameraSettings& camera, float aspect) {
-    if (camera.perspective) return glm::perspective(glm::radians(camera.fov_deg), aspect, camera.near_plane, camera.far_plane);
-    const float h = camera.ortho_height / 2.0f;
-    return glm::ortho(-h * aspect, h * aspect, -h, h, camera.near_plane, camera.far_plane);
+glm::mat4 clip_from_view(const CameraSettings& camera, float aspect, DepthMode depth) {
+    // In double: n / (f - n) loses every digit in float once f / n nears 2^24.
+    const double n = camera.near_plane, f = camera.far_plane;
+    const bool infinite = camera.perspective && camera.infinite_far;
+    glm::mat4 m;
+    if (camera.perspective) {
+        m = infinite ? glm::infinitePerspective(glm::radians(camera.fov_deg), aspect, camera.near_plane)
+                     : glm::perspective(glm::radians(camera.fov_deg), aspect, camera.near_plane, camera.far_plane);
+    } else {
+        const float h = camera.ortho_height / 2.0f;
+        m = glm::ortho(-h * aspect, h * aspect, -h, h, camera.near_plane, camera.far_plane);
+    }
+    if (depth == DepthMode::Standard) return m;
+    // Reversed-Z changes z's row alone: z / w becomes 1 at the near plane and 0 at the far one (or at infinity).
+    if (infinite) {  // z / w = n / distance
+        m[2][2] = 0.0f;
+        m[3][2] = static_cast<float>(n);
+    } else if (camera.perspective) {  // z / w = (n f / distance - n) / (f - n)
+        m[2][2] = static_cast<float>(n / (f - n));
+        m[3][2] = static_cast<float>(n * f / (f - n));
+    } else {  // z = (f - distance) / (f - n)
+        m[2][2] = static_cast<float>(1.0 / (f - n));
+        m[3][2] = static_cast<float>(f / (f - n));
+    }
+    return m;
+}
+
+float view_distance_from_depth(float stored, const CameraSettings& camera, DepthMode depth) {
+    const double n = camera.near_plane, f = camera.far_plane;
+    const bool infinite = camera.perspective && camera.infinite_far;
+    const double depth_value = stored;
+    double distance;
+    if (depth == DepthMode::Reversed) {
+        const double d = -depth_value;
+        distance = !camera.perspective ? f - d * (f - n) : infinite ? n / d : n * f / (d * (f - n) + n);
+    } else {
+        const double z = 2.0 * depth_value - 1.0;  // NDC z
+        distance = !camera.perspective ? n + depth_value * (f - n) : infinite ? 2.0 * n / (1.0 - z) : 2.0 * f * n / ((f + n) - z * (f - n));
+    }
+    return static_cast<float>(distance);
+}
+
+bool is_cleared_depth(float stored, DepthMode depth) { return depth == DepthMode::Reversed ? stored >= 0.0f : stored >= 1.0f; }
+
+raster::DepthMode raster_depth_mode(DepthMode depth) {
+    return depth == DepthMode::Reversed ? raster::DepthMode::Reversed : raster::DepthMode::Standard;
 }
 
 }  // namespace app

@@ -1,30 +1,32 @@
 #include "app/depth_image.h"
 
+#include "app/camera.h"
+
 #include <algorithm>
 #include <limits>
 
 namespace app {
 
-raster::ColorImage depth_to_image(const raster::DepthImage& depth, DepthMapping mapping, float near_plane, float far_plane) {
-    raster::ColorImage image(depth.width(), depth.height(), raster::Color(1.0f));
+raster::ColorImage depth_to_image(const raster::DepthImage& stored, DepthMapping mapping, const CameraSettings& camera, DepthMode mode) {
+    raster::ColorImage image(stored.width(), stored.height(), raster::Color(1.0f));
     if (mapping == DepthMapping::Handout) {
-        for (std::size_t i = 0; i < depth.size(); ++i) image.data()[i] = raster::Color((depth.data()[i] + 1.0f) / 2.0f);
+        // gray = (z + 1) / 2 is the stored window depth; reversed, 1 - d shows the same near-dark, far-white picture.
+        for (std::size_t i = 0; i < stored.size(); ++i)
+            image.data()[i] = raster::Color(mode == DepthMode::Reversed ? 1.0f + stored.data()[i] : stored.data()[i]);
         return image;
     }
-    // Inverse of the perspective depth: z_ndc = (f + n - 2 f n / d) / (f - n).
-    auto distance = [&](float z) { return 2.0f * far_plane * near_plane / (far_plane + near_plane - z * (far_plane - near_plane)); };
     float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
-    for (std::size_t i = 0; i < depth.size(); ++i) {
-        const float z = depth.data()[i];
-        if (z >= 1.0f || z < -1.0f) continue;
-        lo = std::min(lo, distance(z));
-        hi = std::max(hi, distance(z));
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+        const float d = stored.data()[i];
+        if (is_cleared_depth(d, mode)) continue;
+        lo = std::min(lo, view_distance_from_depth(d, camera, mode));
+        hi = std::max(hi, view_distance_from_depth(d, camera, mode));
     }
     const float range = hi > lo ? hi - lo : 1.0f;
-    for (std::size_t i = 0; i < depth.size(); ++i) {
-        const float z = depth.data()[i];
-        if (z >= 1.0f || z < -1.0f) continue;
-        image.data()[i] = raster::Color((distance(z) - lo) / range);
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+        const float d = stored.data()[i];
+        if (is_cleared_depth(d, mode)) continue;
+        image.data()[i] = raster::Color((view_distance_from_depth(d, camera, mode) - lo) / range);
     }
     return image;
 }

@@ -170,10 +170,7 @@ std::vector<std::string> run_headless(const Options& options) {
             written.push_back(path.string());
         }
         if (!options.depth_out.empty() && i == first) {
-            // The handout's 2D primitives keep NDC z; the 3D pipeline stores window depth, (z + 1) / 2.
-            raster::DepthImage ndc(frame.width(), frame.height());
-            for (std::size_t k = 0; k < ndc.size(); ++k) ndc.data()[k] = 2.0f * frame.depth.data()[k] - 1.0f;
-            write_image(options.depth_out, depth_to_image(ndc, options.depth_mapping, camera.near_plane, camera.far_plane), options.ppm,
+            write_image(options.depth_out, depth_to_image(frame.depth, options.depth_mapping, camera, scene.settings.depth), options.ppm,
                         options.png_compression);
         }
         progress.frame_done(i + 1 - first);

@@ -4,6 +4,7 @@
 #include "app/render_textured.h"
 #include "raster/draw_batch.h"
 #include "raster/lines_points.h"
+#include "raster/multisample.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -80,15 +81,36 @@ shaders::TextureBinding bind_texture(const Scene& scene, const Material& m, cons
 // A mesh's lines and points, unlit: the vertex colour times the material colour, as UnlitShader. They show in the
 // shaded and wireframe views (the depth, normals and overdraw views are of surfaces).
 raster::DrawStats draw_lines_and_points(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection, const glm::vec3& base_color,
-                                        const raster::DrawState& state, raster::Framebuffer& frame) {
+                                        const raster::DrawState& state, const raster::RenderTarget& target) {
     const glm::mat4 clip_from_model = projection * view * mesh.world_from_model;
     const bool has_colors = mesh.colors.size() == mesh.positions.size();
     std::vector<raster::ColoredClipVertex> vertices(mesh.positions.size());
     for (std::size_t i = 0; i < vertices.size(); ++i)
         vertices[i] = {clip_from_model * glm::vec4(mesh.positions[i], 1.0f), has_colors ? mesh.colors[i] * base_color : base_color};
-    raster::DrawStats stats = raster::draw_lines(vertices, mesh.lines, state.depth_test, frame);
-    stats += raster::draw_points(vertices, mesh.points, state.depth_test, frame);
+    raster::DrawStats stats;
+    // Lines and points have no coverage to sample: each sample gets them whole, and the first one's counts stand.
+    for (raster::Framebuffer& plane : target.planes) {
+        raster::DrawStats plane_stats = raster::draw_lines(vertices, mesh.lines, state.depth_test, plane, state.depth_mode);
+        plane_stats += raster::draw_points(vertices, mesh.points, state.depth_test, plane, state.depth_mode);
+        if (&plane == &target.first()) stats = plane_stats;
+    }
     return stats;
+}
+
+// The depth view's distance as a function of NDC z = 2 stored - 1 (shaders_cpu/debug_views.h), for each projection
+// and depth mode (app/camera.cpp gives the forms these come from).
+shaders::DepthShader::DistanceFromNdc depth_view_distance(const CameraSettings& camera, DepthMode depth) {
+    const float n = camera.near_plane, f = camera.far_plane;
+    const bool infinite = camera.perspective && camera.infinite_far;
+    if (depth == DepthMode::Reversed) {
+        // The reversed depth d = -stored = -(z + 1) / 2.
+        if (!camera.perspective) return {(3.0f * f - n) / 2.0f, (f - n) / 2.0f, 1.0f, 0.0f};  // f - d (f - n)
+        if (infinite) return {2.0f * n, 0.0f, -1.0f, -1.0f};                               // n / d
+        return {2.0f * n * f, 0.0f, 3.0f * n - f, -(f - n)};                               // n f / (d (f - n) + n)
+    }
+    if (!camera.perspective) return shaders::DepthShader::orthographic_distance(n, f);
+    if (infinite) return {2.0f * n, 0.0f, 1.0f, -1.0f};  // 2 n / (1 - z)
+    return shaders::DepthShader::perspective_distance(n, f);
 }
 
 }  // namespace
@@ -109,7 +131,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     if (frame.width() == 0 || frame.height() == 0) return stats;
     const float aspect = static_cast<float>(frame.width()) / static_cast<float>(frame.height());
     const glm::mat4 view = view_from_world(camera);
-    const glm::mat4 projection = clip_from_view(camera, aspect);
+    const glm::mat4 projection = clip_from_view(camera, aspect, settings.depth);
 
     raster::DrawState state;
     state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
@@ -120,6 +142,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
                          : settings.view == ViewMode::ShadedWireframe ? raster::PolygonMode::FillAndLine
                                                                       : raster::PolygonMode::Fill;
     state.line_color = settings.wireframe_color;
+    state.depth_mode = raster_depth_mode(settings.depth);
     if (settings.view == ViewMode::Overdraw) {
         state.cull = raster::Cull::None;
         state.depth_test = false;
@@ -148,7 +171,16 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     // Every mesh's triangles go into one batch: one binning pass and three barriers for the whole frame.
     raster::DrawStats total;
-    raster::DrawBatch batch(frame, state.threads);
+    // Multisampling draws into the samples, which start from what the frame holds (the background, the 2D
+    // primitives), and resolves them into the frame at the end. The samples are kept from frame to frame.
+    thread_local raster::MultisampleFramebuffer multisampled;
+    const bool multisample = settings.msaa > 1;
+    if (multisample) {
+        multisampled.resize(frame.width(), frame.height(), settings.msaa);
+        multisampled.load(frame, state.threads);
+    }
+    const raster::RenderTarget target = multisample ? multisampled.target(settings.sample_shading) : raster::RenderTarget(frame);
+    raster::DrawBatch batch(target, state.threads);
     std::vector<std::shared_ptr<const raster::Texture2D>> bound;  // the batch's textures, alive until it is submitted
     const raster::Cull cull = state.cull;
     const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
@@ -156,7 +188,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     for (const Mesh& mesh : scene.model.meshes) {
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
             total += batch.submit();  // the lines go on top of what came before them, as in submission order
-            total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, frame);
+            total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, target);
         }
         if (mesh.triangles.empty()) continue;
         // A double-sided material (glTF doubleSided) shows its back faces too.
@@ -171,12 +203,13 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
             case ViewMode::Depth: {
                 auto s = make_shader<shaders::DepthShader>(m);
                 if (settings.depth_view == DepthView::Handout) {
-                    s.distance = shaders::DepthShader::ndc_z();
+                    // Reversed depth shows as the handout's (z + 1) / 2 would show standard depth: 1 - d = (z + 2 + 1) / 2.
+                    s.distance = settings.depth == DepthMode::Reversed ? shaders::DepthShader::DistanceFromNdc{2.0f, 1.0f, 1.0f, 0.0f}
+                                                                       : shaders::DepthShader::ndc_z();
                     s.lo = -1.0f;
                     s.hi = 1.0f;
                 } else {
-                    s.distance = camera.perspective ? shaders::DepthShader::perspective_distance(camera.near_plane, camera.far_plane)
-                                                    : shaders::DepthShader::orthographic_distance(camera.near_plane, camera.far_plane);
+                    s.distance = depth_view_distance(camera, settings.depth);
                     s.lo = depth_lo;
                     s.hi = depth_hi;
                 }
@@ -195,6 +228,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         }
     }
     total += batch.submit();
+    if (multisample) multisampled.resolve(frame, state.threads);
     cache->end_frame();
     stats.triangles_in = total.triangles_in;
     stats.triangles_clipped = total.triangles_clipped;

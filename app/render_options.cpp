@@ -60,6 +60,17 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
     cli.add_option("--srgb", o.srgb, "Colour management: decode colour textures from sRGB, encode the image to sRGB (default off)")
         ->transform(choice_of(on_off_choices()))
         ->expected(0, 1)->default_str("on")->group(group);
+    cli.add_option("--msaa", o.msaa,
+                   "Anti-aliasing: N samples per pixel (1, 2, 4, 8 or 16; default 1), coverage and depth per sample, one "
+                   "shading per pixel and triangle, box resolve; half-space rasterizer only")
+        ->check(CLI::IsMember({1, 2, 4, 8, 16}))->group(group);
+    cli.add_flag("--sample-shading", o.sample_shading, "With --msaa: shade every sample (supersampling), not once per pixel")->group(group);
+    cli.add_option("--depth", o.depth,
+                   "standard (default: OpenGL's, near at 0) or reversed (reversed-Z: near at 1, far at 0, greater-than test, "
+                   "precise far away)")
+        ->transform(choice_of(depth_mode_names()))->group(group);
+    cli.add_flag("--infinite-far", o.infinite_far, "Perspective without a far plane (--far is then unused); best with --depth reversed")
+        ->group(group);
     cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
         ->group(group);
 }
@@ -105,6 +116,11 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
         s.override_filter = true;
     }
     if (o.srgb) s.srgb = *o.srgb;
+    if (o.msaa) s.msaa = *o.msaa;
+    if (o.sample_shading) s.sample_shading = true;
+    if (o.depth) s.depth = *o.depth;
+    if (o.infinite_far) c.infinite_far = true;
+    check_multisampling(s, o.msaa ? "--msaa" : scene.name);
     if (!o.texture.empty()) set_albedo_texture(scene.model, load_texture_image(o.texture), scene.name);
 }
 

@@ -28,6 +28,10 @@ struct RenderOverrides {
     std::string texture;  // image file: the albedo texture of every mesh with uvs
     std::optional<Filter> filter;
     std::optional<bool> srgb;
+    std::optional<int> msaa;
+    bool sample_shading = false;
+    std::optional<DepthMode> depth;
+    bool infinite_far = false;
     bool stats = false;
 };
 

@@ -1,6 +1,7 @@
 #include "app/renderer.h"
 
 #include "app/render_2d.h"
+#include "app/camera.h"
 #include "app/render_3d.h"
 
 #include "raster/texture.h"
@@ -33,13 +34,16 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
     const auto start = std::chrono::steady_clock::now();
     if (!keep_size) frame.resize(scene.width, scene.height);
     // Overdraw counts fragments in the red channel, so it starts from black.
-    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background, settings.thread_count());
+    const raster::DepthMode depth_mode = raster_depth_mode(settings.depth);
+    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background, settings.thread_count(), depth_mode);
     FrameStats stats;
     if (!scene.draws.empty()) {
         const Frame2D flat = render_2d(scene, frame.width(), frame.height());
         for (std::size_t i = 0; i < flat.color.size(); ++i) {
             frame.color.data()[i] = raster::to_rgba8(flat.color.data()[i]);
-            frame.depth.data()[i] = flat.depth.data()[i] * 0.5f + 0.5f;  // NDC z to window depth, as the 3D pipeline keeps it
+            // NDC z to window depth, as the 3D pipeline keeps it: (z + 1) / 2, or reversed, minus (1 - z) / 2.
+            const float z = flat.depth.data()[i];
+            frame.depth.data()[i] = depth_mode == raster::DepthMode::Reversed ? (z - 1.0f) * 0.5f : z * 0.5f + 0.5f;
         }
     }
     if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame);

@@ -2,7 +2,9 @@
 
 #include "app/mesh_ops.h"
 #include "app/model_loader.h"
+#include "app/error.h"
 #include "app/texture_cache.h"
+#include "raster/multisample.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -32,6 +34,18 @@ const std::map<std::string, RasterizerKind>& rasterizer_names() {
 const std::map<std::string, Filter>& filter_names() {
     static const std::map<std::string, Filter> names{{"nearest", Filter::Nearest}, {"bilinear", Filter::Bilinear}, {"trilinear", Filter::Trilinear}};
     return names;
+}
+
+const std::map<std::string, DepthMode>& depth_mode_names() {
+    static const std::map<std::string, DepthMode> names{{"standard", DepthMode::Standard}, {"reversed", DepthMode::Reversed}};
+    return names;
+}
+
+void check_multisampling(const RenderSettings& settings, const std::string& where) {
+    if (!raster::is_valid_sample_count(settings.msaa))
+        throw UsageError(where + ": msaa must be 1, 2, 4, 8 or 16 samples, not " + std::to_string(settings.msaa));
+    if (settings.msaa > 1 && settings.rasterizer != RasterizerKind::Halfspace)
+        throw UsageError(where + ": msaa " + std::to_string(settings.msaa) + " needs the half-space rasterizer (the scanline one has one sample per pixel)");
 }
 
 namespace {
@@ -266,6 +280,13 @@ void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
         s.override_filter = true;
     }
     if (root.has("srgb")) s.srgb = root.at("srgb").boolean();
+    if (root.has("msaa")) {
+        s.msaa = root.at("msaa").integer(1, 16);
+        if (!raster::is_valid_sample_count(s.msaa)) root.at("msaa").fail("must be 1, 2, 4, 8 or 16");
+    }
+    if (root.has("sample_shading")) s.sample_shading = root.at("sample_shading").boolean();
+    if (root.has("depth")) s.depth = root.at("depth").choice(depth_mode_names());
+    if (root.has("infinite_far")) scene.camera.infinite_far = root.at("infinite_far").boolean();
     if (root.has("stats")) scene.print_stats = root.at("stats").boolean();
 }
 

@@ -27,5 +27,8 @@ const std::map<std::string, Shading>& shading_names();
 const std::map<std::string, ViewMode>& view_names();
 const std::map<std::string, RasterizerKind>& rasterizer_names();
 const std::map<std::string, Filter>& filter_names();
+const std::map<std::string, DepthMode>& depth_mode_names();
+// Multisampling needs the half-space rasterizer and 1, 2, 4, 8 or 16 samples; throws UsageError naming `where`.
+void check_multisampling(const RenderSettings& settings, const std::string& where);
 
 }  // namespace app

@@ -1,5 +1,7 @@
 #include "app/viewer/camera_control.h"
 
+#include "app/camera.h"
+
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
@@ -93,10 +95,7 @@ bool frame_model(CameraSettings& camera, const Scene& scene) {
 float ndc_z_from_depth(float depth) { return 2.0f * depth - 1.0f; }
 
 float view_distance_from_depth(float depth, const CameraSettings& camera) {
-    const float n = camera.near_plane, f = camera.far_plane, z = ndc_z_from_depth(depth);
-    // Orthographic: z_ndc is linear in distance. Perspective: z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) d).
-    if (!camera.perspective) return n + depth * (f - n);
-    return 2.0f * f * n / ((f + n) - z * (f - n));
+    return app::view_distance_from_depth(depth, camera, DepthMode::Standard);
 }
 
 }  // namespace app::viewer

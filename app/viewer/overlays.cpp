@@ -1,5 +1,6 @@
 #include "app/viewer/overlays.h"
 
+#include "app/camera.h"
 #include "app/trace_3d.h"
 #include "app/viewer/camera_control.h"
 #include "app/viewer/scanline_steps.h"
@@ -22,7 +23,7 @@ ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
 
 }  // namespace
 
-void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
+void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera, DepthMode depth,
                  const glm::ivec2& pixel, bool view_distance) {
     if (!frame.color.contains(pixel.x, pixel.y) || !frame.depth.contains(pixel.x, pixel.y)) return;
     (void)placement;
@@ -30,12 +31,13 @@ void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placeme
     const float d = frame.depth(pixel.x, pixel.y);
     ImGui::BeginTooltip();
     ImGui::Text("pixel (%d, %d)  rgb %u %u %u", pixel.x, pixel.y, unsigned{c.r}, unsigned{c.g}, unsigned{c.b});
-    if (d >= 1.0f) {
-        ImGui::Text("depth 1 (cleared: nothing drawn here)");
+    if (is_cleared_depth(d, depth)) {
+        ImGui::Text("depth %g (cleared: nothing drawn here)", static_cast<double>(d));
     } else {
-        ImGui::Text("depth %.6f  NDC z %.6f", static_cast<double>(d), static_cast<double>(ndc_z_from_depth(d)));
+        if (depth == DepthMode::Reversed) ImGui::Text("stored %.9g  reversed depth %.9g", static_cast<double>(d), -static_cast<double>(d));
+        else ImGui::Text("depth %.6f  NDC z %.6f", static_cast<double>(d), static_cast<double>(ndc_z_from_depth(d)));
         if (view_distance)
-            ImGui::Text("view distance %.4f  (near %.3g, far %.3g)", static_cast<double>(view_distance_from_depth(d, camera)),
+            ImGui::Text("view distance %.4f  (near %.3g, far %.3g)", static_cast<double>(app::view_distance_from_depth(d, camera, depth)),
                         static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
     }
     ImGui::EndTooltip();

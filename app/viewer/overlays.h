@@ -14,7 +14,7 @@ namespace app::viewer {
 
 // A tooltip at the cursor with the pixel, its colour and its depth; with `view_distance` (3D scenes: the camera's
 // near and far planes mean nothing to 2D primitives) also the distance along the view axis.
-void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera,
+void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera, DepthMode depth,
                  const glm::ivec2& pixel, bool view_distance);
 // Beside the scanline overlay, for a 3D triangle: its vertices through model, view, clip and NDC space to pixels and
 // depth, and their Phong terms, as --trace prints them (app/trace_3d.h).

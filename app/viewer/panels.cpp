@@ -210,7 +210,7 @@ bool view_panel(RenderSettings& settings, DisplaySettings& display) {
 
 // [SECTION] pipeline
 
-bool pipeline_panel(RenderSettings& settings, DisplaySettings& display) {
+bool pipeline_panel(RenderSettings& settings, CameraSettings& camera, DisplaySettings& display) {
     bool changed = false;
     ImGui::TextUnformatted("rasterizer");
     ImGui::SameLine();
@@ -228,6 +228,28 @@ bool pipeline_panel(RenderSettings& settings, DisplaySettings& display) {
     changed |= enum_radio("affine", settings.interpolation, Interpolation::Affine);
     hint("Affine: varyings are interpolated in screen space, as the handout does; the scanline rasterizer's own way.\n"
          "Perspective-correct: as OpenGL, the half-space rasterizer's own way.");
+    ImGui::TextUnformatted("anti-aliasing");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(settings.rasterizer != RasterizerKind::Halfspace);
+    for (const int samples : {1, 2, 4, 8, 16}) {
+        if (samples > 1) ImGui::SameLine();
+        const std::string label = samples == 1 ? std::string("off") : std::to_string(samples) + "x";
+        changed |= enum_radio(label.c_str(), settings.msaa, samples);
+    }
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("per sample", &settings.sample_shading);
+    ImGui::EndDisabled();
+    hint("Multisampling: coverage and depth at N samples per pixel, one shading per pixel and triangle, then the mean.\n"
+         "Per sample: shade every sample (supersampling), N times the shading. The half-space rasterizer only.");
+    ImGui::TextUnformatted("depth");
+    ImGui::SameLine();
+    changed |= enum_radio("standard", settings.depth, DepthMode::Standard);
+    ImGui::SameLine();
+    changed |= enum_radio("reversed-Z", settings.depth, DepthMode::Reversed);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("infinite far", &camera.infinite_far);
+    hint("Reversed-Z: near at 1, far at 0, greater-than test: the float z-buffer keeps its precision far away.\n"
+         "Infinite far: no far plane (perspective); with standard depth, distant surfaces then fight.");
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     changed |= ImGui::SliderInt("threads", &settings.threads, 0, 2 * cores, settings.threads == 0 ? "one per core" : "%d",
                                 ImGuiSliderFlags_AlwaysClamp);

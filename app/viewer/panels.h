@@ -87,7 +87,7 @@ bool camera_panel(CameraSettings& camera, const CameraSettings& home, const Mode
 bool lighting_panel(RenderSettings& settings);
 bool shading_panel(RenderSettings& settings);
 bool view_panel(RenderSettings& settings, DisplaySettings& display);
-bool pipeline_panel(RenderSettings& settings, DisplaySettings& display);
+bool pipeline_panel(RenderSettings& settings, CameraSettings& camera, DisplaySettings& display);
 // CPU | OpenGL | diff, and the comparison's figures (max difference, RMSE, PSNR); true when the source changed.
 bool view_source_panel(DisplaySettings& display, const GlCompareReport& report);
 void stats_panel(const FrameReport& report, const FrameTimeHistory& history);

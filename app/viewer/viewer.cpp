@@ -439,7 +439,7 @@ void Viewer::draw_frame(bool final_frame) {
             triangle_pipeline_window(scene_, camera_, settings_, {frame_.width(), frame_.height()}, *hovered_triangle_);
         }
     }
-    if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, *pixel, scene_.has_3d());
+    if (pixel && display_.depth_probe && !hovered_triangle_) depth_probe(frame_, placement_, camera_, settings_.depth, *pixel, scene_.has_3d());
     ImGui::Render();
     const double present_start = glfwGetTime();
     ui_seconds += present_start - overlays_start;
@@ -530,7 +530,7 @@ void Viewer::draw_ui(float seconds) {
             changed |= view_source_panel(display_, gl_report_);
             changed |= view_panel(settings_, display_);
         }
-        if (ImGui::CollapsingHeader("Pipeline")) changed |= pipeline_panel(settings_, display_);
+        if (ImGui::CollapsingHeader("Pipeline")) changed |= pipeline_panel(settings_, camera_, display_);
         if (changed) dirty_ = true;
         ImGui::PopItemWidth();
     }
