@@ -6,11 +6,12 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config git
   libglm-dev libglfw3-dev libimgui-dev libstb-dev libtinygltf-dev libtinyobjloader-dev
-  libcli11-dev nlohmann-json3-dev libtbb-dev libspng-dev
+  libcli11-dev nlohmann-json3-dev libtbb-dev libspng-dev libplplot-dev plplot-driver-cairo
   libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   help2man
 )
-# help2man makes the man page that `cmake --install` installs. --test: what the tests need (dpkg-dev for the .deb
+# help2man makes the man page that `cmake --install` installs; PLplot (and its cairo driver, for PNG) draws the
+# figure of `rendu report`. --test: what the tests need (dpkg-dev for the .deb
 # test, file to check outputs, python3 to write the limit tests' inputs, GNU time for their memory bound); --bench:
 # that too (bench_vs_llvmpipe links tests/glref's library), plus the Stanford bunny of glmark2-data
 # (/usr/share/glmark2/models/bunny.obj) and matplotlib for scripts/bench_scaling_plot.py.
