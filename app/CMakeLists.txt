@@ -9,6 +9,7 @@ add_library(app_core
   frame_writer.cpp
   depth_image.cpp
   headless.cpp
+  image_error.cpp
   image_io.cpp
   model_loader.cpp
   render_2d.cpp
