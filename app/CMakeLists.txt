@@ -1,5 +1,9 @@
 # app: scenes, loaders, the render loop shared by viewer and headless mode, the command line, the viewer.
 add_subdirectory(io)
+# rendu report's figure, apart so that PLplot's include folder reaches this one file only.
+add_library(app_report_plot STATIC report_plot.cpp)
+target_include_directories(app_report_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(app_report_plot PRIVATE rendu::plplot rendu_warnings)
 add_library(app_core
   camera.cpp
   cli.cpp
@@ -17,6 +21,8 @@ add_library(app_core
   render_textured.cpp
   render_options.cpp
   renderer.cpp
+  report.cpp
+  report_scenes.cpp
   scene_3d_json.cpp
   scene_json.cpp
   texture_cache.cpp
@@ -24,7 +30,7 @@ add_library(app_core
   trace_3d.cpp
 )
 target_include_directories(app_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu::spng rendu_warnings)
+target_link_libraries(app_core PUBLIC app_io raster shaders_cpu nlohmann_json::nlohmann_json CLI11::CLI11 rendu::stb PRIVATE rendu::spng app_report_plot rendu_warnings)
 
 add_executable(rendu main.cpp)
 target_link_libraries(rendu PRIVATE app_core rendu_warnings)

@@ -24,10 +24,15 @@ constexpr const char* kDescription =
     "  rendu --frames N --frame-range A:B --out DIR SCENE\n"
     "                                         render only frames A to B-1 of the N-frame orbit (for job arrays)\n"
     "  rendu --frames N --out - SCENE | ffmpeg -f image2pipe -c:v ppm -i - orbit.mp4\n"
-    "                                         stream the frames to stdout as binary PPM\n\n"
+    "                                         stream the frames to stdout as binary PPM\n"
+    "  rendu report [--quick] [--out DIR] [SCENE...]\n"
+    "                                         image error against run time of each way to draw, measured against a\n"
+    "                                         64-sample ground truth: tables, a plot, heat maps (rendu report --help)\n\n"
     "SCENE is a JSON scene (docs/scene.md). Exit status: 0 ok, 1 bad input or render failure, 2 bad usage.\n";
 
-std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size") {
+}  // namespace
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
     static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
     std::smatch m;
     if (!std::regex_match(text, m, pattern)) throw UsageError(option + ": expected WxH, e.g. 640x480, got '" + text + "'");
@@ -36,6 +41,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
         throw UsageError(option + ": " + text + " outside 1x1.." + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
     return {w, h};
 }
+
+namespace {
 
 std::pair<int, int> parse_pixel(const std::string& text) {
     static const std::regex pattern(R"((\d{1,5}),(\d{1,5}))");

@@ -51,6 +51,9 @@ struct Options {
     }
 };
 
+// "WxH" within 1x1..kMaxImageSide on a side; a UsageError naming `option` otherwise.
+std::pair<int, int> parse_size(const std::string& text, const std::string& option = "--size");
+
 // Returns nullopt when --help or --version was printed.
 std::optional<Options> parse_cli(int argc, const char* const* argv);
 

@@ -3,6 +3,7 @@
 #include "app/crash_log.h"
 #include "app/error.h"
 #include "app/headless.h"
+#include "app/report.h"
 #include "raster/error.h"
 #ifdef RENDU_HAVE_VIEWER
 #include "app/viewer/viewer.h"
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <string_view>
 
 namespace {
 
@@ -53,7 +55,10 @@ int run_main_job(app::Options options) {
 int main(int argc, char** argv) {
     app::install_crash_handlers();
     if (const char* kind = std::getenv("RENDU_CRASH_TEST")) app::crash_on_purpose(kind);  // tests/scripts/cli_end_to_end.sh
+    // `rendu report` has options of its own; a scene file named "report" is still reached as ./report.
+    const bool report = argc > 1 && std::string_view(argv[1]) == "report";
     try {
+        if (report) return app::run_report(argc - 1, argv + 1);
         const auto options = app::parse_cli(argc, argv);
         if (!options) return 0;
         if (!options->export_gltf.empty()) {
@@ -65,7 +70,7 @@ int main(int argc, char** argv) {
         app::run_headless(*options);
         return 0;
     } catch (const app::UsageError& e) {
-        std::fprintf(stderr, "rendu: %s (see rendu --help)\n", e.what());
+        std::fprintf(stderr, "rendu: %s (see rendu %s--help)\n", e.what(), report ? "report " : "");
         return 2;
     } catch (const app::InputError& e) {
         std::fprintf(stderr, "rendu: %s\n", e.what());

@@ -28,6 +28,9 @@ set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
 add_test(NAME limits
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/limits.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(limits PROPERTIES TIMEOUT 180)
+add_test(NAME report_end_to_end
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(report_end_to_end PROPERTIES TIMEOUT 120)
 add_test(NAME full_disk
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/full_disk.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(full_disk PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
@@ -37,3 +40,4 @@ add_subdirectory(io)
 add_subdirectory(viewer)
 add_subdirectory(scenes3d)
 add_subdirectory(textures)
+add_subdirectory(report)
