@@ -302,7 +302,7 @@ float FrameTimeHistory::maximum() const {
     return m;
 }
 
-void stats_panel(const FrameReport& report, const FrameTimeHistory& history) {
+bool stats_panel(const FrameReport& report, const FrameTimeHistory& history, const ErrorMeasurement& measurement) {
     const FrameStats& s = report.stats;
     ImGui::Text("%.1f fps, %.2f ms per frame, CPU frame %d x %d", static_cast<double>(report.fps), report.frame_ms, report.frame_width,
                 report.frame_height);
@@ -329,6 +329,26 @@ void stats_panel(const FrameReport& report, const FrameTimeHistory& history) {
         }
         ImGui::EndTable();
     }
+    const bool measure = ImGui::Button("Measure error");
+    hint("Renders the converged image of this view (8 x 8 samples per pixel, Phong per fragment, trilinear; fewer samples "
+         "for a large frame) and compares the CPU frame with it, in 8-bit steps: docs/report.md. One render at 64 times "
+         "the pixels: the window waits for it.");
+    const ErrorMeasurement& m = measurement;
+    if (!m.why_not.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", m.why_not.c_str());
+        ImGui::PopStyleColor();
+    } else if (m.measured) {
+        ImGui::Text("rmse %.3f  PSNR %.2f dB  max %.1f  > 2 steps %.2f%%", m.error.rmse, m.error.psnr_db, m.error.max_abs, m.error.pct_over_2);
+        const bool stale = m.render != report.renders;
+        ImGui::TextDisabled("ground truth %d x %d samples at %d x %d in %.0f ms%s", m.grid, m.grid, m.width, m.height, m.truth_ms,
+                            stale ? "; the frame changed since" : "");
+    } else {
+        // Two lines as the result has, so that the window's first fit leaves room for it.
+        ImGui::TextDisabled("rmse -  PSNR -  max -  > 2 steps -");
+        ImGui::TextDisabled("against the converged image of this view");
+    }
+    return measure;
 }
 
 // [SECTION] file

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "app/cli.h"
+#include "app/image_error.h"
 #include "app/render_settings.h"
 #include "app/scene.h"
 #include "app/viewer/frame_diff.h"
@@ -70,6 +71,16 @@ struct FrameReport {
     double seconds_since_render = 0.0;
 };
 
+// The Stats panel's "measure error": the CPU frame against the converged image of the same view (app/report.h).
+struct ErrorMeasurement {
+    bool measured = false;
+    ImageError error;
+    int grid = 0, width = 0, height = 0;  // the ground truth's samples per pixel along each axis, and the frame's size
+    double truth_ms = 0.0;
+    int render = 0;                  // which render was measured (FrameReport::renders): later ones make it stale
+    std::string why_not;             // no ground truth for this scene (a 2D canvas, too large a frame)
+};
+
 struct FilePanelState {
     std::string open_path;
     std::string frame_path = "rendu-frame.png";
@@ -90,7 +101,8 @@ bool view_panel(RenderSettings& settings, DisplaySettings& display);
 bool pipeline_panel(RenderSettings& settings, DisplaySettings& display);
 // CPU | OpenGL | diff, and the comparison's figures (max difference, RMSE, PSNR); true when the source changed.
 bool view_source_panel(DisplaySettings& display, const GlCompareReport& report);
-void stats_panel(const FrameReport& report, const FrameTimeHistory& history);
+// True when "Measure error" was pressed: the caller renders the ground truth and fills `measurement`.
+bool stats_panel(const FrameReport& report, const FrameTimeHistory& history, const ErrorMeasurement& measurement);
 FileRequest file_panel(FilePanelState& state, const Scene& scene);
 // Loader warnings and the scene summary; nothing when there are no warnings.
 void warnings_panel(const std::vector<std::string>& warnings);

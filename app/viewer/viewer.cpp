@@ -7,6 +7,7 @@
 #include "app/error.h"
 #include "app/image_io.h"
 #include "app/renderer.h"
+#include "app/report.h"
 #include "app/viewer/camera_control.h"
 #include "app/viewer/frame_diff.h"
 #include "app/viewer/frame_placement.h"
@@ -29,6 +30,7 @@
 #include <cstdlib>
 #include <deque>
 #include <memory>
+#include <new>
 #include <stdexcept>
 
 namespace app::viewer {
@@ -192,6 +194,7 @@ private:
     void draw_frame(bool final_frame);
     void draw_ui(float seconds);
     void render(bool canvas);
+    void measure_frame_error();
     // Idle: nothing to render, no script to play, nobody counting frames. The loop then waits for events.
     bool idle() const {
         return !dirty_ && !display_.continuous && replay_.empty() && options_.quit_after == 0 && quiet_frames_ > 3;
@@ -215,6 +218,7 @@ private:
     std::optional<PickedTriangle> hovered_triangle_;
     GlSceneView gl_view_;
     GlCompareReport gl_report_;
+    ErrorMeasurement error_measurement_;
     raster::Image<raster::Rgba8> heatmap_;
     raster::Image<raster::Rgba8> overdraw_heat_;  // the overdraw view's counts in colour, for the screen only
     std::uint64_t scene_generation_ = 0;     // bumped on every load: the GL view re-uploads its meshes
@@ -498,6 +502,26 @@ void Viewer::render(bool canvas) {
     report_.upload_ms = presenter_.upload_ms();
 }
 
+// The CPU frame on screen against the converged image of the same scene, camera and settings at its size.
+void Viewer::measure_frame_error() {
+    ErrorMeasurement m;
+    m.width = frame_.width();
+    m.height = frame_.height();
+    m.render = renders_;
+    try {
+        m.grid = ground_truth_grid_for(m.width, m.height);
+        const ConvergedImage truth = render_converged(scene_, camera_, settings_, m.width, m.height, m.grid);
+        m.error = measure_error(frame_.color, truth.color);
+        m.truth_ms = truth.ms;
+        m.measured = true;
+    } catch (const InputError& e) {
+        m.why_not = std::string("no ground truth: ") + e.what();
+    } catch (const std::bad_alloc&) {
+        m.why_not = "no ground truth: not enough memory for " + std::to_string(m.grid * m.grid) + " samples per pixel";
+    }
+    error_measurement_ = m;
+}
+
 // [SECTION] the UI
 
 void Viewer::draw_ui(float seconds) {
@@ -538,7 +562,8 @@ void Viewer::draw_ui(float seconds) {
     // Stats in a window of their own, top right, so that the frame rate stays in sight whatever the panel shows.
     ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - kStatsWidth - 8.0f, 8.0f), ImGuiCond_Once);
     ImGui::SetNextWindowSize(ImVec2(kStatsWidth, 0.0f), ImGuiCond_Once);
-    if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing)) stats_panel(report_, history_);
+    if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing) && stats_panel(report_, history_, error_measurement_))
+        measure_frame_error();
     ImGui::End();
     bresenham_step_window(display_.show_bresenham_steps, bresenham_view_, seconds);
     scanline_step_window(display_.show_scanline_steps, scanline_view_, seconds);
@@ -553,6 +578,11 @@ void Viewer::print_summary() const {
         std::printf("frames %d renders %d wall_s %.3f fps %.2f frame_ms %.3f render_ms %.3f size %dx%d view %s\n", drawn_frames_, renders_,
                     wall, drawn_frames_ > 1 ? 1000.0 * timed / frame_ms_total_ : 0.0, frame_ms_total_ / timed,
                     render_ms_sum_ / std::max(1, renders_), frame_.width(), frame_.height(), source);
+        const ErrorMeasurement& m = error_measurement_;
+        if (m.measured)
+            std::printf("truth_error rmse %.5f psnr_db %.2f max_abs %.3f pct_over_2 %.3f grid %d size %dx%d truth_ms %.1f\n", m.error.rmse,
+                        std::isinf(m.error.psnr_db) ? 999.0 : m.error.psnr_db, m.error.max_abs, m.error.pct_over_2, m.grid, m.width, m.height,
+                        m.truth_ms);
         const FrameDiff& d = gl_report_.diff;
         if (gl_report_.drawn && d.valid)
             std::printf("gl_diff max %d rmse %.5f psnr_db %.2f differing %ld beyond_one %ld coverage_mismatch %ld pixels %ld gl_draw_ms %.3f\n",

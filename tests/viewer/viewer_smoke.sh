@@ -134,6 +134,15 @@ SCENE
   psnr=$(awk '/^gl_diff/ { for (i = 1; i < NF; ++i) if ($i == "psnr_db") print $(i + 1) }' gl.out)
   [ -n "$psnr" ] && awk -v p="$psnr" 'BEGIN { exit !(p >= 40) }' || fail "CPU vs GL PSNR after the drag is '$psnr'"
 
+  # The Stats panel's "Measure error" button (below the triangle table, top right): the frame against its converged
+  # image, printed by --print-stats. At --scale 0.5 the ground truth is 5120 x 2880 samples.
+  printf '%s\n' "5 move 928 197" "6 press left" "7 release left" >measure.replay
+  xvfb "$rendu" --quit-after 10 --vsync off --scale 0.5 --print-stats --replay measure.replay >measure.out 2>measure.err ||
+    fail "the measure-error replay did not run: $(cat measure.err)"
+  grep -q "^truth_error rmse [0-9.]* psnr_db [0-9.]* max_abs [0-9.]* pct_over_2 [0-9.]* grid 8 size 640x360 truth_ms [0-9.]*$" measure.out ||
+    fail "Measure error printed no truth_error line: $(cat measure.out)"
+  awk '/^truth_error/ { exit !($3 > 0 && $5 > 30 && $5 < 80) }' measure.out || fail "implausible figures: $(grep truth_error measure.out)"
+
   # Resizing and minimising: the frame follows the window, a minimised window draws nothing and does not crash.
   printf '%s\n' "3 resize 640 360" "8 screenshot small.png" "10 iconify" "14 restore" "18 screenshot restored.png" >window.replay
   xvfb "$rendu" --quit-after 20 --vsync off --scale 0.5 --replay window.replay 2>window.err ||
