@@ -158,7 +158,8 @@ constexpr const char* kReportDescription =
     "gouraud, blinn, affine, scanline, nearest, bilinear, trilinear, msaa2, msaa4, msaa8, msaa16, msaa4_sample_shading,\n"
     "half_res (half width and height, upscaled), depth_reversed, reversed_infinite_far.\n\n"
     "Time: the median milliseconds per frame (and min, max) over at least 5 frames and 0.3 s of frames (--quick: 3\n"
-    "frames, 0.05 s), after one frame to warm up. Error: against the ground truth, the same scene and camera converged:\n"
+    "frames, 0.05 s), after one frame to warm up, timed in rounds that go through all the variants of a scene in turn\n"
+    "(a passing load then slows them alike). Error: against the ground truth, the same scene and camera converged:\n"
     "64 samples per pixel at the centres of an 8 x 8 grid of strata (drawn at 8 times the width and height, Phong per\n"
     "fragment, half-space, perspective-correct, trilinear forced, then each 8 x 8 block averaged). Every variant,\n"
     "default included, is measured against it: rmse and max_abs in 8-bit steps (0..255) over R, G and B, psnr_db,\n"
@@ -174,10 +175,12 @@ constexpr const char* kReportDescription =
     "handout's Phong sphere, a dense torus). SCENE (.json scene, .obj, .gltf, .glb) replaces them, named by its file\n"
     "stem, and is drawn at the report's size. docs/report.md explains the figures. Exit status as rendu's.\n";
 
+// Frames are timed in rounds that go through every variant of a scene in turn, so that a load that comes and goes
+// (another build on the machine) slows all the variants alike rather than the few that ran meanwhile.
 struct TimingPolicy {
-    int min_frames = 5;
-    double min_ms = 300.0;
-    int max_frames = 200;
+    int rounds = 5;         // each round times at least one frame of every variant
+    double min_ms = 300.0;  // per variant, over all its rounds
+    int max_frames = 200;   // per variant
 };
 
 struct FrameTimes {
@@ -185,20 +188,31 @@ struct FrameTimes {
     int frames = 0;
 };
 
-FrameTimes time_frames(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame,
-                       const TimingPolicy& policy) {
-    render_frame(scene, camera, settings, frame, true);  // warm: textures and their mipmaps built, pages touched
-    std::vector<double> ms;
-    double total = 0.0;
-    while (static_cast<int>(ms.size()) < policy.min_frames || (total < policy.min_ms && static_cast<int>(ms.size()) < policy.max_frames)) {
-        const auto start = std::chrono::steady_clock::now();
-        render_frame(scene, camera, settings, frame, true);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        total += ms.back();
-    }
+FrameTimes summarize(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     const std::size_t n = ms.size();
     return {n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front(), ms.back(), static_cast<int>(n)};
+}
+
+struct VariantRun {
+    const ReportVariant* variant = nullptr;
+    RenderSettings settings;
+    CameraSettings camera;
+    raster::Framebuffer frame;
+    std::vector<double> ms;
+};
+
+// One round's frames of `run`: at least one, then until its share of min_ms or of max_frames.
+void time_round(const Scene& scene, VariantRun& run, const TimingPolicy& policy) {
+    const double round_ms = policy.min_ms / policy.rounds;
+    const int round_frames = std::max(1, policy.max_frames / policy.rounds);
+    double spent = 0.0;
+    for (int frames = 0; frames < 1 || (spent < round_ms && frames < round_frames); ++frames) {
+        const auto start = std::chrono::steady_clock::now();
+        render_frame(scene, run.camera, run.settings, run.frame, true);
+        run.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        spent += run.ms.back();
+    }
 }
 
 struct ReportRow {
@@ -218,14 +232,16 @@ struct SceneSummary {
 };
 
 // Steps done out of the total, the step under way and the time left, on stderr: one line updated in place on a
-// terminal, a line per step otherwise (a log keeps them all).
+// terminal; otherwise (a log) each scene's first step and then a line a second at most.
 class ReportProgress {
 public:
     ReportProgress(int total, bool enabled) : total_(total), enabled_(enabled), tty_(::isatty(STDERR_FILENO) == 1) {}
 
-    void starting(const std::string& scene, const std::string& step) {
+    void starting(const std::string& scene, const std::string& step, bool scene_start = false) {
         if (!enabled_) return;
         const double seconds = elapsed_s();
+        if (!tty_ && !scene_start && seconds - last_line_s_ < 1.0) return;
+        last_line_s_ = seconds;
         char eta[48] = "";
         if (done_ > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", seconds / done_ * (total_ - done_));
         std::fprintf(stderr, "%srendu report: %d/%d done, %.1f s%s; %s: %s%s", tty_ ? "\r" : "", done_, total_, seconds, eta, scene.c_str(),
@@ -243,6 +259,7 @@ private:
     double elapsed_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
     int total_, done_ = 0;
     bool enabled_, tty_;
+    double last_line_s_ = -1.0;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -311,8 +328,9 @@ std::string markdown_text(const std::vector<ReportRow>& rows, const std::vector<
     std::ostringstream out;
     out << "# rendu report: image error against run time\n\n";
     out << scenes.size() << " scenes, " << report_variants().size() << " variants each, at " << scenes.front().width << " x "
-        << scenes.front().height << (quick ? " (--quick)" : "") << ". Times: median of at least " << policy.min_frames << " frames and "
-        << format("%.2f", policy.min_ms / 1000.0) << " s of frames, after one to warm up, on " << threads
+        << scenes.front().height << (quick ? " (--quick)" : "") << ". Times: the median of at least " << policy.rounds
+        << " frames and " << format("%.2f", policy.min_ms / 1000.0) << " s of frames per variant, timed in " << policy.rounds
+        << " rounds through all the variants of a scene after one untimed frame each, on " << threads
         << " threads. Error: against a ground truth of " << kGroundTruthGrid * kGroundTruthGrid
         << " samples per pixel (docs/report.md).\n\n";
     out << "![rmse against time per frame](error_vs_time.png)\n\n";
@@ -408,7 +426,9 @@ int run_report(int argc, const char* const* argv) {
     make_folder(out / "truth");
 
     const std::vector<ReportVariant>& variants = report_variants();
-    ReportProgress progress(static_cast<int>(scenes.size() * (variants.size() + 1)), !quiet);
+    // Per scene: the ground truth, each variant's first frame (measured, its heat map written), each variant's rounds.
+    const int steps_per_scene = 1 + static_cast<int>(variants.size()) * (1 + policy.rounds);
+    ReportProgress progress(static_cast<int>(scenes.size()) * steps_per_scene, !quiet);
     std::vector<ReportRow> rows;
     std::vector<SceneSummary> summaries;
     ErrorTimePlot plot;
@@ -422,36 +442,51 @@ int run_report(int argc, const char* const* argv) {
         SceneSummary summary{rs.name, rs.description, width, height, kGroundTruthGrid, 0, 0.0};
         for (const Mesh& m : scene.model.meshes) summary.triangles += m.triangles.size();
 
-        progress.starting(rs.name, "ground truth");
+        progress.starting(rs.name, "ground truth", true);
         const ConvergedImage truth = render_converged(scene, camera, reference, width, height);
         summary.truth_ms = truth.ms;
         write_image(out / "truth" / (rs.name + ".png"), rounded_to_bytes(truth.color));
         progress.finished_step();
 
+        // The first frame of each variant, untimed, warms it (textures and mipmaps built, memory touched) and is the
+        // image measured: every frame of a variant is the same.
         const std::size_t first_row = rows.size();
-        for (const ReportVariant& v : variants) {
+        std::vector<VariantRun> runs(variants.size());
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            const ReportVariant& v = variants[i];
             progress.starting(rs.name, v.name);
-            RenderSettings settings = reference;
-            CameraSettings variant_camera = camera;
-            v.apply(settings, variant_camera);
-            raster::Framebuffer frame(std::max(1, width / v.downscale), std::max(1, height / v.downscale));
+            VariantRun& run = runs[i];
+            run.variant = &v;
+            run.settings = reference;
+            run.camera = camera;
+            v.apply(run.settings, run.camera);
+            run.frame.resize(std::max(1, width / v.downscale), std::max(1, height / v.downscale));
+            render_frame(scene, run.camera, run.settings, run.frame, true);
             ReportRow row;
             row.scene = rs.name;
             row.variant = &v;
-            row.times = time_frames(scene, variant_camera, settings, frame, policy);
-            row.width = frame.width();
-            row.height = frame.height();
-            const raster::Image<raster::Rgba8> image = v.downscale > 1 ? upscale_bilinear(frame.color, width, height) : frame.color;
+            row.width = run.frame.width();
+            row.height = run.frame.height();
+            const raster::Image<raster::Rgba8> image = v.downscale > 1 ? upscale_bilinear(run.frame.color, width, height) : run.frame.color;
             row.error = measure_error(image, truth.color);
             write_image(out / "heat" / (rs.name + "_" + v.name + ".png"), heat_map(error_per_pixel(image, truth.color)));
             rows.push_back(row);
             progress.finished_step();
         }
+        for (int round = 0; round < policy.rounds; ++round)
+            for (VariantRun& run : runs) {
+                progress.starting(rs.name, run.variant->name + ", timing round " + std::to_string(round + 1) + "/" + std::to_string(policy.rounds));
+                time_round(scene, run, policy);
+                progress.finished_step();
+            }
         std::vector<double> ms, rmse;
-        for (std::size_t i = first_row; i < rows.size(); ++i) {
-            ms.push_back(rows[i].times.median);
-            rmse.push_back(rows[i].error.rmse);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            ReportRow& row = rows[first_row + i];
+            row.times = summarize(std::move(runs[i].ms));
+            ms.push_back(row.times.median);
+            rmse.push_back(row.error.rmse);
         }
+        runs.clear();
         const std::vector<bool> front = pareto_front(ms, rmse);
         ErrorTimeScene points{rs.name, {}};
         for (std::size_t i = first_row; i < rows.size(); ++i) {

@@ -29,7 +29,16 @@ done
 start=$(date +%s)
 "$rendu" report --quick --size 64x48 --out out 2>progress.err || fail "report --quick exited $?: $(tail -3 progress.err)"
 echo "report --quick --size 64x48 took $(($(date +%s) - start)) s" >&2
-grep -q '[0-9]*/[0-9]* done.*ETA.*thin_features: msaa4' progress.err || fail "no progress with done/total, ETA, scene and variant on stderr"
+grep -q '^rendu report: [0-9]*/[0-9]* done, .* s, ETA [0-9]* s; thin_features: ground truth$' progress.err ||
+  fail "no progress line with done/total, ETA and the scene on stderr: $(head -3 progress.err)"
+# Each scene's first step is always said; later steps name the variant (at most a line a second in a log).
+grep -q '^rendu report: [0-9]*/[0-9]* done in .* s; wrote out/report.md' progress.err || fail "no closing progress line: $(tail -1 progress.err)"
+# On a terminal the line is updated at every step (util-linux's script gives the run one).
+if command -v script >/dev/null; then
+  script -qec "'$rendu' report --quick --size 32x24 --out tty_out" /dev/null >tty.out 2>&1
+  tr '\r' '\n' <tty.out | grep -q '^rendu report: [0-9]*/[0-9]* done, .* s, ETA [0-9]* s; thin_features: msaa4, timing round 2/3' ||
+    fail "no in-place progress naming the variant on a terminal: $(tr '\r' '\n' <tty.out | tail -2)"
+fi
 
 header='scene,variant,samples,ms_median,rmse,psnr_db,max_abs,pct_over_2'
 [ "$(head -c ${#header} out/report.csv)" = "$header" ] || fail "report.csv header: $(head -1 out/report.csv)"
