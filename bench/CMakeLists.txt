@@ -8,11 +8,6 @@ target_link_libraries(bench_pipeline PRIVATE app_core benchmark::benchmark rendu
 add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE app_core benchmark::benchmark rendu_warnings)
 
-# Image error against run time of each cheaper way to draw (a plain program: it prints markdown tables).
-add_executable(error_vs_time error_vs_time.cpp)
-target_link_libraries(error_vs_time PRIVATE app_core rendu_warnings)
-target_compile_definitions(error_vs_time PRIVATE RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
-
 # The OpenGL side is tests/glref's library, defined only when the tests are configured (RENDU_TESTS, added before
 # this folder in the top-level CMakeLists.txt).
 if(TARGET glref)

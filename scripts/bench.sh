@@ -26,7 +26,7 @@ if ((run)); then
   # Tests stay configured because bench_vs_llvmpipe links tests/glref's library; only the benchmarks are built.
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_VIEWER=OFF -DRENDU_TESTS=ON -DRENDU_BENCH=ON >/dev/null
   targets=(bench_pipeline bench_scaling)
-  ninja -C "$build" error_vs_time rendu
+  ninja -C "$build" rendu
   if ninja -C "$build" -t targets all | grep -q '^bench_vs_llvmpipe:'; then targets+=(bench_vs_llvmpipe); fi
   ninja -C "$build" "${targets[@]}"
 
@@ -47,10 +47,6 @@ if ((run)); then
       --benchmark_display_aggregates_only=true \
       --benchmark_out="$out/$target.json" --benchmark_out_format=json "$@"
   done
-  echo "== error_vs_time" >&2
-  frames=15
-  ((repetitions == 1)) && frames=3
-  "$build/bench/error_vs_time" --frames "$frames" >"$out/error_vs_time.md"
   echo "== headless_output" >&2
   bash bench/headless_output.sh "$build/app/rendu" "$( ((repetitions == 1)) && echo 1 || echo 3)" >"$out/headless_output.md"
   echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$out/run.txt"
@@ -135,8 +131,4 @@ headless = os.path.join(out, "headless_output.md")
 if os.path.exists(headless):
     print("\n### Headless output against the render (bench/headless_output.sh)")
     print(open(headless).read().rstrip())
-error_tables = os.path.join(out, "error_vs_time.md")
-if os.path.exists(error_tables):
-    print("\n### Image error against run time (error_vs_time)")
-    print(open(error_tables).read().rstrip())
 EOF
