@@ -169,8 +169,10 @@ constexpr const char* kReportDescription =
     "                      frames, width, height, pareto_front (1: no variant is both faster and more accurate), truth_ms\n"
     "  report.md           the same table, one section per scene, and how to read it\n"
     "  error_vs_time.png   rmse against time, log-log: a marker per variant, a colour per scene, each scene's Pareto front\n"
-    "  heat/SCENE_VARIANT.png  each variant's per-pixel error (largest channel, square-root scale, 64 steps and more\n"
-    "                      brightest; heat_scale.png shows the colour map), truth/SCENE.png the ground truth\n\n"
+    "  heat/SCENE_VARIANT.png\n"
+    "                      each variant's per-pixel error (largest channel, square-root scale, 64 steps and more\n"
+    "                      brightest; heat_scale.png shows the colour map)\n"
+    "  truth/SCENE.png     the ground truth\n\n"
     "Without SCENE: five built-in scenes (the built-in scene, a checker plane to the horizon, thin features, the\n"
     "handout's Phong sphere, a dense torus). SCENE (.json scene, .obj, .gltf, .glb) replaces them, named by its file\n"
     "stem, and is drawn at the report's size. docs/report.md explains the figures. Exit status as rendu's.\n";
