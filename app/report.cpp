@@ -23,7 +23,6 @@
 #include <iostream>
 #include <set>
 #include <sstream>
-#include <thread>
 
 namespace app {
 namespace fs = std::filesystem;
@@ -423,6 +422,7 @@ int run_report(int argc, const char* const* argv) {
     // Everything that can be wrong with the arguments shows before the first file is written.
     std::vector<ReportScene> scenes = load_report_scenes(inputs, data, quiet);
     const fs::path out(out_dir);
+    require_plot_device(out / "error_vs_time.png");
     make_folder(out);
     make_folder(out / "heat");
     make_folder(out / "truth");

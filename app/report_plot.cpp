@@ -78,8 +78,12 @@ void log_axis_labels(bool x_axis, double lo, double hi, double other_lo, double 
 
 }  // namespace
 
-void plot_error_vs_time(const fs::path& png, const ErrorTimePlot& plot, int width, int height) {
+void require_plot_device(const fs::path& png) {
     if (!has_device("pngcairo")) throw InputError(png.string() + ": PLplot has no pngcairo device (install plplot-driver-cairo)");
+}
+
+void plot_error_vs_time(const fs::path& png, const ErrorTimePlot& plot, int width, int height) {
+    require_plot_device(png);
     double ms_lo = std::numeric_limits<double>::infinity(), ms_hi = 0.0;
     double err_lo = std::numeric_limits<double>::infinity(), err_hi = 0.0;
     bool exact = false;

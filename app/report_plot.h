@@ -24,6 +24,9 @@ struct ErrorTimePlot {
     std::string title;
 };
 
+// Throws InputError naming `png` when PLplot cannot write PNG files (plplot-driver-cairo missing).
+void require_plot_device(const std::filesystem::path& png);
+
 // Writes `png` (width x height pixels) whole or not at all: PLplot draws into a temporary file beside it, renamed
 // when complete. A zero rmse is drawn at the bottom of the axis, which says so. Throws InputError naming the file.
 void plot_error_vs_time(const std::filesystem::path& png, const ErrorTimePlot& plot, int width = 1400, int height = 1000);
