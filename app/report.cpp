@@ -1,6 +1,7 @@
 #include "app/report.h"
 
 #include "app/cli.h"
+#include "app/depth_precision.h"
 #include "app/error.h"
 #include "app/headless.h"
 #include "app/image_io.h"
@@ -324,8 +325,31 @@ std::string csv_text(const std::vector<ReportRow>& rows, const std::vector<Scene
     return out.str();
 }
 
+// Scientific notation with 2 significant digits; the bounds of the search as words.
+std::string gap_text(double gap) {
+    if (gap >= 1.0) return "> 1e-1";
+    if (gap <= 1e-9) return "< 1e-9";
+    return format("%.1e", gap);
+}
+
+std::string depth_precision_text(const std::vector<DepthPrecisionRow>& rows) {
+    std::ostringstream out;
+    out << "## Depth precision\n\n"
+           "The smallest gap between two parallel quads facing the eye, as a fraction of their distance, that each depth mode "
+           "still draws in order (the back one drawn first, the front one on top on 99.9% of its pixels), found by rendering "
+           "them (app/depth_precision.cpp). Standard depth spends its float precision near the near plane, so it fails as "
+           "far / near grows; reversed-Z keeps about 2^-24 relative precision at every distance.\n\n"
+           "| near | far | distance | standard | reversed-Z | reversed-Z, infinite far |\n|---:|---:|---:|---:|---:|---:|\n";
+    for (const DepthPrecisionRow& r : rows)
+        out << "| " << format("%g", static_cast<double>(r.at.near_plane)) << " | " << format("%g", static_cast<double>(r.at.far_plane)) << " | "
+            << format("%g", static_cast<double>(r.at.distance)) << " | " << gap_text(r.standard) << " | " << gap_text(r.reversed) << " | "
+            << gap_text(r.reversed_infinite) << " |\n";
+    out << "\n";
+    return out.str();
+}
+
 std::string markdown_text(const std::vector<ReportRow>& rows, const std::vector<SceneSummary>& scenes, const TimingPolicy& policy,
-                          int threads, bool quick) {
+                          int threads, bool quick, const std::vector<DepthPrecisionRow>& depth_precision) {
     std::ostringstream out;
     out << "# rendu report: image error against run time\n\n";
     out << scenes.size() << " scenes, " << report_variants().size() << " variants each, at " << scenes.front().width << " x "
@@ -367,6 +391,7 @@ std::string markdown_text(const std::vector<ReportRow>& rows, const std::vector<
         }
         out << "\n";
     }
+    out << depth_precision_text(depth_precision);
     return out.str();
 }
 
@@ -506,7 +531,9 @@ int run_report(int argc, const char* const* argv) {
     write_image(out / "heat_scale.png", heat_scale_bar(512, 32));
     plot_error_vs_time(out / "error_vs_time.png", plot);
     write_text(out / "report.csv", csv_text(rows, summaries));
-    write_text(out / "report.md", markdown_text(rows, summaries, policy, threads, quick));
+    progress.starting("depth precision", "quads at 8 ranges", true);
+    const std::vector<DepthPrecisionRow> depth_precision = measure_depth_precision(depth_precision_cases());
+    write_text(out / "report.md", markdown_text(rows, summaries, policy, threads, quick, depth_precision));
     progress.finished("wrote " + (out / "report.md").string() + ", report.csv, error_vs_time.png and " + std::to_string(rows.size()) +
                       " heat maps");
     return 0;

@@ -24,7 +24,8 @@ bool is_valid_sample_count(int count) { return count == 1 || count == 2 || count
 const SamplePattern& standard_pattern(int count) {
     static const SamplePattern one = make_pattern({{0, 0}});
     static const SamplePattern two = make_pattern({{4, 4}, {-4, -4}});
-    static const SamplePattern four = make_pattern({{-2, -6}, {6, -2}, {-6, 2}, {2, 6}});
+    // llvmpipe's (0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875), y up.
+    static const SamplePattern four = make_pattern({{-2, 6}, {6, 2}, {-6, -2}, {2, -6}});
     static const SamplePattern eight = make_pattern({{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}});
     static const SamplePattern sixteen = make_pattern({{1, 1}, {-1, -3}, {-3, 2}, {4, -1}, {-5, -2}, {2, 5}, {5, 3}, {3, -5},
                                                        {-2, 6}, {0, -7}, {-4, -6}, {-6, 4}, {-8, 0}, {7, -4}, {6, 7}, {-7, -8}});

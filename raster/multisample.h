@@ -25,8 +25,9 @@ struct SamplePattern {
     std::array<glm::ivec2, kMaxSamples> offset{};
 };
 
-// The standard patterns for 1, 2, 4, 8 and 16 samples (those of Direct3D, which Mesa uses too: the 4-sample one is
-// llvmpipe's, checked against OpenGL in tests/glref). Other counts are not valid.
+// The patterns for 1, 2, 4, 8 and 16 samples. The 4-sample one is OpenGL's on llvmpipe, as GL_SAMPLE_POSITION gives it
+// (y up there, so Direct3D's standard pattern mirrored here), held to it and to llvmpipe's 4x images in tests/glref.
+// The others are Direct3D's standard patterns. Other counts are not valid.
 const SamplePattern& standard_pattern(int count);
 bool is_valid_sample_count(int count);
 
