@@ -50,15 +50,16 @@ bool resolves_gap(const DepthPrecisionCase& c, DepthMode mode, bool infinite_far
 }
 
 double smallest_resolved_gap(const DepthPrecisionCase& c, DepthMode mode, bool infinite_far) {
-    double lo = std::log10(1e-9), hi = std::log10(1e-1);  // resolved at 10^hi, not at 10^lo (checked first)
-    if (!resolves_gap(c, mode, infinite_far, std::pow(10.0, hi))) return 1.0;
-    if (resolves_gap(c, mode, infinite_far, std::pow(10.0, lo))) return 1e-9;
-    // Resolving is monotonic in the gap up to float rounding; 20 halvings of 8 decades give 3 significant digits.
-    for (int i = 0; i < 20; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (resolves_gap(c, mode, infinite_far, std::pow(10.0, mid)) ? hi : lo) = mid;
+    // Downward from 1e-1 in steps of 10^(1/16), stopping at the first gap not resolved: below the resolution, two
+    // depths still land on different floats now and then, so a bisection could stop on such a lucky gap.
+    constexpr int kStepsPerDecade = 16;
+    double resolved = 1.0;
+    for (int i = kStepsPerDecade; i <= 9 * kStepsPerDecade; ++i) {
+        const double gap = std::pow(10.0, -static_cast<double>(i) / kStepsPerDecade);
+        if (!resolves_gap(c, mode, infinite_far, gap)) return resolved;
+        resolved = gap;
     }
-    return std::pow(10.0, hi);
+    return resolved;
 }
 
 std::vector<DepthPrecisionCase> depth_precision_cases() {

@@ -15,8 +15,8 @@ struct DepthPrecisionCase {
 
 struct DepthPrecisionRow {
     DepthPrecisionCase at;
-    // The smallest gap / distance resolved, searched over 1e-9 .. 1e-1 (by halving the log); 1 when even 1e-1 fails,
-    // 1e-9 when even that passes.
+    // The smallest gap / distance resolved together with every larger one, over 1e-1 .. 1e-9 in 16 steps per decade;
+    // 1 when even 1e-1 fails.
     double standard, reversed, reversed_infinite;
 };
 

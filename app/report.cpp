@@ -328,7 +328,7 @@ std::string csv_text(const std::vector<ReportRow>& rows, const std::vector<Scene
 // Scientific notation with 2 significant digits; the bounds of the search as words.
 std::string gap_text(double gap) {
     if (gap >= 1.0) return "> 1e-1";
-    if (gap <= 1e-9) return "< 1e-9";
+    if (gap <= 1e-9) return "1e-9 or less";
     return format("%.1e", gap);
 }
 
@@ -338,7 +338,7 @@ std::string depth_precision_text(const std::vector<DepthPrecisionRow>& rows) {
            "The smallest gap between two parallel quads facing the eye, as a fraction of their distance, that each depth mode "
            "still draws in order (the back one drawn first, the front one on top on 99.9% of its pixels), found by rendering "
            "them (app/depth_precision.cpp). Standard depth spends its float precision near the near plane, so it fails as "
-           "far / near grows; reversed-Z keeps about 2^-24 relative precision at every distance.\n\n"
+           "far / near grows; reversed-Z keeps close to float's own relative precision (2^-24, 6e-8) at every distance.\n\n"
            "| near | far | distance | standard | reversed-Z | reversed-Z, infinite far |\n|---:|---:|---:|---:|---:|---:|\n";
     for (const DepthPrecisionRow& r : rows)
         out << "| " << format("%g", static_cast<double>(r.at.near_plane)) << " | " << format("%g", static_cast<double>(r.at.far_plane)) << " | "
