@@ -5,7 +5,8 @@
 // ordering state that leaks across a band edge shows up here. The matrix goes through the shared render loop
 // (app::render_frame with RenderSettings::threads): every shading, every view, textures with every filter, both
 // rasterizers, lines and points, culling off, near-plane clipping, both interpolations, depth ties inside one draw,
-// an odd size (333 x 257: 16 bands on 2 to 8 threads) and a tall one (141 x 1031: 16, 24, 40 and 64 bands); and a
+// an odd size (333 x 257: 16 bands on 2 to 8 threads) and a tall one (141 x 1031: 16, 24, 40 and 64 bands),
+// multisampling at each count (per pixel and per sample, textured, with lines, overdraw) and reversed-Z; and a
 // big sphere (160k triangles at 512 x 384: 16 or 24 bands) through raster::draw directly with DrawState::threads.
 // Each case also checks that it drew something, so it cannot pass on an empty frame.
 #include "app/camera.h"
@@ -411,6 +412,57 @@ std::vector<Case> all_cases() {
         scene.settings.srgb = true;
         return scene;
     }));
+
+    // Multisampling (each count, per pixel and per sample) and reversed-Z.
+    const auto with = [](app::Scene (*build)(), int msaa, bool per_sample, app::DepthMode depth = app::DepthMode::Standard) {
+        return [build, msaa, per_sample, depth] {
+            app::Scene scene = build();
+            scene.settings.msaa = msaa;
+            scene.settings.sample_shading = per_sample;
+            scene.settings.depth = depth;
+            return scene;
+        };
+    };
+    cases.push_back(scene_case("Msaa2_ZFight_Halfspace", with(z_fight_scene, 2, false)));
+    cases.push_back(scene_case("Msaa4_Shaded_Halfspace", with(odd_default_scene, 4, false)));
+    cases.push_back(scene_case("Msaa4_SampleShading_Halfspace", with(odd_default_scene, 4, true)));
+    cases.push_back(scene_case("Msaa8_Texture_Trilinear_Halfspace", [] {
+        app::Scene scene = textured_scene(Filter::Trilinear);
+        scene.settings.msaa = 8;
+        return scene;
+    }));
+    cases.push_back(scene_case("Msaa16_LinesPoints_ShadedWireframe_Halfspace", [] {
+        app::Scene scene = lines_points_scene();
+        scene.settings.msaa = 16;
+        scene.settings.view = ViewMode::ShadedWireframe;
+        return scene;
+    }));
+    cases.push_back(scene_case("Msaa4_Overdraw_Halfspace", [] {
+        app::Scene scene = odd_default_scene();
+        scene.settings.msaa = 4;
+        scene.settings.view = ViewMode::Overdraw;
+        return scene;
+    }, 0.05, 0.0));
+    cases.push_back(scene_case("Tall_Msaa4_Texture_Blinn_Halfspace", [] {
+        app::Scene scene = textured_scene(Filter::Bilinear);
+        scene.width = kTallWidth;
+        scene.height = kTallHeight;
+        scene.settings.msaa = 4;
+        scene.settings.shading = Shading::Blinn;
+        return scene;
+    }));
+    cases.push_back(scene_case("ReversedDepth_Shaded_Halfspace", with(odd_default_scene, 1, false, app::DepthMode::Reversed)));
+    cases.push_back(scene_case("ReversedDepth_InfiniteFar_NearClip_CullOff_Scanline", [] {
+        app::Scene scene = odd_default_scene();
+        scene.camera.distance = 1.1f;
+        scene.camera.near_plane = 0.25f;
+        scene.camera.infinite_far = true;
+        scene.settings.depth = app::DepthMode::Reversed;
+        scene.settings.rasterizer = RasterizerKind::Scanline;
+        scene.settings.cull_back = false;
+        return scene;
+    }));
+    cases.push_back(scene_case("ReversedDepth_Msaa4_LinesPoints_Halfspace", with(lines_points_scene, 4, false, app::DepthMode::Reversed)));
 
     // The big mesh, drawn by raster::draw itself.
     cases.push_back(big_sphere_case("BigSphere_Phong_Halfspace", {}));
