@@ -75,6 +75,8 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from dpkg-shlibdeps (dpkg-dev)
-# The OpenGL driver the viewer needs is loaded at run time, so dpkg-shlibdeps cannot see it.
+# The OpenGL driver the viewer needs is loaded at run time, so dpkg-shlibdeps cannot see it; nor PLplot's cairo
+# driver, which `rendu report` loads to draw error_vs_time.png (the rest of Depends comes from dpkg-shlibdeps).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "plplot-driver-cairo")
 include(CPack)

@@ -29,7 +29,7 @@ for f in ./usr/bin/rendu ./usr/share/man/man1/rendu.1.gz ./usr/share/doc/rendu/R
   grep -q " $f\$" "$t/contents" || fail "the .deb lacks $f"
 done
 depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libc6 libstdc++6 libtbb12 libspng0 libglfw3; do
+for lib in libc6 libstdc++6 libtbb12 libspng0 libglfw3 libplplot17 plplot-driver-cairo; do
   grep -q "\b$lib\b" <<< "$depends" || fail "Depends lacks $lib: $depends"
 done
 dpkg-deb -x "$deb" "$t/root"
