@@ -13,4 +13,9 @@ add_library(raster
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE TBB::tbb rendu_warnings)
+if(RENDU_SANITIZE_THREAD)
+  target_compile_definitions(raster PRIVATE RENDU_PARALLEL_STD_THREADS)   # parallel.cpp says why
+  target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE rendu_warnings)
+else()
+  target_link_libraries(raster PUBLIC rendu::glm Threads::Threads PRIVATE TBB::tbb rendu_warnings)
+endif()

@@ -252,11 +252,11 @@ struct TileJob {
 // attribute then compiles for AVX2 (8 lanes in one register) or for baseline x86-64 (8 lanes in two SSE registers).
 // Inlined library code takes the caller's target; out-of-line copies stay baseline, so nothing leaks to old CPUs.
 template <class Job>
-__attribute__((flatten)) void run_tile_baseline(const Job& job, int t) {
+RENDU_FLATTEN void run_tile_baseline(const Job& job, int t) {
     job.run(t);
 }
 template <class Job>
-__attribute__((flatten, target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
+RENDU_FLATTEN __attribute__((target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
     job.run(t);
 }
 // The other variants (the scanline rasterizer, depth off, affine varyings: the handout's teaching paths) are left to

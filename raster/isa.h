@@ -3,6 +3,15 @@
 // the two, which must draw the same bits).
 #pragma once
 
+// The tile back end and the texture lanes are compiled as one flattened function per path, which is what makes them
+// fast and what makes them slow to build. The sanitizer trees define RENDU_NO_FLATTEN and leave inlining to the
+// compiler: the same code, checked, in a fraction of the build time.
+#if defined(RENDU_NO_FLATTEN)
+#define RENDU_FLATTEN
+#else
+#define RENDU_FLATTEN __attribute__((flatten))
+#endif
+
 namespace raster {
 
 enum class Isa { Baseline, Avx2 };

@@ -14,7 +14,7 @@ namespace {
 // Signed distances to the six clip planes, -w <= x, y <= w and the depth range (-w or 0) <= z <= w: inside where all
 // are >= 0. Double, so that large finite coordinates do not overflow.
 std::array<double, 6> plane_distances(const glm::vec4& p, DepthMode depth) {
-    const double x = p.x, y = p.y, z = p.z, w = p.w;
+    const double x = static_cast<double>(p.x), y = static_cast<double>(p.y), z = static_cast<double>(p.z), w = static_cast<double>(p.w);
     return {w + x, w - x, w + y, w - y, depth == DepthMode::Reversed ? z : w + z, w - z};
 }
 

@@ -1,5 +1,12 @@
 #include "raster/parallel.h"
 
+#if defined(RENDU_PARALLEL_STD_THREADS)
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+#else
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
@@ -8,8 +15,40 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#endif
 
 namespace raster::detail {
+
+#if defined(RENDU_PARALLEL_STD_THREADS)
+
+// The ThreadSanitizer tree's loop. TSan sees only instrumented code, and oneTBB's scheduler is in libtbb.so: the order
+// its atomics give is invisible there, so TSan reports races inside TBB's own task objects (85 on a 20-line
+// parallel_for). std::thread's start and join are intercepted. This loop keeps the guarantees the pipeline relies on
+// (each index once, all done before the return, the first exception rethrown on the caller, nesting cannot deadlock),
+// so a race TSan reports here is one in rendu.
+void parallel_for_erased(int count, int threads, IndexBody body, void* context) {
+    std::atomic<int> next{0};
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    const auto work = [&] {
+        for (int i; (i = next.fetch_add(1)) < count;) {
+            try {
+                body(context, i);
+            } catch (...) {
+                const std::lock_guard lock(error_mutex);
+                if (!error) error = std::current_exception();
+                next.store(count);
+            }
+        }
+    };
+    std::vector<std::thread> workers;
+    for (int k = 1; k < std::min(threads, count); ++k) workers.emplace_back(work);
+    work();
+    for (std::thread& worker : workers) worker.join();
+    if (error) std::rethrow_exception(error);
+}
+
+#else
 
 namespace {
 
@@ -36,5 +75,7 @@ void parallel_for_erased(int count, int threads, IndexBody body, void* context) 
                           tbb::simple_partitioner());
     });
 }
+
+#endif
 
 }  // namespace raster::detail

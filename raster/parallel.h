@@ -1,4 +1,4 @@
-// The pipeline's parallel loop, on oneTBB: one task arena per thread count, so a draw asked to run on N threads uses
+// The pipeline's parallel loop, on oneTBB (on std::threads in the ThreadSanitizer tree: parallel.cpp says why): one task arena per thread count, so a draw asked to run on N threads uses
 // at most N, nested loops do not deadlock, and an exception in a body reaches the caller instead of terminating.
 // Nothing the pipeline draws depends on which thread runs which index.
 #pragma once

@@ -53,7 +53,11 @@ __attribute__((always_inline)) inline Texture2D::LevelLanes Texture2D::level_lan
 // Eight texel loads, then the bytes to linear floats: i / 255 as the linear table holds it, or the sRGB table.
 __attribute__((always_inline)) inline WideVec3<Float8> Texture2D::fetch_lanes(Int8 texel_index) const {
     Int8 words;
-    for (int i = 0; i < kLanes; ++i) std::memcpy(&words[i], &texels_[static_cast<std::size_t>(texel_index[i])], 4);
+    for (int i = 0; i < kLanes; ++i) {
+        std::int32_t word;  // a lane has no address to copy into (clang refuses &words[i])
+        std::memcpy(&word, &texels_[static_cast<std::size_t>(texel_index[i])], 4);
+        words[i] = word;
+    }
     const Int8 r = words & 0xff, g = (words >> 8) & 0xff, b = (words >> 16) & 0xff;
     if (encoding_ == TexelEncoding::Linear) return {to_float8(r) / 255.0f, to_float8(g) / 255.0f, to_float8(b) / 255.0f};
     WideVec3<Float8> c;
@@ -144,13 +148,13 @@ __attribute__((always_inline)) inline WideVec3<Float8> Texture2D::lanes_of(const
 }
 
 template <TextureFilter F>
-__attribute__((flatten, target("avx2,fma"))) WideVec3<Float8> Texture2D::lanes_avx2(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx,
+RENDU_FLATTEN __attribute__((target("avx2,fma"))) WideVec3<Float8> Texture2D::lanes_avx2(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx,
                                                                          const WideVec2<Float8>& duv_dy, const Sampler& sampler) const {
     return lanes_of<F>(uv, duv_dx, duv_dy, sampler);
 }
 
 template <TextureFilter F>
-__attribute__((flatten)) WideVec3<Float8> Texture2D::sample_as(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
+RENDU_FLATTEN WideVec3<Float8> Texture2D::sample_as(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
                                       const Sampler& sampler) const {
     static const bool avx2 = active_isa() == Isa::Avx2;
     return avx2 ? lanes_avx2<F>(uv, duv_dx, duv_dy, sampler) : lanes_of<F>(uv, duv_dx, duv_dy, sampler);
