@@ -10,7 +10,7 @@ add_library(viewer_models
   scanline_steps.cpp
   triangle_pick.cpp
 )
-target_link_libraries(viewer_models PUBLIC app_core raster PRIVATE rendu_warnings)
+target_link_libraries(viewer_models PUBLIC app_scene raster PRIVATE rendu_warnings)
 
 if(NOT RENDU_VIEWER)
   return()
