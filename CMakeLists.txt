@@ -13,15 +13,41 @@ option(RENDU_VIEWER "Build the GLFW + ImGui viewer (needs a GL driver at run tim
 option(RENDU_TESTS "Build the test suite" ON)
 option(RENDU_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(RENDU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RENDU_SANITIZE_THREAD "Build with ThreadSanitizer; the pipeline's threads are then std::threads (raster/parallel.cpp)" OFF)
 option(RENDU_WERROR "Treat warnings as errors" OFF)
+option(RENDU_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; build the target 'fuzzers')" OFF)
 
 add_library(rendu_warnings INTERFACE)
 # -Wno-psabi: the 8-lane vector types of raster/lanes.h pass through inline functions only, never across an ABI.
 target_compile_options(rendu_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Wno-psabi
-                       $<$<BOOL:${RENDU_WERROR}>:-Werror>)
+                       $<$<BOOL:${RENDU_WERROR}>:-Werror>
+                       # clang's -Wdouble-promotion also flags the float-to-double initialisations the clipper makes on
+                       # purpose (for range, not precision); GCC's, the one CI holds to -Werror, does not.
+                       $<$<CXX_COMPILER_ID:Clang>:-Wno-double-promotion>)
+if(RENDU_SANITIZE AND RENDU_SANITIZE_THREAD)
+  message(FATAL_ERROR "RENDU_SANITIZE and RENDU_SANITIZE_THREAD need two build trees: the sanitizers do not combine")
+endif()
 if(RENDU_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # float-cast-overflow is not in GCC's "undefined" (it is in clang's, which the fuzz tree uses): a float beyond an
+  # integer's range cast to it is undefined behaviour all the same.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(RENDU_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
+if(RENDU_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RENDU_FUZZ needs clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++ ...")
+  endif()
+  # Coverage for the fuzzer in every object, ASan and UBSan on them; -fsanitize=fuzzer (libFuzzer's main) is added
+  # to the fuzz targets alone.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RENDU_SANITIZE OR RENDU_SANITIZE_THREAD OR RENDU_FUZZ)
+  add_compile_definitions(RENDU_NO_FLATTEN)   # raster/isa.h: the same code, built in a fraction of the time
 endif()
 # Frame pointers keep the crash log's stack trace readable in Release builds, and line tables (-g1: no types, no
 # variables; the code generated is the same) let it name each frame's file and line. The package is stripped.
@@ -41,6 +67,9 @@ if(RENDU_TESTS)
 endif()
 if(RENDU_BENCH)
   add_subdirectory(bench)
+endif()
+if(RENDU_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Install and package: `cmake --install build [--prefix P]` puts bin/rendu, its man page, docs and example scenes under

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -19,6 +20,12 @@
 
 namespace app {
 namespace fs = std::filesystem;
+
+namespace {
+// The largest image any reader accepts: 65536 on a side and 2^28 pixels (768 MiB as 8-bit RGB).
+constexpr long kMaxDecodedSide = 65536;
+constexpr long kMaxDecodedPixels = 1L << 28;
+}  // namespace
 
 Rgb8Image to_rgb8(const raster::ColorImage& image) {
     Rgb8Image out{image.width(), image.height(), {}};
@@ -200,7 +207,7 @@ Rgb8Image decode_ppm(std::string_view bytes, const std::string& name) {
     PpmTokens tokens(bytes, name);
     const long width = tokens.number("width"), height = tokens.number("height"), maxval = tokens.number("maxval");
     if (width <= 0 || height <= 0) tokens.fail("image size " + std::to_string(width) + " x " + std::to_string(height) + " is empty");
-    if (width > 65536 || height > 65536 || width * height > (1L << 28)) tokens.fail("image size is too large");
+    if (width > kMaxDecodedSide || height > kMaxDecodedSide || width * height > kMaxDecodedPixels) tokens.fail("image size is too large");
     if (maxval <= 0 || maxval > 65535) tokens.fail("maxval " + std::to_string(maxval) + " outside 1..65535");
     Rgb8Image image{static_cast<int>(width), static_cast<int>(height), {}};
     const std::size_t samples = static_cast<std::size_t>(width * height * 3);
@@ -233,12 +240,42 @@ Rgb8Image read_image(const fs::path& path) {
     if (!file) throw InputError(path.string() + ": cannot open: " + std::strerror(errno));
     std::ostringstream content;
     content << file.rdbuf();
-    const std::string bytes = content.str();
-    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '3' || bytes[1] == '6')) return decode_ppm(bytes, path.string());
+    return decode_image(content.str(), path.string());
+}
+
+namespace {
+
+// stb reserves each PNG data chunk's declared length before it reads the chunk, so a 1 KB file that declares a 1.7 GB
+// chunk has it ask for 1.7 GB (a find of tests/fuzz). Every chunk must lie inside the file.
+void check_png_chunks(std::string_view bytes, const std::string& name) {
+    static constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+    if (bytes.substr(0, kSignature.size()) != kSignature) return;
+    std::size_t at = kSignature.size();
+    while (at + 12 <= bytes.size()) {  // length, type, data, CRC
+        const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+        const std::size_t length = std::size_t{p[0]} << 24 | std::size_t{p[1]} << 16 | std::size_t{p[2]} << 8 | std::size_t{p[3]};
+        if (length > bytes.size() - at - 12)
+            throw InputError(name + ": PNG chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+                             " bytes, more than the file holds");
+        if (bytes.substr(at + 4, 4) == "IEND") return;
+        at += 12 + length;
+    }
+}
+
+}  // namespace
+
+Rgb8Image decode_image(std::string_view bytes, const std::string& name) {
+    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '3' || bytes[1] == '6')) return decode_ppm(bytes, name);
+    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw InputError(name + ": image file too large");
+    check_png_chunks(bytes, name);
     int width = 0, height = 0, channels = 0;
+    // The declared size is checked before stb allocates for it: stb itself only refuses what overflows an int.
+    if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width, &height, &channels) &&
+        (width > kMaxDecodedSide || height > kMaxDecodedSide || static_cast<long>(width) * height > kMaxDecodedPixels))
+        throw InputError(name + ": image size " + std::to_string(width) + " x " + std::to_string(height) + " is too large");
     stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
                                             &height, &channels, 3);
-    if (!pixels) throw InputError(path.string() + ": cannot decode image: " + stbi_failure_reason());
+    if (!pixels) throw InputError(name + ": cannot decode image: " + stbi_failure_reason());
     Rgb8Image image{width, height, std::vector<std::uint8_t>(pixels, pixels + static_cast<std::size_t>(width) * height * 3)};
     stbi_image_free(pixels);
     return image;

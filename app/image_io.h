@@ -36,6 +36,8 @@ void write_image(const std::filesystem::path& path, const raster::ColorImage& im
 Rgb8Image read_image(const std::filesystem::path& path);
 
 Rgb8Image decode_ppm(std::string_view bytes, const std::string& name);
+// A PPM, PNG or JPEG in memory, as read_image decodes a file; `name` prefixes messages.
+Rgb8Image decode_image(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
 std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression = PngCompression::Fast);
 // stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point

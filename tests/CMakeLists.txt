@@ -19,14 +19,16 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
 add_test(NAME frame_range_and_stream
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/frame_range_and_stream.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(frame_range_and_stream PROPERTIES TIMEOUT 120)
-add_test(NAME package
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")
-set_tests_properties(package PROPERTIES TIMEOUT 300)
+if(NOT RENDU_SANITIZE AND NOT RENDU_SANITIZE_THREAD)   # the package is the Release tree's, with the viewer
+  add_test(NAME package
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(package PROPERTIES TIMEOUT 300)
+endif()
 add_test(NAME isa_agreement
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
 set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
 add_test(NAME limits
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/limits.sh" "$<TARGET_FILE:rendu>")
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/limits.sh" "$<TARGET_FILE:rendu>" $<$<BOOL:${RENDU_SANITIZE}>:--no-soak>)
 set_tests_properties(limits PROPERTIES TIMEOUT 180)
 add_test(NAME report_end_to_end
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.sh" "$<TARGET_FILE:rendu>")
@@ -41,3 +43,4 @@ add_subdirectory(viewer)
 add_subdirectory(scenes3d)
 add_subdirectory(textures)
 add_subdirectory(report)
+add_subdirectory(fuzz)

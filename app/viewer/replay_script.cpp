@@ -40,7 +40,8 @@ public:
     }
     int integer(const char* what, int lo, int hi) {
         const float v = number(what);
-        if (v != static_cast<float>(static_cast<long>(v)) || v < static_cast<float>(lo) || v > static_cast<float>(hi))
+        // The range first: casting a float beyond long's range is undefined (the fuzzer found 1e32).
+        if (v < static_cast<float>(lo) || v > static_cast<float>(hi) || v != std::trunc(v))
             fail(std::string(what) + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
         return static_cast<int>(v);
     }

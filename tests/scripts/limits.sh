@@ -3,9 +3,11 @@
 # stderr that names the file, no output file, within a time and a memory bound; and a short soak keeps memory flat.
 # The bounds are generous (3 s, 1 GiB) so that a loaded CI machine passes; a regression that trusts a declared size
 # allocates gigabytes, or reads them for a minute, and fails either.
-# Usage: limits.sh RENDU
+# Usage: limits.sh RENDU [--no-soak]   (--no-soak: the AddressSanitizer tree, whose quarantine holds freed memory back
+# on purpose, so that peak RSS grows with the run's length)
 set -euo pipefail
 rendu=$(realpath "$1")
+soak=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -23,9 +25,10 @@ def png(name, width, height):
 
 png('png_60000x60000.png', 60000, 60000)
 png('png_2p31x1.png', 2**31, 1)
+png('png_30000x20000.png', 30000, 20000)  # over rendu's 2^28 pixels, refused before stb is asked to decode
 with open('ppm_65535x65535.ppm', 'wb') as f:
     f.write(b'P6 65535 65535 255\n' + b'\0' * 100)
-for image in ['png_60000x60000.png', 'png_2p31x1.png', 'ppm_65535x65535.ppm']:
+for image in ['png_60000x60000.png', 'png_2p31x1.png', 'png_30000x20000.png', 'ppm_65535x65535.ppm']:
     with open('scene_' + image + '.json', 'w') as f:
         json.dump({'meshes': [{'builtin': 'plane', 'texture': image}]}, f)
 
@@ -53,6 +56,7 @@ truncate -s 5G model_5g.glb
 cases=(
   "png_60000x60000.png scene_png_60000x60000.png.json"
   "png_2p31x1.png scene_png_2p31x1.png.json"
+  "png_30000x20000.png scene_png_30000x20000.png.json"
   "ppm_65535x65535.ppm scene_ppm_65535x65535.ppm.json"
   "gltf_count_2p31.gltf gltf_count_2p31.gltf"
   "gltf_count_2p64.gltf gltf_count_2p64.gltf"
@@ -80,6 +84,10 @@ for c in "${cases[@]}"; do
 done
 
 # Soak: 1000 headless frames peak within 10% of 100 frames' RSS.
+if [[ $soak == --no-soak ]]; then
+  echo "soak skipped (--no-soak)"
+  exit 0
+fi
 peak() {
   rm -rf soak && /usr/bin/time -f "%M" -o time.txt "$rendu" --frames "$1" --size 96x64 --out soak -q
   cat time.txt
