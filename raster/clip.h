@@ -46,14 +46,17 @@ inline unsigned outcode(const glm::vec4& p, const ClipVolume& g) {
     return code;
 }
 
-// The point where segment inside -> outside crosses the plane, always computed from the inside end so that two
-// triangles sharing the edge get bit-identical cut points (no crack along a clipped edge).
+// The point where segment inside -> outside crosses the plane, always computed with the inside end first so that
+// two triangles sharing the edge get bit-identical cut points (no crack along a clipped edge). The position is the
+// distance-weighted mean (d_in out - d_out in) / (d_in - d_out), whose weights are both positive: lerping from one
+// end, inside + t (outside - inside), cancels when that end is huge (z = 1e30 lost the cut point's z entirely and
+// left a vertex behind the near plane, found by tests/fuzz).
 template <int N>
 ClipVertex<N> clip_intersection(const ClipVertex<N>& inside, double d_inside, const ClipVertex<N>& outside, double d_outside) {
     const double t = d_inside / (d_inside - d_outside);
     ClipVertex<N> r;
     for (int c = 0; c < 4; ++c)
-        r.pos[c] = static_cast<float>(double{inside.pos[c]} + t * (double{outside.pos[c]} - double{inside.pos[c]}));
+        r.pos[c] = static_cast<float>((d_inside * double{outside.pos[c]} - d_outside * double{inside.pos[c]}) / (d_inside - d_outside));
     const float tf = static_cast<float>(t);
     for (int i = 0; i < N; ++i) r.v[i] = inside.v[i] + tf * (outside.v[i] - inside.v[i]);
     return r;

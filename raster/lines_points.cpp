@@ -56,18 +56,26 @@ DrawStats draw_lines(std::span<const ColoredClipVertex> vertices, std::span<cons
         const ColoredClipVertex& a = vertices[line.x];
         const ColoredClipVertex& b = vertices[line.y];
         if (!finite(a.clip) || !finite(b.clip)) continue;
-        // Liang-Barsky: the part of the segment inside every plane is [t0, t1].
+        // Liang-Barsky: the part of the segment inside every plane is [t0, t1]. Each end keeps 1 - t as well, computed
+        // from the distances (s = -db / (da - db)): the point is then s pa + t pb, which a huge end does not cancel as
+        // pa + t (pb - pa) does (the triangle clipper's cut points, clip.h, had that bug).
         const std::array<double, 6> da = plane_distances(a.clip, depth_mode), db = plane_distances(b.clip, depth_mode);
-        double t0 = 0.0, t1 = 1.0;
+        double t0 = 0.0, s0 = 1.0, t1 = 1.0, s1 = 0.0;
         bool outside = false;
         for (int i = 0; i < 6 && !outside; ++i) {
-            if (da[i] < 0.0 && db[i] < 0.0) outside = true;
-            else if (da[i] < 0.0) t0 = std::max(t0, da[i] / (da[i] - db[i]));
-            else if (db[i] < 0.0) t1 = std::min(t1, da[i] / (da[i] - db[i]));
+            if (da[i] < 0.0 && db[i] < 0.0) {
+                outside = true;
+            } else if (da[i] < 0.0) {
+                const double t = da[i] / (da[i] - db[i]);
+                if (t > t0) t0 = t, s0 = -db[i] / (da[i] - db[i]);
+            } else if (db[i] < 0.0) {
+                const double t = da[i] / (da[i] - db[i]);
+                if (t < t1) t1 = t, s1 = -db[i] / (da[i] - db[i]);
+            }
         }
         if (outside || t0 > t1) continue;
         const glm::dvec4 pa(a.clip), pb(b.clip);
-        const glm::dvec4 c0 = pa + t0 * (pb - pa), c1 = pa + t1 * (pb - pa);
+        const glm::dvec4 c0 = s0 * pa + t0 * pb, c1 = s1 * pa + t1 * pb;
         if (!(c0.w > 0.0) || !(c1.w > 0.0)) continue;  // the segment only grazes the eye
         // The colours at the visible ends (in clip space), then along the line by the handout's line weights, in
         // screen space as its lines are: OpenGL would interpolate perspective-correctly, which differs only on lines

@@ -75,6 +75,9 @@ inline glm::ivec2 subpixel_offset(const SamplePattern& p, int s) {
 inline Plane plane_at_offset(const Plane& p, glm::vec2 d) {
     return {p.f0 + p.dx * d.x + p.dy * d.y, p.dx, p.dy};
 }
+inline DepthPlane plane_at_offset(const DepthPlane& p, glm::vec2 d) {
+    return {plane_at_offset(static_cast<const Plane&>(p), d), p.lo, p.hi};
+}
 
 // A triangle's setup whose edge functions and depth, at each pixel centre, are those at sample s: coverage and depth
 // test of that sample by the ordinary rasterizer. `all_planes`: the varyings and 1/w move too (sample shading).

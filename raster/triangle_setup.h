@@ -38,6 +38,19 @@ struct Plane {
     }
 };
 
+// Window depth: the plane held within the triangle's vertex depths. Every pixel centre (or sample) drawn is inside the
+// snapped triangle, where the exact plane stays between them; the float plane of a sliver, whose gradients are huge,
+// can stray outside them, and OpenGL clamps a fragment's depth to the depth range.
+struct DepthPlane : Plane {
+    float lo = 0.0f, hi = 1.0f;
+    template <class X, class Y>
+    auto at(X ox, Y oy) const {
+        const auto z = Plane::at(ox, oy);
+        using Z = std::remove_const_t<decltype(z)>;
+        return z < lo ? Z{} + lo : (z > hi ? Z{} + hi : z);
+    }
+};
+
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
     bool empty() const { return x1 <= x0 || y1 <= y0; }
@@ -56,7 +69,8 @@ struct TriangleSetup {
     std::array<std::int32_t, 3> edge_a, edge_b;          // E(X, Y) = a X + b Y + c in fixed point, >= 0 inside
     std::array<std::int64_t, 3> edge_c;
     PixelRect bounds;                                    // pixels whose centre may be covered
-    Plane z, inv_w;
+    DepthPlane z;
+    Plane inv_w;
     std::array<Plane, N> v;                              // v or v / w (perspective), per varying float
     bool front_facing = true;
     // |a| + |b| < 2^20 on every edge: an edge crossing an 8x8 block then takes values within +-2^31 there, so the
@@ -150,7 +164,7 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
         py[i] = static_cast<double>(Y[i]) / kSubpixelScale - oy;
     }
     const double det = static_cast<double>(area) / (double(kSubpixelScale) * kSubpixelScale);
-    s.z = make_plane(px, py, {w[0].z, w[1].z, w[2].z}, det);
+    s.z = {make_plane(px, py, {w[0].z, w[1].z, w[2].z}, det), std::min({w[0].z, w[1].z, w[2].z}), std::max({w[0].z, w[1].z, w[2].z})};
     s.inv_w = make_plane(px, py, {w[0].inv_w, w[1].inv_w, w[2].inv_w}, det);
     for (int k = 0; k < N; ++k) s.v[k] = make_plane(px, py, {vary[0][k], vary[1][k], vary[2][k]}, det);
     return true;

@@ -109,3 +109,25 @@ TEST(Clipping, CameraInsideAClosedMeshSeesOnlyTheInsideOnceWithCullingOff) {
     // Every view ray leaves the sphere exactly once.
     for (int c : counts(fb)) ASSERT_EQ(c, 1);
 }
+
+// The triangle tests/fuzz found: one vertex in view, one behind the eye, one at z = 1e30 with w < 0. Cutting the edge
+// between the last two from the huge end, inside + t (outside - inside), lost the cut point's z (1e30 - 1e30 = 0) and
+// left a vertex behind the near plane, which drew a depth of -1.07. Every cut point must be inside the clip volume.
+TEST(Clipping, CutPointsFromAHugeEndStayInsideTheClipVolume) {
+    std::array<raster::ClipVertex<0>, raster::kMaxClipVertices> poly;
+    poly[0] = {{2.0625f, 2.125f, -2.34375f, 3.12059f}, {}};
+    poly[1] = {{-1.28125f, -1.21875f, -1.15625f, -1.0625f}, {}};
+    poly[2] = {{-0.90625f, -0.84375f, 1e30f, -0.71875f}, {}};
+    for (const double guard : {1.0, 8264.0}) {
+        const raster::ClipVolume volume{guard, guard, 1.0};
+        const unsigned planes = raster::outcode(poly[0].pos, volume) | raster::outcode(poly[1].pos, volume) | raster::outcode(poly[2].pos, volume);
+        auto clipped = poly;
+        const int count = raster::clip_polygon(clipped, 3, planes, volume);
+        ASSERT_GE(count, 3) << "guard " << guard;
+        for (int i = 0; i < count; ++i) {
+            const glm::vec4 p = clipped[static_cast<std::size_t>(i)].pos;
+            EXPECT_GT(p.w, 0.0f) << "guard " << guard << ", vertex " << i;
+            EXPECT_LE(std::abs(p.z / p.w), 1.0f + 1e-6f) << "guard " << guard << ", vertex " << i << ": z/w = " << p.z / p.w;
+        }
+    }
+}
