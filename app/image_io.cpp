@@ -247,8 +247,11 @@ namespace {
 
 // stb reserves each PNG data chunk's declared length before it reads the chunk, so a 1 KB file that declares a 1.7 GB
 // chunk has it ask for 1.7 GB (a find of tests/fuzz). Every chunk must lie inside the file.
+constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
+constexpr std::string_view kJpegSignature("\xff\xd8\xff", 3);
+
 void check_png_chunks(std::string_view bytes, const std::string& name) {
-    static constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+    static constexpr std::string_view kSignature = kPngSignature;
     if (bytes.substr(0, kSignature.size()) != kSignature) return;
     std::size_t at = kSignature.size();
     while (at + 12 <= bytes.size()) {  // length, type, data, CRC
@@ -264,15 +267,25 @@ void check_png_chunks(std::string_view bytes, const std::string& name) {
 
 }  // namespace
 
-Rgb8Image decode_image(std::string_view bytes, const std::string& name) {
-    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '3' || bytes[1] == '6')) return decode_ppm(bytes, name);
+void check_declared_size(std::string_view bytes, const std::string& name) {
+    // PNG and JPEG only, by their signatures: stb also guesses at TGA, BMP, PSD, GIF, HDR, PIC and PNM, where a 28-byte
+    // file can declare 16384 x 16384 pixels of run-length data (a find of tests/fuzz: 19 s and 2 GB to decode under
+    // ASan), and its PNM header reader overflows an int.
+    if (bytes.substr(0, kPngSignature.size()) != kPngSignature && bytes.substr(0, kJpegSignature.size()) != kJpegSignature)
+        throw InputError(name + ": not a PPM, PNG or JPEG image");
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw InputError(name + ": image file too large");
     check_png_chunks(bytes, name);
+    // stb itself only refuses what overflows an int.
     int width = 0, height = 0, channels = 0;
-    // The declared size is checked before stb allocates for it: stb itself only refuses what overflows an int.
     if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width, &height, &channels) &&
         (width > kMaxDecodedSide || height > kMaxDecodedSide || static_cast<long>(width) * height > kMaxDecodedPixels))
         throw InputError(name + ": image size " + std::to_string(width) + " x " + std::to_string(height) + " is too large");
+}
+
+Rgb8Image decode_image(std::string_view bytes, const std::string& name) {
+    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '3' || bytes[1] == '6')) return decode_ppm(bytes, name);
+    check_declared_size(bytes, name);
+    int width = 0, height = 0, channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
                                             &height, &channels, 3);
     if (!pixels) throw InputError(name + ": cannot decode image: " + stbi_failure_reason());

@@ -38,6 +38,9 @@ Rgb8Image read_image(const std::filesystem::path& path);
 Rgb8Image decode_ppm(std::string_view bytes, const std::string& name);
 // A PPM, PNG or JPEG in memory, as read_image decodes a file; `name` prefixes messages.
 Rgb8Image decode_image(std::string_view bytes, const std::string& name);
+// Throws InputError unless the bytes are a PNG or a JPEG (by signature) within what any reader accepts (65536 on a side,
+// 2^28 pixels, as declared) whose PNG chunks all lie inside the file: checked before stb allocates for what it reads.
+void check_declared_size(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
 std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression = PngCompression::Fast);
 // stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point

@@ -7,6 +7,7 @@
 #include "app/io/gltf_loader.h"
 
 #include "app/error.h"
+#include "app/image_io.h"
 
 #include <tiny_gltf.h>
 #include <stb_image.h>
@@ -636,8 +637,13 @@ private:
         if (size == 0) warn(what + "no data (file missing?); showing a checker instead");
         else if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) warn(what + "too large; showing a checker instead");
         else {
-            pixels = stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
-            if (!pixels) warn(what + "cannot decode: " + stbi_failure_reason() + "; showing a checker instead");
+            try {
+                check_declared_size({reinterpret_cast<const char*>(bytes), size}, texture.source);
+                pixels = stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
+                if (!pixels) warn(what + "cannot decode: " + stbi_failure_reason() + "; showing a checker instead");
+            } catch (const InputError& e) {
+                warn(what + e.what() + "; showing a checker instead");
+            }
         }
         if (pixels) {
             texture.texels.resize(width, height);

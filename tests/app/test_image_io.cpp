@@ -248,4 +248,30 @@ TEST_F(ImageFiles, ReadingAMissingOrCorruptFileNamesIt) {
     }
 }
 
+// What stb would allocate for before it finds the data missing is refused first (tests/fuzz found both): a PNG chunk
+// declaring more bytes than the file holds, and formats other than PNG and JPEG, where a few bytes of run-length data
+// can declare 16384 x 16384 pixels.
+TEST(DecodeImage, RefusesPngChunksLongerThanTheFileAndOtherFormats) {
+    const app::Rgb8Image image{3, 2, std::vector<std::uint8_t>(18, 200)};
+    const std::vector<std::uint8_t> png = app::encode_png(image);
+    const std::string valid(png.begin(), png.end());
+    EXPECT_EQ(app::decode_image(valid, "ok.png").rgb, image.rgb);
+    // The first chunk after the signature is IHDR (13 bytes); make it declare 2^30.
+    std::string lying = valid;
+    lying[8] = '\x40';
+    try {
+        app::decode_image(lying, "lying.png");
+        FAIL() << "a chunk longer than the file was accepted";
+    } catch (const app::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("lying.png: PNG chunk at byte 8 declares 1073741837 bytes"), std::string::npos) << e.what();
+    }
+    const std::string tga("\x00\x00\x0a\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x40\x00\x40\x18\x00\xff", 19);
+    try {
+        app::decode_image(tga, "run.tga");
+        FAIL() << "a TGA was decoded";
+    } catch (const app::InputError& e) {
+        EXPECT_STREQ(e.what(), "run.tga: not a PPM, PNG or JPEG image");
+    }
+}
+
 }  // namespace

@@ -48,8 +48,9 @@ TEST(FuzzRegressions, EveryFoundInputEndsCleanly) {
             ++replayed;
         }
     }
-    // Not vacuous: the findings kept so far (a PNG chunk declaring 1.7 GB, a replay frame number of 1e32) are here.
-    EXPECT_GE(replayed, 2);
+    // Not vacuous: the findings kept so far (PNG chunks declaring 1.7 and 1.8 GB, alone and in a glTF, and a replay
+    // frame number of 1e32) are here.
+    EXPECT_GE(replayed, 3);
 }
 
 }  // namespace
