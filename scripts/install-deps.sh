@@ -12,15 +12,17 @@ packages=(
 )
 # help2man makes the man page that `cmake --install` installs; PLplot (and its cairo driver, for PNG) draws the
 # figure of `rendu report`. --test: what the tests need (dpkg-dev for the .deb
-# test, file to check outputs, python3 to write the limit tests' inputs, GNU time for their memory bound); --bench:
-# that too (bench_vs_llvmpipe links tests/glref's library), plus the Stanford bunny of glmark2-data
-# (/usr/share/glmark2/models/bunny.obj) and matplotlib for scripts/bench_scaling_plot.py.
+# test, file to check outputs, python3 to write the limit tests' inputs, GNU time for their memory bound, clang with
+# libFuzzer and llvm-symbolizer for the fuzz tree, the Stanford bunny of glmark2-data
+# (/usr/share/glmark2/models/bunny.obj) for the ThreadSanitizer renders); --bench: that too (bench_vs_llvmpipe links
+# tests/glref's library), plus matplotlib for scripts/bench_scaling_plot.py.
 case "${1:-}" in
   --test | --bench)
-    packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick dpkg-dev file python3 time)
+    packages+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-apps xdotool imagemagick dpkg-dev file python3 time
+               clang-14 libclang-rt-14-dev llvm-14 glmark2-data)
     ;;&
   --bench)
-    packages+=(glmark2-data python3 python3-matplotlib)
+    packages+=(python3-matplotlib)
     ;;
 esac
 
