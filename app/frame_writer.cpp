@@ -1,7 +1,5 @@
 #include "app/frame_writer.h"
 
-#include <utility>
-
 namespace app {
 
 FrameWriter::FrameWriter(std::size_t capacity) : capacity_(capacity < 1 ? 1 : capacity), thread_([this] { run(); }) {}
@@ -16,14 +14,19 @@ FrameWriter::~FrameWriter() {
     thread_.join();
 }
 
-void FrameWriter::rethrow_failure() {
-    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+void FrameWriter::rethrow_failure_once() {
+    if (!failure_ || failure_reported_) return;
+    failure_reported_ = true;
+    std::rethrow_exception(failure_);
 }
 
 void FrameWriter::push(std::function<void()> job) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return jobs_.size() < capacity_ || failure_; });
-    rethrow_failure();
+    if (failure_) {
+        rethrow_failure_once();
+        return;  // the caller has had the failure: what it pushes later is not written
+    }
     jobs_.push_back(std::move(job));
     lock.unlock();
     changed_.notify_all();
@@ -32,7 +35,7 @@ void FrameWriter::push(std::function<void()> job) {
 void FrameWriter::finish() {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return (jobs_.empty() && !running_job_) || failure_; });
-    rethrow_failure();
+    rethrow_failure_once();
 }
 
 void FrameWriter::run() {

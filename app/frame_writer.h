@@ -13,7 +13,8 @@ namespace app {
 
 // Runs jobs in the order given, one at a time, on its own thread. At most `capacity` jobs wait (each holds a frame),
 // so a run's memory stays bounded whatever its length; push() blocks until there is room. The first job to throw
-// stops the rest, and its exception comes back from the next push() or from finish().
+// stops the rest: its exception comes back once, from the next push() or from finish(), and every job pushed after
+// the failure is dropped.
 class FrameWriter {
 public:
     explicit FrameWriter(std::size_t capacity);
@@ -28,7 +29,7 @@ public:
 
 private:
     void run();
-    void rethrow_failure();  // with the lock held
+    void rethrow_failure_once();  // with the lock held
 
     std::mutex mutex_;
     std::condition_variable changed_;
@@ -36,7 +37,8 @@ private:
     std::size_t capacity_;
     bool running_job_ = false;
     bool closing_ = false;
-    std::exception_ptr failure_;
+    std::exception_ptr failure_;  // stays set: it is what drops the jobs that follow
+    bool failure_reported_ = false;
     std::thread thread_;
 };
 

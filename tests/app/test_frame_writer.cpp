@@ -70,6 +70,26 @@ TEST(FrameWriter, FirstFailureStopsTheRestAndIsRethrownOnce) {
     EXPECT_EQ(reported, 1);
 }
 
+TEST(FrameWriter, JobsPushedAfterTheReportedFailureAreDropped) {
+    std::atomic<int> ran{0};
+    app::FrameWriter writer(1);
+    writer.push([] { throw app::InputError("out/frame_0001.png: cannot write: No space left on device"); });
+    // Push until the failure comes back: from then on, the writer is done.
+    bool reported = false;
+    for (int i = 0; i < 1000 && !reported; ++i) {
+        try {
+            writer.push([] {});
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        } catch (const app::InputError&) {
+            reported = true;
+        }
+    }
+    ASSERT_TRUE(reported);
+    for (int i = 0; i < 5; ++i) EXPECT_NO_THROW(writer.push([&] { ++ran; }));
+    EXPECT_NO_THROW(writer.finish());
+    EXPECT_EQ(ran.load(), 0);
+}
+
 TEST(FrameWriter, DestroyedWithoutFinishDropsWaitingJobs) {
     std::atomic<bool> started{false}, release{false};
     std::atomic<int> ran{0};
