@@ -2,6 +2,8 @@
 // into template parameters, never tested per pixel.
 #pragma once
 
+#include <algorithm>
+
 namespace raster {
 
 enum class Cull { None, Back };
@@ -16,9 +18,11 @@ enum class DepthMode { Standard, Reversed };
 // The value a depth buffer clears to: the far plane, as stored.
 inline constexpr float far_depth(DepthMode mode) { return mode == DepthMode::Reversed ? 0.0f : 1.0f; }
 
-// Window depth (as stored) of clip-space z over w, in double.
+// Window depth (as stored) of clip-space z over w, in double, held within the depth range. A clipped vertex lies on
+// the near or far plane only up to rounding: a cut point that a later side plane moves to w ~ 1e-39 keeps a z that
+// no longer matches, and z / w was -1.3e7 (found by tests/fuzz). OpenGL clamps depth to the range as well.
 inline double window_depth(double z_over_w, DepthMode mode) {
-    return mode == DepthMode::Reversed ? -z_over_w : z_over_w * 0.5 + 0.5;
+    return mode == DepthMode::Reversed ? std::clamp(-z_over_w, -1.0, 0.0) : std::clamp(z_over_w * 0.5 + 0.5, 0.0, 1.0);
 }
 
 struct PipelineState {

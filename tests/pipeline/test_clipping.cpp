@@ -131,3 +131,62 @@ TEST(Clipping, CutPointsFromAHugeEndStayInsideTheClipVolume) {
         }
     }
 }
+
+// The next one tests/fuzz found: a vertex behind the eye with x = -1e38. The near plane's cut points are right, but
+// the side planes then cut between them and leave two vertices at w = 9.6e-40 with z = -9.8e-31: behind the near
+// plane by a rounding error, at z / w = -1.0e9, and drew a depth of -1.3e7. Their depth is held within the depth
+// range, in both depth modes.
+TEST(Clipping, ACutPointAtADenormalWKeepsItsDepthInTheRange) {
+    struct ClipShader {
+        struct Varyings {};
+        std::vector<glm::vec4> clip;
+        raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
+        glm::vec3 fragment(const Varyings&, const raster::FragmentInput&) const { return glm::vec3(1.0f); }
+    };
+    const ClipShader s{{{3.125f, 0.0f, -1e-30f, -0.03125f}, {-0.0f, 0.0f, 0.0f, 1.64608f}, {-1e38f, -0.03125f, -0.03125f, -0.03125f}}};
+    const std::vector<glm::uvec3> tris = {{0, 1, 2}};
+    for (const raster::DepthMode mode : {raster::DepthMode::Standard, raster::DepthMode::Reversed}) {
+        raster::Framebuffer fb(76, 77);
+        fb.clear(raster::Color(0.0f), 1, mode);
+        raster::DrawState state;
+        state.cull = raster::Cull::None;
+        state.depth_mode = mode;
+        const raster::DrawStats stats = raster::draw(s, 3, tris, state, fb);
+        const char* name = mode == raster::DepthMode::Reversed ? "reversed" : "standard";
+        EXPECT_EQ(stats.triangles_clipped, 1u) << name;
+        // In reversed-Z the near plane is z = 0, which the middle vertex lies on: what is left has no area.
+        if (mode == raster::DepthMode::Standard) {
+            EXPECT_EQ(stats.fragments_shaded, 2888u);
+        }
+        const float lo = mode == raster::DepthMode::Reversed ? -1.0f : 0.0f, hi = lo + 1.0f;
+        for (std::size_t i = 0; i < fb.depth.size(); ++i) {
+            const float d = fb.depth.data()[i];
+            ASSERT_TRUE(d >= lo && d <= hi) << name << ", pixel " << i << ": depth " << d;
+        }
+    }
+}
+
+// A third: the same vertices with z = 0.25 at the one behind the eye. The side planes' repeated cuts leave a vertex at
+// w = 3.5e-44 whose x / w is 6e9, far outside the guard band (27,594 here), and snapping it overflowed the 64-bit edge
+// functions. Every projected vertex of a clipped polygon lies within the guard band.
+TEST(Clipping, ProjectedCutPointsStayInsideTheGuardBand) {
+    const raster::PixelRect viewport{0, 0, 76, 77};
+    const raster::ClipVolume volume = raster::detail::clip_volume_of(viewport, raster::DepthMode::Standard);
+    std::array<raster::ClipVertex<0>, raster::kMaxClipVertices> poly;
+    poly[0] = {{3.125f, 0.0f, -1e-30f, -0.03125f}, {}};
+    poly[1] = {{-0.0f, 0.0f, 0.0f, 0.25f + 4.0f * (89.0f / 255.0f)}, {}};
+    poly[2] = {{-1e38f, -0.03125f, 0.25f, -0.03125f}, {}};
+    const unsigned planes = raster::outcode(poly[0].pos, volume) | raster::outcode(poly[1].pos, volume) | raster::outcode(poly[2].pos, volume);
+    const int count = raster::clip_polygon(poly, 3, planes, volume);
+    ASSERT_EQ(count, 5);
+    for (int i = 0; i < count; ++i) {
+        const raster::ClipVertex<0>& c = poly[static_cast<std::size_t>(i)];
+        ASSERT_GT(c.pos.w, 0.0f);
+        raster::WindowVertex win;
+        std::array<float, 0> vary;
+        raster::detail::project_vertex<0, true>(c.pos, c.v, viewport.x1, viewport.y1, raster::DepthMode::Standard, win, vary);
+        EXPECT_LE(std::abs(win.x), raster::kGuardBandPixels) << "vertex " << i;
+        EXPECT_LE(std::abs(win.y), raster::kGuardBandPixels) << "vertex " << i;
+        EXPECT_TRUE(win.z >= 0.0f && win.z <= 1.0f) << "vertex " << i << ": depth " << win.z;
+    }
+}
