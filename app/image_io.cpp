@@ -251,9 +251,8 @@ constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
 constexpr std::string_view kJpegSignature("\xff\xd8\xff", 3);
 
 void check_png_chunks(std::string_view bytes, const std::string& name) {
-    static constexpr std::string_view kSignature = kPngSignature;
-    if (bytes.substr(0, kSignature.size()) != kSignature) return;
-    std::size_t at = kSignature.size();
+    if (bytes.substr(0, kPngSignature.size()) != kPngSignature) return;
+    std::size_t at = kPngSignature.size();
     while (at + 12 <= bytes.size()) {  // length, type, data, CRC
         const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
         const std::size_t length = std::size_t{p[0]} << 24 | std::size_t{p[1]} << 16 | std::size_t{p[2]} << 8 | std::size_t{p[3]};

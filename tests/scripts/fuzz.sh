@@ -82,11 +82,8 @@ open(seeds + '/pipeline/free', 'wb').write(bytes([0, 1, 120, 100, 0, 5] + list(r
 PY
 
 # ---- Executions per target: about 3 minutes in all on a 2-core machine (docs/reliability.md) ----
-declare -A runs=([obj]=40000 [gltf]=30000 [ppm]=200000 [image]=100000 [scene_json]=60000 [replay]=200000 [cli_values]=30000 [pipeline]=30000)
-declare -A max_len=([obj]=65536 [gltf]=262144 [ppm]=16384 [image]=65536 [scene_json]=16384 [replay]=4096 [cli_values]=512 [pipeline]=2048)
-
-run_target() {
-  local t=$1 log=$work/log_$1
+run_target() {  # TARGET EXECUTIONS MAX-LEN
+  local t=$1 runs=$2 max_len=$3 log=$work/log_$1
   local regressions=$repo/tests/fuzz/regressions/$t
   if compgen -G "$regressions/*" >/dev/null; then
     if ! "$bin/fuzz_$t" -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=20 "$regressions"/* >"$log" 2>&1; then
@@ -95,8 +92,8 @@ run_target() {
       return 1
     fi
   fi
-  local n=$((runs[$t] * scale)) start=$SECONDS
-  if ! (cd "$work" && "$bin/fuzz_$t" -seed=1 -runs="$n" -max_len="${max_len[$t]}" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+  local n=$((runs * scale)) start=$SECONDS
+  if ! (cd "$work" && "$bin/fuzz_$t" -seed=1 -runs="$n" -max_len="$max_len" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
           -timeout=20 -artifact_prefix="$artifacts/${t}_" "$work/corpus/$t" "$seeds/$t" >"$log" 2>&1); then
     echo "FAIL: fuzz_$t found a crash, a leak, a hang or an allocation over 1 GiB; the input is in $artifacts/" >&2
     grep -E "^(==|SUMMARY|fuzz_|.*runtime error)" "$log" | head -n 20 >&2
@@ -110,10 +107,16 @@ run_target() {
 }
 export -f run_target
 export bin repo work seeds artifacts scale
-RUNS_DECL=$(declare -p runs max_len)  # associative arrays cannot be exported; each worker evaluates this
-export RUNS_DECL
 status=0
-# The longest first, so that the other core takes the rest meanwhile.
-printf '%s\n' pipeline cli_values gltf obj image scene_json ppm replay |
-  xargs -P 2 -I{} bash -c 'eval "$RUNS_DECL"; run_target {}' || status=1
+# Target, executions, largest input in bytes; the longest first, so that the other core takes the rest meanwhile.
+xargs -P 2 -L 1 bash -c 'run_target "$@"' run_target <<'TARGETS' || status=1
+pipeline 30000 2048
+cli_values 30000 512
+gltf 30000 262144
+obj 40000 65536
+image 100000 65536
+scene_json 60000 16384
+ppm 200000 16384
+replay 200000 4096
+TARGETS
 exit $status
