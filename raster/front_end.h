@@ -92,7 +92,7 @@ void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width
     // Held within the guard band, where every vertex inside the clip volume already is. One the clipper cut again and
     // again near the eye can be outside it by a rounding error that 1 / w magnifies: at w = 3.5e-44, x / w was 6e9
     // against a guard band of 27,594, and the edge functions overflowed 64 bits (found by tests/fuzz).
-    const auto in_guard_band = [](double v) { return std::clamp(v, -kGuardBandPixels, kGuardBandPixels); };
+    const auto in_guard_band = [](double window) { return std::clamp(window, -kGuardBandPixels, kGuardBandPixels); };
     win = {in_guard_band((x * inv_w + 1.0) * 0.5 * width), in_guard_band((1.0 - y * inv_w) * 0.5 * height),
            static_cast<float>(window_depth(z * inv_w, depth)), static_cast<float>(inv_w)};
     for (int k = 0; k < N; ++k) vary[k] = kPerspective ? static_cast<float>(static_cast<double>(v[k]) * inv_w) : v[k];
