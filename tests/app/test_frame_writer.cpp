@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -36,7 +37,9 @@ TEST(FrameWriter, PushWaitsWhileCapacityJobsWait) {
             ++pushed;
         }
     });
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // However slowly the producer is scheduled, it gets to 3 and no further while the first job runs.
+    for (int i = 0; i < 10000 && pushed < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     EXPECT_EQ(pushed.load(), 3);
     release = true;
     producer.join();
@@ -91,7 +94,16 @@ TEST(FrameWriter, JobsPushedAfterTheReportedFailureAreDropped) {
 }
 
 TEST(FrameWriter, DestroyedWithoutFinishDropsWaitingJobs) {
-    std::atomic<bool> started{false}, release{false};
+    // The waiting jobs share one token; its destructor runs once all three are gone, which, while the first job
+    // blocks the writer, only dropping them can do. The first job is released then, so no timing decides the test.
+    struct Dropped {
+        explicit Dropped(std::atomic<bool>& f) : flag(f) {}
+        Dropped(const Dropped&) = delete;
+        Dropped& operator=(const Dropped&) = delete;
+        ~Dropped() { flag = true; }
+        std::atomic<bool>& flag;
+    };
+    std::atomic<bool> started{false}, release{false}, dropped{false};
     std::atomic<int> ran{0};
     std::thread releaser;
     {
@@ -101,14 +113,18 @@ TEST(FrameWriter, DestroyedWithoutFinishDropsWaitingJobs) {
             while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
             ++ran;
         });
-        for (int i = 0; i < 3; ++i) writer.push([&] { ++ran; });
+        {
+            const auto token = std::make_shared<Dropped>(dropped);
+            for (int i = 0; i < 3; ++i) writer.push([&ran, token] { ++ran; });
+        }
         while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         releaser = std::thread([&] {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            for (int i = 0; i < 10000 && !dropped; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
             release = true;
         });
     }  // an error elsewhere: the writer goes out of scope without finish(), while its first job runs
     releaser.join();
+    EXPECT_TRUE(dropped.load());
     EXPECT_EQ(ran.load(), 1);
 }
 
