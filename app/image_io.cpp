@@ -246,21 +246,60 @@ Rgb8Image read_image(const fs::path& path) {
 namespace {
 
 // stb reserves each PNG data chunk's declared length before it reads the chunk, so a 1 KB file that declares a 1.7 GB
-// chunk has it ask for 1.7 GB (a find of tests/fuzz). Every chunk must lie inside the file.
+// chunk has it ask for 1.7 GB (a find of tests/fuzz). Every chunk must lie inside the file. And stb copies an empty
+// IDAT chunk that comes before any image data into the buffer it has not allocated yet: memcpy to NULL, undefined
+// (another find of tests/fuzz). No encoder writes one, so it is refused.
 constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
 constexpr std::string_view kJpegSignature("\xff\xd8\xff", 3);
 
 void check_png_chunks(std::string_view bytes, const std::string& name) {
     if (bytes.substr(0, kPngSignature.size()) != kPngSignature) return;
     std::size_t at = kPngSignature.size();
+    bool image_data = false;
     while (at + 12 <= bytes.size()) {  // length, type, data, CRC
         const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
         const std::size_t length = std::size_t{p[0]} << 24 | std::size_t{p[1]} << 16 | std::size_t{p[2]} << 8 | std::size_t{p[3]};
         if (length > bytes.size() - at - 12)
             throw InputError(name + ": PNG chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
                              " bytes, more than the file holds");
-        if (bytes.substr(at + 4, 4) == "IEND") return;
+        const std::string_view type = bytes.substr(at + 4, 4);
+        if (type == "IEND") return;
+        if (type == "IDAT" && length == 0 && !image_data)
+            throw InputError(name + ": PNG data chunk at byte " + std::to_string(at) + " is empty and comes before any image data");
+        image_data = image_data || (type == "IDAT" && length > 0);
         at += 12 + length;
+    }
+}
+
+// stb_image 2.27 builds a JPEG Huffman table without checking that its 16 code counts sum to at most 256, the size of
+// the table, and writes past it (a find of tests/fuzz). Every DHT segment is read as stb reads it, walking the
+// markers (segments by their length, entropy-coded data up to the next marker), and a table over 256 codes is refused.
+void check_jpeg_huffman_tables(std::string_view bytes, const std::string& name) {
+    if (bytes.substr(0, kJpegSignature.size()) != kJpegSignature) return;
+    const auto byte = [&](std::size_t i) -> std::size_t { return i < bytes.size() ? static_cast<unsigned char>(bytes[i]) : 0; };
+    std::size_t at = 2;  // after SOI
+    while (at + 4 <= bytes.size()) {
+        const std::size_t marker = byte(at + 1);
+        // Not a marker: entropy-coded data, a stuffed 0xff 0x00, fill bytes, or a marker without a length (RSTn, TEM).
+        if (byte(at) != 0xff || marker == 0xff || marker == 0x00 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd8)) {
+            ++at;
+            continue;
+        }
+        if (marker == 0xd9) return;  // EOI
+        const std::size_t length = byte(at + 2) << 8 | byte(at + 3);  // counts its own two bytes
+        if (marker == 0xc4) {
+            long left = static_cast<long>(length) - 2;
+            for (std::size_t table = at + 4; left > 0;) {  // class and id, 16 counts, then the codes
+                std::size_t codes = 0;
+                for (std::size_t i = 1; i <= 16; ++i) codes += byte(table + i);
+                if (codes > 256)
+                    throw InputError(name + ": JPEG Huffman table at byte " + std::to_string(table) + " declares " + std::to_string(codes) +
+                                     " codes, more than 256");
+                left -= static_cast<long>(17 + codes);
+                table += 17 + codes;
+            }
+        }
+        at += 2 + length;
     }
 }
 
@@ -274,6 +313,7 @@ void check_declared_size(std::string_view bytes, const std::string& name) {
         throw InputError(name + ": not a PPM, PNG or JPEG image");
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw InputError(name + ": image file too large");
     check_png_chunks(bytes, name);
+    check_jpeg_huffman_tables(bytes, name);
     // stb itself only refuses what overflows an int.
     int width = 0, height = 0, channels = 0;
     if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width, &height, &channels) &&

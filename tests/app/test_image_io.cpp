@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -251,7 +252,7 @@ TEST_F(ImageFiles, ReadingAMissingOrCorruptFileNamesIt) {
 // What stb would allocate for before it finds the data missing is refused first (tests/fuzz found both): a PNG chunk
 // declaring more bytes than the file holds, and formats other than PNG and JPEG, where a few bytes of run-length data
 // can declare 16384 x 16384 pixels.
-TEST(DecodeImage, RefusesPngChunksLongerThanTheFileAndOtherFormats) {
+TEST(DecodeImage, RefusesLyingPngChunksBadJpegHuffmanTablesAndOtherFormats) {
     const app::Rgb8Image image{3, 2, std::vector<std::uint8_t>(18, 200)};
     const std::vector<std::uint8_t> png = app::encode_png(image);
     const std::string valid(png.begin(), png.end());
@@ -264,6 +265,25 @@ TEST(DecodeImage, RefusesPngChunksLongerThanTheFileAndOtherFormats) {
         FAIL() << "a chunk longer than the file was accepted";
     } catch (const app::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("lying.png: PNG chunk at byte 8 declares 1073741837 bytes"), std::string::npos) << e.what();
+    }
+    // An empty IDAT chunk between IHDR (8 + 25 bytes) and the real data.
+    std::string empty_idat = valid;
+    empty_idat.insert(33, std::string("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12));
+    try {
+        app::decode_image(empty_idat, "empty.png");
+        FAIL() << "an empty first IDAT chunk was handed to stb";
+    } catch (const app::InputError& e) {
+        EXPECT_STREQ(e.what(), "empty.png: PNG data chunk at byte 33 is empty and comes before any image data");
+    }
+    // A JPEG whose Huffman table declares 4080 codes (tests/fuzz found stb writing past its 257-entry table).
+    std::ifstream jpeg_file(RENDU_DOCS_DIR "/../tests/fuzz/regressions/image/jpeg_huffman_table_over_256_codes", std::ios::binary);
+    const std::string huffman((std::istreambuf_iterator<char>(jpeg_file)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(huffman.empty());
+    try {
+        app::decode_image(huffman, "huffman.jpg");
+        FAIL() << "a Huffman table of more than 256 codes was handed to stb";
+    } catch (const app::InputError& e) {
+        EXPECT_STREQ(e.what(), "huffman.jpg: JPEG Huffman table at byte 8 declares 4080 codes, more than 256");
     }
     const std::string tga("\x00\x00\x0a\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x40\x00\x40\x18\x00\xff", 19);
     try {
