@@ -272,12 +272,15 @@ void check_png_chunks(std::string_view bytes, const std::string& name) {
 }
 
 // stb_image 2.27 builds a JPEG Huffman table without checking that its 16 code counts sum to at most 256, the size of
-// the table, and writes past it (a find of tests/fuzz). Every DHT segment is read as stb reads it, walking the
-// markers (segments by their length, entropy-coded data up to the next marker), and a table over 256 codes is refused.
+// the table, and writes past it; and a scan may select a table that no DHT segment defined, which stb then reads
+// uninitialised (an assertion of stb's, or not, by what the memory held). Both are finds of tests/fuzz. The markers
+// are walked as stb walks them (segments by their length, entropy-coded data up to the next marker): a table over
+// 256 codes, or a scan that needs a table not yet defined, is refused.
 void check_jpeg_huffman_tables(std::string_view bytes, const std::string& name) {
     if (bytes.substr(0, kJpegSignature.size()) != kJpegSignature) return;
     const auto byte = [&](std::size_t i) -> std::size_t { return i < bytes.size() ? static_cast<unsigned char>(bytes[i]) : 0; };
     std::size_t at = 2;  // after SOI
+    bool defined[2][4] = {};  // [DC, AC][table id]
     while (at + 4 <= bytes.size()) {
         const std::size_t marker = byte(at + 1);
         // Not a marker: entropy-coded data, a stuffed 0xff 0x00, fill bytes, or a marker without a length (RSTn, TEM).
@@ -295,8 +298,19 @@ void check_jpeg_huffman_tables(std::string_view bytes, const std::string& name) 
                 if (codes > 256)
                     throw InputError(name + ": JPEG Huffman table at byte " + std::to_string(table) + " declares " + std::to_string(codes) +
                                      " codes, more than 256");
+                defined[(byte(table) >> 4) & 1][byte(table) & 3] = true;
                 left -= static_cast<long>(17 + codes);
                 table += 17 + codes;
+            }
+        }
+        if (marker == 0xda) {  // SOS: components, each with its DC and AC table, then Ss, Se, Ah Al
+            const std::size_t components = byte(at + 4), bands = at + 5 + 2 * components;
+            // A baseline scan or a first DC scan decodes with the DC tables; any scan reaching past coefficient 0 with the AC ones.
+            const bool dc = byte(bands) == 0 && (byte(bands + 2) >> 4) == 0, ac = byte(bands + 1) > 0;
+            for (std::size_t c = 0; c < components; ++c) {
+                const std::size_t tables = byte(at + 6 + 2 * c);
+                if ((dc && !defined[0][(tables >> 4) & 3]) || (ac && !defined[1][tables & 3]))
+                    throw InputError(name + ": JPEG scan at byte " + std::to_string(at) + " uses a Huffman table that no DHT segment defines");
             }
         }
         at += 2 + length;

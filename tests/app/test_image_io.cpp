@@ -285,6 +285,16 @@ TEST(DecodeImage, RefusesLyingPngChunksBadJpegHuffmanTablesAndOtherFormats) {
     } catch (const app::InputError& e) {
         EXPECT_STREQ(e.what(), "huffman.jpg: JPEG Huffman table at byte 8 declares 4080 codes, more than 256");
     }
+    // A progressive JPEG whose second scan selects an AC table that no DHT segment has defined yet.
+    std::ifstream scan_file(RENDU_DOCS_DIR "/../tests/fuzz/regressions/image/jpeg_scan_uses_an_undefined_huffman_table", std::ios::binary);
+    const std::string undefined_table((std::istreambuf_iterator<char>(scan_file)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(undefined_table.empty());
+    try {
+        app::decode_image(undefined_table, "scan.jpg");
+        FAIL() << "a scan with an undefined Huffman table was handed to stb";
+    } catch (const app::InputError& e) {
+        EXPECT_STREQ(e.what(), "scan.jpg: JPEG scan at byte 316 uses a Huffman table that no DHT segment defines");
+    }
     const std::string tga("\x00\x00\x0a\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x40\x00\x40\x18\x00\xff", 19);
     try {
         app::decode_image(tga, "run.tga");
