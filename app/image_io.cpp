@@ -281,6 +281,7 @@ void check_jpeg_huffman_tables(std::string_view bytes, const std::string& name) 
     const auto byte = [&](std::size_t i) -> std::size_t { return i < bytes.size() ? static_cast<unsigned char>(bytes[i]) : 0; };
     std::size_t at = 2;  // after SOI
     bool defined[2][4] = {};  // [DC, AC][table id]
+    bool progressive = false;  // SOF2; stb decodes any other frame's scans over all 64 coefficients
     while (at + 4 <= bytes.size()) {
         const std::size_t marker = byte(at + 1);
         // Not a marker: entropy-coded data, a stuffed 0xff 0x00, fill bytes, or a marker without a length (RSTn, TEM).
@@ -303,10 +304,12 @@ void check_jpeg_huffman_tables(std::string_view bytes, const std::string& name) 
                 table += 17 + codes;
             }
         }
+        if (marker >= 0xc0 && marker <= 0xc3) progressive = marker == 0xc2;
         if (marker == 0xda) {  // SOS: components, each with its DC and AC table, then Ss, Se, Ah Al
             const std::size_t components = byte(at + 4), bands = at + 5 + 2 * components;
-            // A baseline scan or a first DC scan decodes with the DC tables; any scan reaching past coefficient 0 with the AC ones.
-            const bool dc = byte(bands) == 0 && (byte(bands + 2) >> 4) == 0, ac = byte(bands + 1) > 0;
+            // A sequential scan needs both tables; a progressive one its DC tables for a first DC scan, and its AC
+            // tables when it reaches past coefficient 0.
+            const bool dc = !progressive || (byte(bands) == 0 && (byte(bands + 2) >> 4) == 0), ac = !progressive || byte(bands + 1) > 0;
             for (std::size_t c = 0; c < components; ++c) {
                 const std::size_t tables = byte(at + 6 + 2 * c);
                 if ((dc && !defined[0][(tables >> 4) & 3]) || (ac && !defined[1][tables & 3]))
