@@ -256,10 +256,12 @@ void check_png_chunks(std::string_view bytes, const std::string& name) {
     if (bytes.substr(0, kPngSignature.size()) != kPngSignature) return;
     std::size_t at = kPngSignature.size();
     bool image_data = false;
-    while (at + 12 <= bytes.size()) {  // length, type, data, CRC
+    // Every chunk stb may read, down to one cut off after its length and type (stb reads those 8 bytes and then the
+    // data, as a fuzzed 44-byte file with an empty IDAT at its end showed).
+    while (at + 8 <= bytes.size()) {  // length, type, data, CRC
         const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
         const std::size_t length = std::size_t{p[0]} << 24 | std::size_t{p[1]} << 16 | std::size_t{p[2]} << 8 | std::size_t{p[3]};
-        if (length > bytes.size() - at - 12)
+        if (length + 12 > bytes.size() - at)
             throw InputError(name + ": PNG chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
                              " bytes, more than the file holds");
         const std::string_view type = bytes.substr(at + 4, 4);
