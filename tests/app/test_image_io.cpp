@@ -252,6 +252,21 @@ TEST_F(ImageFiles, ReadingAMissingOrCorruptFileNamesIt) {
 // What stb would allocate for before it finds the data missing is refused first (tests/fuzz found both): a PNG chunk
 // declaring more bytes than the file holds, and formats other than PNG and JPEG, where a few bytes of run-length data
 // can declare 16384 x 16384 pixels.
+// decode_image's refusal of `bytes`, or "" when it decodes them.
+std::string refusal(const std::string& bytes, const std::string& name) {
+    try {
+        app::decode_image(bytes, name);
+    } catch (const app::InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string fuzz_regression(const std::string& name) {
+    std::ifstream file(RENDU_DOCS_DIR "/../tests/fuzz/regressions/image/" + name, std::ios::binary);
+    return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
 TEST(DecodeImage, RefusesLyingPngChunksBadJpegHuffmanTablesAndOtherFormats) {
     const app::Rgb8Image image{3, 2, std::vector<std::uint8_t>(18, 200)};
     const std::vector<std::uint8_t> png = app::encode_png(image);
@@ -260,48 +275,22 @@ TEST(DecodeImage, RefusesLyingPngChunksBadJpegHuffmanTablesAndOtherFormats) {
     // The first chunk after the signature is IHDR (13 bytes); make it declare 2^30.
     std::string lying = valid;
     lying[8] = '\x40';
-    try {
-        app::decode_image(lying, "lying.png");
-        FAIL() << "a chunk longer than the file was accepted";
-    } catch (const app::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("lying.png: PNG chunk at byte 8 declares 1073741837 bytes"), std::string::npos) << e.what();
-    }
+    EXPECT_NE(refusal(lying, "lying.png").find("lying.png: PNG chunk at byte 8 declares 1073741837 bytes"), std::string::npos);
     // An empty IDAT chunk between IHDR (8 + 25 bytes) and the real data.
     std::string empty_idat = valid;
     empty_idat.insert(33, std::string("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12));
-    try {
-        app::decode_image(empty_idat, "empty.png");
-        FAIL() << "an empty first IDAT chunk was handed to stb";
-    } catch (const app::InputError& e) {
-        EXPECT_STREQ(e.what(), "empty.png: PNG data chunk at byte 33 is empty and comes before any image data");
-    }
+    EXPECT_EQ(refusal(empty_idat, "empty.png"), "empty.png: PNG data chunk at byte 33 is empty and comes before any image data");
+    // The same chunk at the very end, without room for its CRC: stb reads it all the same.
+    EXPECT_EQ(refusal(fuzz_regression("png_empty_idat_cut_off_at_the_end"), "cut.png"),
+              "cut.png: PNG chunk at byte 33 declares 0 bytes, more than the file holds");
     // A JPEG whose Huffman table declares 4080 codes (tests/fuzz found stb writing past its 257-entry table).
-    std::ifstream jpeg_file(RENDU_DOCS_DIR "/../tests/fuzz/regressions/image/jpeg_huffman_table_over_256_codes", std::ios::binary);
-    const std::string huffman((std::istreambuf_iterator<char>(jpeg_file)), std::istreambuf_iterator<char>());
-    ASSERT_FALSE(huffman.empty());
-    try {
-        app::decode_image(huffman, "huffman.jpg");
-        FAIL() << "a Huffman table of more than 256 codes was handed to stb";
-    } catch (const app::InputError& e) {
-        EXPECT_STREQ(e.what(), "huffman.jpg: JPEG Huffman table at byte 8 declares 4080 codes, more than 256");
-    }
+    EXPECT_EQ(refusal(fuzz_regression("jpeg_huffman_table_over_256_codes"), "huffman.jpg"),
+              "huffman.jpg: JPEG Huffman table at byte 8 declares 4080 codes, more than 256");
     // A progressive JPEG whose second scan selects an AC table that no DHT segment has defined yet.
-    std::ifstream scan_file(RENDU_DOCS_DIR "/../tests/fuzz/regressions/image/jpeg_scan_uses_an_undefined_huffman_table", std::ios::binary);
-    const std::string undefined_table((std::istreambuf_iterator<char>(scan_file)), std::istreambuf_iterator<char>());
-    ASSERT_FALSE(undefined_table.empty());
-    try {
-        app::decode_image(undefined_table, "scan.jpg");
-        FAIL() << "a scan with an undefined Huffman table was handed to stb";
-    } catch (const app::InputError& e) {
-        EXPECT_STREQ(e.what(), "scan.jpg: JPEG scan at byte 316 uses a Huffman table that no DHT segment defines");
-    }
+    EXPECT_EQ(refusal(fuzz_regression("jpeg_scan_uses_an_undefined_huffman_table"), "scan.jpg"),
+              "scan.jpg: JPEG scan at byte 316 uses a Huffman table that no DHT segment defines");
     const std::string tga("\x00\x00\x0a\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x40\x00\x40\x18\x00\xff", 19);
-    try {
-        app::decode_image(tga, "run.tga");
-        FAIL() << "a TGA was decoded";
-    } catch (const app::InputError& e) {
-        EXPECT_STREQ(e.what(), "run.tga: not a PPM, PNG or JPEG image");
-    }
+    EXPECT_EQ(refusal(tga, "run.tga"), "run.tga: not a PPM, PNG or JPEG image");
 }
 
 }  // namespace
