@@ -83,7 +83,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::vec
     json document;
     try {
         document = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number past a double ("1e400")
         std::string message = e.what();
         if (const auto colon = message.find("] "); colon != std::string::npos) message = message.substr(colon + 2);
         throw InputError(name + ": " + message);

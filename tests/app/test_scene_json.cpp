@@ -174,6 +174,7 @@ const Malformed kMalformed[] = {
     {"not an object", R"([1, 2, 3])", ""},
     {"invalid JSON", R"({"size": [40, 25],)", ""},
     {"truncated JSON", R"({"size": [40, 25], "draw": [)", ""},
+    {"number past a double", R"({"size": [40, 254e444]})", "number overflow parsing '254e444'"},
 };
 
 TEST(SceneJson, EveryMalformedVariantNamesTheFileAndTheKeyPath) {
