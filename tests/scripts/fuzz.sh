@@ -5,11 +5,13 @@
 # A finding stops the run with libFuzzer's report and the input saved in FUZZ_BIN/artifacts/.
 # Usage: fuzz.sh FUZZ_BIN REPO [SHARED]     FUZZ_BIN: the folder of the fuzz_* executables
 # RENDU_FUZZ_SCALE multiplies every target's executions (default 1; docs/reliability.md has a long campaign).
+# RENDU_FUZZ_SEED picks libFuzzer's seed (default 1): other seeds walk other paths from the same corpus.
 set -euo pipefail
 bin=$(realpath "$1")
 repo=$(realpath "$2")
 shared=$(realpath -m "${3:-$repo/../shared}")
 scale=${RENDU_FUZZ_SCALE:-1}
+fuzz_seed=${RENDU_FUZZ_SEED:-1}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 artifacts=$bin/artifacts
@@ -93,7 +95,7 @@ run_target() {  # TARGET EXECUTIONS MAX-LEN
     fi
   fi
   local n=$((runs * scale)) start=$SECONDS
-  if ! (cd "$work" && "$bin/fuzz_$t" -seed=1 -runs="$n" -max_len="$max_len" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+  if ! (cd "$work" && "$bin/fuzz_$t" -seed="$fuzz_seed" -runs="$n" -max_len="$max_len" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
           -timeout=20 -artifact_prefix="$artifacts/${t}_" "$work/corpus/$t" "$seeds/$t" >"$log" 2>&1); then
     echo "FAIL: fuzz_$t found a crash, a leak, a hang or an allocation over 1 GiB; the input is in $artifacts/" >&2
     grep -E "^(==|SUMMARY|fuzz_|.*runtime error)" "$log" | head -n 20 >&2
@@ -106,7 +108,7 @@ run_target() {  # TARGET EXECUTIONS MAX-LEN
   echo "ok: fuzz_$t: $n executions in $((SECONDS - start)) s, $(ls "$seeds/$t" | wc -l) seeds, $(ls "$work/corpus/$t" | wc -l) inputs added, ${cov#cov: } edges, peak ${rss#rss: }"
 }
 export -f run_target
-export bin repo work seeds artifacts scale
+export bin repo work seeds artifacts scale fuzz_seed
 status=0
 # Target, executions, largest input in bytes; the longest first, so that the other core takes the rest meanwhile.
 xargs -P 2 -L 1 bash -c 'run_target "$@"' run_target <<'TARGETS' || status=1
