@@ -1,9 +1,10 @@
 // rendu's entry point: the only place that picks exit codes (0 ok, 1 bad input or internal error, 2 usage).
-#include "app/cli.h"
-#include "app/crash_log.h"
-#include "app/error.h"
-#include "app/headless.h"
-#include "app/report.h"
+#include "app/cli/cli.h"
+#include "app/cli/crash_log.h"
+#include "app/cli/input.h"
+#include "app/headless/headless.h"
+#include "app/report/report.h"
+#include "app/scene/error.h"
 #include "raster/error.h"
 #ifdef RENDU_HAVE_VIEWER
 #include "app/viewer/viewer.h"

@@ -1,18 +1,18 @@
 # Benchmarks (Google Benchmark). They are not tests: nothing here is registered with ctest; scripts/bench.sh builds
 # and runs them. docs/benchmarks.md says what each one measures.
 add_executable(bench_pipeline bench_pipeline.cpp)
-target_link_libraries(bench_pipeline PRIVATE app_core benchmark::benchmark rendu_warnings)
+target_link_libraries(bench_pipeline PRIVATE app_render app_io benchmark::benchmark rendu_warnings)
 
 # Frame time against triangle count and against pixel count, and a cold first frame against a warm one
 # (scripts/bench_scaling_plot.py fits and plots its JSON).
 add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE app_core benchmark::benchmark rendu_warnings)
+target_link_libraries(bench_scaling PRIVATE app_render app_io benchmark::benchmark rendu_warnings)
 
 # The OpenGL side is tests/glref's library, defined only when the tests are configured (RENDU_TESTS, added before
 # this folder in the top-level CMakeLists.txt).
 if(TARGET glref)
   add_executable(bench_vs_llvmpipe bench_vs_llvmpipe.cpp)
-  target_link_libraries(bench_vs_llvmpipe PRIVATE app_core glref benchmark::benchmark rendu_warnings)
+  target_link_libraries(bench_vs_llvmpipe PRIVATE app_render app_io glref benchmark::benchmark rendu_warnings)
 else()
   message(STATUS "bench: no glref target (RENDU_TESTS=OFF), bench_vs_llvmpipe is not built")
 endif()

@@ -2,10 +2,11 @@
 // per shading mode, and that a mode pays only for the varyings it interpolates), and the whole app::render_frame on
 // the built-in scene at 1280x720 and 1920x1080, the viewer's 60 fps target, with its meshes drawn one by one against
 // one batch. docs/benchmarks.md says how to read the counters.
-#include "app/camera.h"
-#include "app/default_scene.h"
-#include "app/mesh_ops.h"
-#include "app/renderer.h"
+#include "app/render/renderer.h"
+#include "app/scene/camera.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 #include "raster/draw_batch.h"
 #include "raster/isa.h"
 #include "shaders_cpu/debug_views.h"

@@ -2,8 +2,8 @@
 // triangle count (UV spheres of 5k to 5M triangles at 1024x1024) and (b) against the pixel count (one 20k-triangle
 // sphere at 256x256 to 4096x4096), plus the first frame at 8192x8192 in a fresh framebuffer against a steady-state
 // one. scripts/bench_scaling_plot.py fits time = c * n^k to each series; docs/benchmarks.md says how to read it.
-#include "app/camera.h"
-#include "app/mesh_ops.h"
+#include "app/scene/camera.h"
+#include "app/scene/procedural_meshes.h"
 #include "raster/draw.h"
 #include "raster/isa.h"
 #include "shaders_cpu/phong.h"

@@ -2,10 +2,12 @@
 // matrices, light, resolution and shading, two threads each (the 1024x1024 cases also run rendu on one thread, named
 // rendu_threads:<n>). Each iteration draws one frame with each, so a change in the machine's load hits both alike;
 // the counters give each one's ms per frame and their ratio.
-#include "app/camera.h"
-#include "app/default_scene.h"
 #include "app/io/obj_loader.h"
-#include "app/mesh_ops.h"
+#include "app/scene/camera.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/mesh_bounds.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 #include "raster/draw.h"
 #include "raster/isa.h"
 #include "shaders_cpu/gouraud.h"

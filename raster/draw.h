@@ -260,7 +260,7 @@ RENDU_FLATTEN __attribute__((target("avx2,fma"))) void run_tile_avx2(const Job& 
     job.run(t);
 }
 // The other variants (the scanline rasterizer, depth off, affine varyings: the handout's teaching paths) are left to
-// the compiler's own inlining: flattening them too made app/render_textured.cpp take 1009 s to build, not 648 s.
+// the compiler's own inlining: flattening them too made app/render/render_textured.cpp take 1009 s to build, not 648 s.
 template <class Job>
 void run_tile_plain(const Job& job, int t) {
     job.run(t);

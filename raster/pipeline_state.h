@@ -20,7 +20,7 @@ inline constexpr float far_depth(DepthMode mode) { return mode == DepthMode::Rev
 
 // Window depth (as stored) of clip-space z over w, in double, held within the depth range. A clipped vertex lies on
 // the near or far plane only up to rounding: a cut point that a later side plane moves to w ~ 1e-39 keeps a z that
-// no longer matches, and z / w was -1.3e7 (found by tests/fuzz). OpenGL clamps depth to the range as well.
+// no longer matches: one vertex's z / w came out at -1.0e9 (found by tests/fuzz). OpenGL clamps depth to the range too.
 inline double window_depth(double z_over_w, DepthMode mode) {
     return mode == DepthMode::Reversed ? std::clamp(-z_over_w, -1.0, 0.0) : std::clamp(z_over_w * 0.5 + 0.5, 0.0, 1.0);
 }

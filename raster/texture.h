@@ -72,7 +72,7 @@ public:
     // The same on 8 lanes of coordinates, for the 8-lane fragment stage: each lane gets the bits that sample_as gives
     // it alone (tests/pipeline/test_lanes.cpp). Colour only: no shader reads a texel's alpha. Out of line
     // (texture_lanes.cpp, built for baseline and for AVX2): inlined into every textured draw variant's tile function,
-    // it took the build of app/render_textured.cpp past 30 minutes.
+    // it took the build of app/render/render_textured.cpp past 30 minutes.
     template <TextureFilter F>
     WideVec3<Float8> sample_as(const WideVec2<Float8>& uv, const WideVec2<Float8>& duv_dx, const WideVec2<Float8>& duv_dy,
                                const Sampler& sampler) const;

@@ -24,7 +24,7 @@ inline constexpr bool kVertexColored = A == Albedo::VertexColor || A == Albedo::
 // with the derivatives. A null texture samples as white.
 struct TextureBinding {
     const raster::Texture2D* texture = nullptr;
-    raster::Sampler sampler;  // its filter picks the shader's F (app/render_textured.cpp)
+    raster::Sampler sampler;  // its filter picks the shader's F (app/render/render_textured.cpp)
     glm::mat2 uv_matrix{1.0f};
     glm::vec2 uv_offset{0.0f};
 

@@ -36,6 +36,9 @@ set_tests_properties(report_end_to_end PROPERTIES TIMEOUT 120)
 add_test(NAME full_disk
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/full_disk.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(full_disk PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+# app/'s folders, their CMake targets and their includes against the layer table of docs/architecture.md.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py" "${PROJECT_SOURCE_DIR}")
 add_subdirectory(glref)
 add_subdirectory(pipeline)
 add_subdirectory(io)

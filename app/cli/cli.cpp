@@ -1,8 +1,8 @@
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
-#include "app/cli_choices.h"
-#include "app/error.h"
-#include "app/scene_json.h"
+#include "app/cli/cli_choices.h"
+#include "app/io/scene_json.h"
+#include "app/scene/error.h"
 
 #include <CLI/CLI.hpp>
 
@@ -90,7 +90,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "Phong terms and colour (repeatable)")
         ->take_all()->allow_extra_args(false);
     cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png, .jpg or .ppm)");
-    const std::map<std::string, DepthMapping> depth_maps{{"handout", DepthMapping::Handout}, {"linear", DepthMapping::Linear}};
+    const std::map<std::string, DepthView> depth_maps{{"handout", DepthView::Handout}, {"linear", DepthView::Linear}};
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
                    "(default)")

@@ -1,8 +1,8 @@
 // The command line: parse_cli() turns argv into Options or throws UsageError (exit 2); --help prints and exits 0.
 #pragma once
 
-#include "app/image_io.h"
-#include "app/render_options.h"
+#include "app/cli/render_overrides.h"
+#include "app/io/image_io.h"
 
 #include <optional>
 #include <string>
@@ -10,7 +10,6 @@
 
 namespace app {
 
-enum class DepthMapping { Handout, Linear };
 // What the viewer shows: the CPU frame, the OpenGL reference drawing of the same scene, or their difference.
 enum class ViewSource { Cpu, Gl, Diff };
 
@@ -22,7 +21,7 @@ struct Options {
     bool trace = false;
     std::vector<std::pair<int, int>> trace_pixels;  // --trace-pixel X,Y: the fragments to trace
     std::string depth_out;              // also save the z-buffer there
-    DepthMapping depth_mapping = DepthMapping::Linear;
+    DepthView depth_mapping = DepthView::Linear;
     PpmEncoding ppm = PpmEncoding::Ascii;
     PngCompression png_compression = PngCompression::Fast;
     std::optional<std::pair<int, int>> size;

@@ -1,4 +1,4 @@
-#include "app/crash_log.h"
+#include "app/cli/crash_log.h"
 
 #include <dlfcn.h>
 #include <execinfo.h>

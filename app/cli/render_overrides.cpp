@@ -1,11 +1,12 @@
-#include "app/render_options.h"
+#include "app/cli/render_overrides.h"
 
-#include "app/cli_choices.h"
-#include "app/error.h"
-#include "app/file_camera_light.h"
-#include "app/scene.h"
-#include "app/scene_3d_json.h"
-#include "app/texture_cache.h"
+#include "app/cli/cli_choices.h"
+#include "app/io/scene_3d_json.h"
+#include "app/io/texture_files.h"
+#include "app/scene/error.h"
+#include "app/scene/model_cameras_lights.h"
+#include "app/scene/model_textures.h"
+#include "app/scene/scene.h"
 
 #include <CLI/CLI.hpp>
 

@@ -2,7 +2,7 @@
 // line, it wins over the scene.
 #pragma once
 
-#include "app/render_settings.h"
+#include "app/scene/render_settings.h"
 
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-#include "app/frame_writer.h"
+#include "app/headless/frame_writer.h"
 
 namespace app {
 

@@ -6,8 +6,8 @@
 // [SECTION] index: helpers / validation / accessor reads / materials and textures / primitives / scene walk
 #include "app/io/gltf_loader.h"
 
-#include "app/error.h"
-#include "app/image_io.h"
+#include "app/io/image_io.h"
+#include "app/scene/error.h"
 
 #include <tiny_gltf.h>
 #include <stb_image.h>

@@ -1,7 +1,7 @@
 #include "app/io/gltf_writer.h"
 
-#include "app/camera.h"
-#include "app/error.h"
+#include "app/scene/camera.h"
+#include "app/scene/error.h"
 
 #include <tiny_gltf.h>
 

@@ -1,8 +1,8 @@
 // Writes a model as glTF 2.0 with tinygltf's writer: how rendu makes the glTF assets it ships.
 #pragma once
 
-#include "app/model.h"
-#include "app/render_settings.h"
+#include "app/scene/model.h"
+#include "app/scene/render_settings.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 
-#include "app/error.h"
+#include "app/scene/error.h"
 
 #include <spng.h>
 #include <stb_image.h>

@@ -1,7 +1,7 @@
 // A JSON value with the key path that led to it, so that every error names the file and where the problem is.
 #pragma once
 
-#include "app/error.h"
+#include "app/scene/error.h"
 #include "raster/bresenham.h"
 #include "raster/color.h"
 

@@ -2,7 +2,7 @@
 // short, and the loud fallback texture for images that cannot be read.
 #pragma once
 
-#include "app/model.h"
+#include "app/scene/model.h"
 
 #include <cstddef>
 #include <string>

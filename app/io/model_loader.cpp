@@ -1,9 +1,9 @@
-#include "app/model_loader.h"
+#include "app/io/model_loader.h"
 
-#include "app/error.h"
 #include "app/io/gltf_loader.h"
 #include "app/io/obj_loader.h"
-#include "app/mesh_ops.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_transform.h"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // computed (area-weighted, docs/conventions.md, "Area-weighted normals"). Errors are InputErrors naming the file.
 #pragma once
 
-#include "app/model.h"
+#include "app/scene/model.h"
 
 #include <filesystem>
 

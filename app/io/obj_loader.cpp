@@ -6,9 +6,9 @@
 // with a warning; vt/vn indices out of range are warnings and the corner goes without (see obj_loader.h).
 #include "app/io/obj_loader.h"
 
-#include "app/error.h"
-#include "app/image_io.h"
-#include "app/mesh_ops.h"
+#include "app/io/image_io.h"
+#include "app/io/obj_polygons.h"
+#include "app/scene/error.h"
 
 #include <algorithm>
 #include <charconv>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "app/io/load_options.h"
-#include "app/model.h"
+#include "app/scene/model.h"
 
 #include <filesystem>
 #include <string>

@@ -1,9 +1,12 @@
-#include "app/scene_3d_json.h"
+#include "app/io/scene_3d_json.h"
 
-#include "app/mesh_ops.h"
-#include "app/model_loader.h"
-#include "app/error.h"
-#include "app/texture_cache.h"
+#include "app/io/model_loader.h"
+#include "app/io/texture_files.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_bounds.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/model_textures.h"
+#include "app/scene/procedural_meshes.h"
 #include "raster/multisample.h"
 
 #include <glm/geometric.hpp>

@@ -1,8 +1,8 @@
 // The 3D part of a scene file (docs/scene.md): meshes, camera, projection, light, material and render settings.
 #pragma once
 
-#include "app/json_node.h"
-#include "app/scene.h"
+#include "app/io/json_node.h"
+#include "app/scene/scene.h"
 
 #include <filesystem>
 #include <vector>

@@ -1,8 +1,8 @@
-#include "app/scene_json.h"
+#include "app/io/scene_json.h"
 
-#include "app/error.h"
-#include "app/json_node.h"
-#include "app/scene_3d_json.h"
+#include "app/io/json_node.h"
+#include "app/io/scene_3d_json.h"
+#include "app/scene/error.h"
 #include "raster/bresenham.h"
 
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // was expected, e.g. "a.json: draw[2].triangle.p: expected 3 points".
 #pragma once
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 
 #include <filesystem>
 #include <string_view>

@@ -1,15 +1,15 @@
-#include "app/depth_image.h"
+#include "app/render/depth_image.h"
 
-#include "app/camera.h"
+#include "app/scene/camera.h"
 
 #include <algorithm>
 #include <limits>
 
 namespace app {
 
-raster::ColorImage depth_to_image(const raster::DepthImage& stored, DepthMapping mapping, const CameraSettings& camera, DepthMode mode) {
+raster::ColorImage depth_to_image(const raster::DepthImage& stored, DepthView mapping, const CameraSettings& camera, DepthMode mode) {
     raster::ColorImage image(stored.width(), stored.height(), raster::Color(1.0f));
-    if (mapping == DepthMapping::Handout) {
+    if (mapping == DepthView::Handout) {
         // gray = (z + 1) / 2 is the stored window depth; reversed, 1 - d shows the same near-dark, far-white picture.
         for (std::size_t i = 0; i < stored.size(); ++i)
             image.data()[i] = raster::Color(mode == DepthMode::Reversed ? 1.0f + stored.data()[i] : stored.data()[i]);

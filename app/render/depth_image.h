@@ -3,12 +3,11 @@
 // (far). `stored` holds the depth as the pipeline stores it (raster/pipeline_state.h), in `mode`.
 #pragma once
 
-#include "app/cli.h"
-#include "app/render_settings.h"
+#include "app/scene/render_settings.h"
 #include "raster/image.h"
 
 namespace app {
 
-raster::ColorImage depth_to_image(const raster::DepthImage& stored, DepthMapping mapping, const CameraSettings& camera, DepthMode mode);
+raster::ColorImage depth_to_image(const raster::DepthImage& stored, DepthView mapping, const CameraSettings& camera, DepthMode mode);
 
 }  // namespace app

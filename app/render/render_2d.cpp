@@ -1,4 +1,4 @@
-#include "app/render_2d.h"
+#include "app/render/render_2d.h"
 
 #include "raster/drawer.h"
 

@@ -2,7 +2,7 @@
 // shared by the depth-tested primitives; the others ignore it.
 #pragma once
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 #include "raster/image.h"
 
 namespace app {

@@ -1,7 +1,7 @@
-#include "app/render_3d.h"
+#include "app/render/render_3d.h"
 
-#include "app/camera.h"
-#include "app/render_textured.h"
+#include "app/render/render_textured.h"
+#include "app/scene/camera.h"
 #include "raster/draw_batch.h"
 #include "raster/lines_points.h"
 #include "raster/multisample.h"
@@ -98,7 +98,7 @@ raster::DrawStats draw_lines_and_points(const Mesh& mesh, const glm::mat4& view,
 }
 
 // The depth view's distance as a function of NDC z = 2 stored - 1 (shaders_cpu/debug_views.h), for each projection
-// and depth mode (app/camera.cpp gives the forms these come from).
+// and depth mode (app/scene/camera.cpp gives the forms these come from).
 shaders::DepthShader::DistanceFromNdc depth_view_distance(const CameraSettings& camera, DepthMode depth) {
     const float n = camera.near_plane, f = camera.far_plane;
     const bool infinite = camera.perspective && camera.infinite_far;

@@ -2,8 +2,8 @@
 // to the templated pipeline (raster/draw.h).
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 #include "raster/framebuffer.h"
 #include "shaders_cpu/lighting.h"
 

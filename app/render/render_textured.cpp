@@ -1,4 +1,4 @@
-#include "app/render_textured.h"
+#include "app/render/render_textured.h"
 
 namespace app {
 namespace {

@@ -2,8 +2,8 @@
 // compile beside the untextured ones instead of after them.
 #pragma once
 
-#include "app/model.h"
-#include "app/render_settings.h"
+#include "app/scene/model.h"
+#include "app/scene/render_settings.h"
 #include "raster/draw_batch.h"
 #include "shaders_cpu/textured.h"
 

@@ -1,8 +1,8 @@
-#include "app/renderer.h"
+#include "app/render/renderer.h"
 
-#include "app/render_2d.h"
-#include "app/camera.h"
-#include "app/render_3d.h"
+#include "app/render/render_2d.h"
+#include "app/render/render_3d.h"
+#include "app/scene/camera.h"
 
 #include "raster/texture.h"
 

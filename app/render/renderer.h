@@ -1,8 +1,8 @@
 // The one render function, shared by the viewer and headless mode: a scene, a camera and settings in, a frame out.
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 #include "raster/framebuffer.h"
 
 namespace app {

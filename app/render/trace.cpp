@@ -1,6 +1,6 @@
-#include "app/trace.h"
+#include "app/render/trace.h"
 
-#include "app/handout_print.h"
+#include "app/render/handout_print.h"
 #include "raster/bresenham.h"
 #include "raster/line_interpolation.h"
 #include "raster/triangle_scanline.h"

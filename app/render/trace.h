@@ -3,7 +3,7 @@
 // ends and their values: the scene's `values` as plain numbers when it has them, else colours (and depth).
 #pragma once
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 
 #include <iosfwd>
 

@@ -1,7 +1,7 @@
-#include "app/trace_3d.h"
+#include "app/render/trace_3d.h"
 
-#include "app/camera.h"
-#include "app/render_3d.h"
+#include "app/render/render_3d.h"
+#include "app/scene/camera.h"
 #include "raster/scanline_raster.h"
 #include "shaders_cpu/lighting.h"
 

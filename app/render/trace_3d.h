@@ -4,8 +4,8 @@
 // so that they are the ones drawn; the viewer shows the same for the triangle under the cursor.
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>

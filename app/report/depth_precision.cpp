@@ -1,7 +1,7 @@
-#include "app/depth_precision.h"
+#include "app/report/depth_precision.h"
 
-#include "app/renderer.h"
-#include "app/scene.h"
+#include "app/render/renderer.h"
+#include "app/scene/scene.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 // near/far and a viewing distance. The error report prints the table; the tests hold reversed-Z to it.
 #pragma once
 
-#include "app/render_settings.h"
+#include "app/scene/render_settings.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "app/image_error.h"
+#include "app/report/image_error.h"
 
 #include "raster/error.h"
 #include "raster/texture.h"

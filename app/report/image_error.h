@@ -3,7 +3,7 @@
 // upscale that lets a half-resolution frame be compared, and the heat map of the per-pixel error. No rendering here.
 #pragma once
 
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "raster/color.h"
 #include "raster/image.h"
 

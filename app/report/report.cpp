@@ -1,14 +1,14 @@
-#include "app/report.h"
+#include "app/report/report.h"
 
-#include "app/cli.h"
-#include "app/depth_precision.h"
-#include "app/error.h"
-#include "app/headless.h"
-#include "app/image_io.h"
-#include "app/renderer.h"
-#include "app/report_plot.h"
-#include "app/report_scenes.h"
-#include "app/scene_json.h"
+#include "app/cli/cli.h"
+#include "app/cli/input.h"
+#include "app/io/image_io.h"
+#include "app/io/scene_json.h"
+#include "app/render/renderer.h"
+#include "app/report/depth_precision.h"
+#include "app/report/report_plot.h"
+#include "app/report/report_scenes.h"
+#include "app/scene/error.h"
 #include "raster/error.h"
 #include "raster/framebuffer.h"
 
@@ -337,7 +337,7 @@ std::string depth_precision_text(const std::vector<DepthPrecisionRow>& rows) {
     out << "## Depth precision\n\n"
            "The smallest gap between two parallel quads facing the eye, as a fraction of their distance, that each depth mode "
            "still draws in order (the back one drawn first, the front one on top on 99.9% of its pixels), found by rendering "
-           "them (app/depth_precision.cpp). Standard depth spends its float precision near the near plane, so it fails as "
+           "them (app/report/depth_precision.cpp). Standard depth spends its float precision near the near plane, so it fails as "
            "far / near grows; reversed-Z keeps close to float's own relative precision (2^-24, 6e-8) at every distance.\n\n"
            "| near | far | distance | standard | reversed-Z | reversed-Z, infinite far |\n|---:|---:|---:|---:|---:|---:|\n";
     for (const DepthPrecisionRow& r : rows)

@@ -3,9 +3,9 @@
 // button calls them too.
 #pragma once
 
-#include "app/image_error.h"
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/report/image_error.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "app/report_plot.h"
+#include "app/report/report_plot.h"
 
-#include "app/error.h"
+#include "app/scene/error.h"
 
 #include <plplot/plplot.h>
 #include <unistd.h>

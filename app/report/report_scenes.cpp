@@ -1,8 +1,9 @@
-#include "app/report_scenes.h"
+#include "app/report/report_scenes.h"
 
-#include "app/default_scene.h"
-#include "app/mesh_ops.h"
-#include "app/texture_cache.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/model_textures.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

@@ -2,7 +2,7 @@
 // a case where some cheaper way to draw goes wrong in its own way (docs/report.md, "Scenes").
 #pragma once
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 
 #include <string>
 #include <vector>

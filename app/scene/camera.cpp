@@ -1,4 +1,4 @@
-#include "app/camera.h"
+#include "app/scene/camera.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>

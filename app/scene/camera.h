@@ -3,7 +3,7 @@
 // near at 1 and far (or infinity) at 0.
 #pragma once
 
-#include "app/render_settings.h"
+#include "app/scene/render_settings.h"
 #include "raster/pipeline_state.h"
 
 #include <glm/mat4x4.hpp>

@@ -1,6 +1,7 @@
-#include "app/default_scene.h"
+#include "app/scene/default_scene.h"
 
-#include "app/mesh_ops.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <glm/trigonometric.hpp>
 

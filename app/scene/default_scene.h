@@ -1,7 +1,7 @@
 // The built-in scene, so that rendu runs with nothing but the repository.
 #pragma once
 
-#include "app/scene.h"
+#include "app/scene/scene.h"
 
 namespace app {
 

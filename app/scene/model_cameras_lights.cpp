@@ -1,6 +1,6 @@
-#include "app/file_camera_light.h"
+#include "app/scene/model_cameras_lights.h"
 
-#include "app/mesh_ops.h"
+#include "app/scene/mesh_bounds.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

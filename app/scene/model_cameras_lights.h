@@ -1,8 +1,8 @@
 // The cameras and lights a model file brings (glTF cameras, KHR_lights_punctual) as rendu's camera and light.
 #pragma once
 
-#include "app/model.h"
-#include "app/render_settings.h"
+#include "app/scene/model.h"
+#include "app/scene/render_settings.h"
 
 #include <string>
 

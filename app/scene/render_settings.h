@@ -2,7 +2,7 @@
 // The viewer's panels edit these plain structs; the command line and scene files set them; render_frame reads them.
 #pragma once
 
-#include "app/model.h"
+#include "app/scene/model.h"
 #include "raster/color.h"
 
 #include <glm/vec3.hpp>
@@ -17,6 +17,7 @@ namespace app {
 enum class Shading { Unlit, Flat, Gouraud, Phong, Blinn };
 enum class ViewMode { Shaded, Wireframe, ShadedWireframe, Depth, Normals, Overdraw };
 enum class RasterizerKind { Halfspace, Scanline };
+// How a depth image maps depth to gray: view distance stretched over the covered range, or the handout's 255 (z + 1) / 2.
 enum class DepthView { Linear, Handout };
 // Standard: OpenGL's default, window depth in [0, 1] with near at 0 and a less-than test. Reversed: reversed-Z, near at
 // 1 and far at 0 with a greater-than test, which keeps the float z-buffer's precision where distances are large.

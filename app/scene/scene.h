@@ -2,9 +2,9 @@
 // drawn in list order with the classic algorithms.
 #pragma once
 
-#include "app/model.h"
-#include "app/render_settings.h"
-#include "app/texture_cache.h"
+#include "app/scene/model.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/texture_cache.h"
 #include "raster/color.h"
 
 #include <glm/vec2.hpp>

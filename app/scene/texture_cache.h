@@ -1,16 +1,14 @@
 // Textures for rendering: a cache of Texture2D objects (mip chains built once, not per frame), shared by the copies of
-// a Scene, and the helpers that put an image on a model (--texture, a scene mesh's "texture", the checker).
+// a Scene. It lives with the scene, not the renderer, because the scene owns it: copies of a scene share one cache.
 #pragma once
 
-#include "app/model.h"
+#include "app/scene/model.h"
 #include "raster/texture.h"
 
 #include <cstdint>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <utility>
 
 namespace app {
@@ -37,15 +35,5 @@ private:
     std::map<Key, Entry> entries_;
     std::uint64_t frame_ = 0, builds_ = 0;
 };
-
-// Reads an image file (PPM, PNG, JPEG) as an sRGB colour map. Throws InputError naming the file.
-TextureImage load_texture_image(const std::filesystem::path& path);
-
-// A cells x cells checker of two colours (bytes as given, linear), `size` pixels square.
-TextureImage make_checker_image(int cells, int size, raster::Color a, raster::Color b);
-
-// Makes `image` the base colour texture of every triangle mesh of the model that has uvs (a mesh without a material
-// gets a white one). Throws InputError naming `what` when no triangle mesh has uvs.
-void set_albedo_texture(Model& model, TextureImage image, const std::string& what);
 
 }  // namespace app

@@ -1,16 +1,7 @@
-# app/viewer: the interactive viewer (GLFW window, OpenGL 3.3 core presentation, Dear ImGui panels) and, in a library
-# without GL, the models it shows: the Bresenham and scanline step lists, camera control and input replay scripts.
-# viewer_models is built whatever RENDU_VIEWER says, so that its tests always run.
-
-add_library(viewer_models
-  bresenham_steps.cpp
-  camera_control.cpp
-  frame_diff.cpp
-  replay_script.cpp
-  scanline_steps.cpp
-  triangle_pick.cpp
-)
-target_link_libraries(viewer_models PUBLIC app_scene raster PRIVATE rendu_warnings)
+# app/viewer: the interactive viewer (GLFW window, OpenGL 3.3 core presentation, Dear ImGui panels) and, in
+# models/ (viewer_models, without GL), the models it shows: the Bresenham and scanline step lists, camera control, input
+# replay scripts. viewer_models is built whatever RENDU_VIEWER says, so that its tests always run.
+add_subdirectory(models)
 
 if(NOT RENDU_VIEWER)
   return()
@@ -40,5 +31,5 @@ add_library(app_viewer
 )
 target_include_directories(app_viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
 target_link_libraries(app_viewer
-  PUBLIC viewer_models app_core
+  PUBLIC viewer_models app_cli app_render app_report
   PRIVATE PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS} rendu_warnings)

@@ -3,7 +3,7 @@
 // Needs a current OpenGL 3.3 core context; the GL types stay in the .cpp.
 #pragma once
 
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "raster/color.h"
 #include "raster/image.h"
 

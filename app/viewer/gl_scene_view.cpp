@@ -4,7 +4,7 @@
 // DepthShader's mapping, and affine varyings (perspective-correct off) become `noperspective`. Two copies are kept: glref depends on nothing in app/.
 #include "app/viewer/gl_scene_view.h"
 
-#include "app/camera.h"
+#include "app/scene/camera.h"
 #include "raster/texture.h"
 
 #define GL_GLEXT_PROTOTYPES 1

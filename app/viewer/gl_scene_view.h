@@ -4,8 +4,8 @@
 // the viewer can show it or compare it with the CPU frame. Needs the viewer's current GL 3.3 core context.
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 #include "raster/color.h"
 #include "raster/image.h"
 

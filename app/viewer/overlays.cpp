@@ -1,9 +1,9 @@
 #include "app/viewer/overlays.h"
 
-#include "app/camera.h"
-#include "app/trace_3d.h"
-#include "app/viewer/camera_control.h"
-#include "app/viewer/scanline_steps.h"
+#include "app/render/trace_3d.h"
+#include "app/scene/camera.h"
+#include "app/viewer/models/camera_control.h"
+#include "app/viewer/models/scanline_steps.h"
 #include "raster/triangle_scanline.h"
 
 #include <glm/geometric.hpp>

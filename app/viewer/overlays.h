@@ -2,10 +2,10 @@
 // scanline overlay (the spans of the triangle under the cursor) and the world axes seen from the camera.
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
-#include "app/viewer/frame_placement.h"
-#include "app/viewer/triangle_pick.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
+#include "app/viewer/models/frame_placement.h"
+#include "app/viewer/models/triangle_pick.h"
 #include "raster/framebuffer.h"
 
 #include <glm/vec2.hpp>
@@ -17,7 +17,7 @@ namespace app::viewer {
 void depth_probe(const raster::Framebuffer& frame, const FramePlacement& placement, const CameraSettings& camera, DepthMode depth,
                  const glm::ivec2& pixel, bool view_distance);
 // Beside the scanline overlay, for a 3D triangle: its vertices through model, view, clip and NDC space to pixels and
-// depth, and their Phong terms, as --trace prints them (app/trace_3d.h).
+// depth, and their Phong terms, as --trace prints them (app/render/trace_3d.h).
 void triangle_pipeline_window(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,
                               const glm::ivec2& frame_size, const PickedTriangle& triangle);
 // Draws the triangle's scanline table over the frame: one bar per row from its left to its right end, the ends

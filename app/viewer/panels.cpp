@@ -1,9 +1,9 @@
 // [SECTION] helpers, camera, lighting, shading, view, pipeline, stats, file, warnings
 #include "app/viewer/panels.h"
 
-#include "app/file_camera_light.h"
+#include "app/scene/model_cameras_lights.h"
 
-#include "app/viewer/camera_control.h"
+#include "app/viewer/models/camera_control.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>

@@ -3,11 +3,11 @@
 // They hold no state of their own; whatever must outlive a frame lives in the structs passed in.
 #pragma once
 
-#include "app/cli.h"
-#include "app/image_error.h"
-#include "app/render_settings.h"
-#include "app/scene.h"
-#include "app/viewer/frame_diff.h"
+#include "app/cli/cli.h"
+#include "app/report/image_error.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
+#include "app/viewer/models/frame_diff.h"
 
 #include <array>
 #include <string>
@@ -71,7 +71,7 @@ struct FrameReport {
     double seconds_since_render = 0.0;
 };
 
-// The Stats panel's "measure error": the CPU frame against the converged image of the same view (app/report.h).
+// The Stats panel's "measure error": the CPU frame against the converged image of the same view (app/report/report.h).
 struct ErrorMeasurement {
     bool measured = false;
     ImageError error;

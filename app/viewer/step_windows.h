@@ -3,9 +3,9 @@
 // draw them and let the user edit the input, step forward and back, or play.
 #pragma once
 
-#include "app/viewer/bresenham_steps.h"
-#include "app/viewer/scanline_steps.h"
-#include "app/viewer/triangle_pick.h"
+#include "app/viewer/models/bresenham_steps.h"
+#include "app/viewer/models/scanline_steps.h"
+#include "app/viewer/models/triangle_pick.h"
 
 #include <array>
 #include <string>

@@ -4,18 +4,18 @@
 // [SECTION] set-up and teardown, input, replay, the frame, the UI
 #include "app/viewer/viewer.h"
 
-#include "app/error.h"
-#include "app/image_io.h"
-#include "app/renderer.h"
-#include "app/report.h"
-#include "app/viewer/camera_control.h"
-#include "app/viewer/frame_diff.h"
-#include "app/viewer/frame_placement.h"
+#include "app/io/image_io.h"
+#include "app/render/renderer.h"
+#include "app/report/report.h"
+#include "app/scene/error.h"
 #include "app/viewer/gl_present.h"
 #include "app/viewer/gl_scene_view.h"
+#include "app/viewer/models/camera_control.h"
+#include "app/viewer/models/frame_diff.h"
+#include "app/viewer/models/frame_placement.h"
+#include "app/viewer/models/replay_script.h"
 #include "app/viewer/overlays.h"
 #include "app/viewer/panels.h"
-#include "app/viewer/replay_script.h"
 #include "app/viewer/step_windows.h"
 
 #define GLFW_INCLUDE_NONE

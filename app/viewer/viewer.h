@@ -3,9 +3,9 @@
 // main.cpp can call it; the app injects what the viewer cannot know (how to load a file, how to pick a triangle).
 #pragma once
 
-#include "app/cli.h"
-#include "app/scene.h"
-#include "app/viewer/triangle_pick.h"
+#include "app/cli/cli.h"
+#include "app/scene/scene.h"
+#include "app/viewer/models/triangle_pick.h"
 
 #include <functional>
 #include <optional>

@@ -4,7 +4,7 @@ add_executable(test_app
   test_scene_json.cpp
   test_image_io.cpp
   test_asset_scenes.cpp
-  test_file_camera_light.cpp
+  test_model_cameras_lights.cpp
   test_gltf_export.cpp
   test_two_sided.cpp
   test_trace.cpp
@@ -12,7 +12,7 @@ add_executable(test_app
   test_frame_writer.cpp
   test_antialiasing_depth.cpp
 )
-target_link_libraries(test_app PRIVATE app_core GTest::gtest_main rendu_warnings)
+target_link_libraries(test_app PRIVATE app_headless app_report GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   RENDU_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -1,11 +1,11 @@
 // Multisampling and reversed-Z through the shared render loop (app::render_frame): what --msaa, --sample-shading,
 // --depth reversed and --infinite-far do to whole frames, lines and wireframes included, and the depth precision
 // table the error report prints.
-#include "app/default_scene.h"
-#include "app/depth_precision.h"
-#include "app/mesh_ops.h"
-#include "app/renderer.h"
-#include "app/scene_json.h"
+#include "app/io/scene_json.h"
+#include "app/render/renderer.h"
+#include "app/report/depth_precision.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <gtest/gtest.h>
 

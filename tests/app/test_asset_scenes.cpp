@@ -1,9 +1,9 @@
 // Every 2D asset scene (assets/scenes/*.json, listed below, no glob): rendered and compared with its golden PNG in
 // tests/golden/, then checked for the property its handout picture is about. RENDU_UPDATE_GOLDEN=1 rewrites the
 // goldens from the current code (look at them, enlarged, before committing them).
-#include "app/image_io.h"
-#include "app/render_2d.h"
-#include "app/scene_json.h"
+#include "app/io/image_io.h"
+#include "app/io/scene_json.h"
+#include "app/render/render_2d.h"
 #include "tests/raster/reference_raster.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// The headless run's writer thread (app/frame_writer.h): jobs run in order, at most `capacity` wait, and the first
+// The headless run's writer thread (app/headless/frame_writer.h): jobs run in order, at most `capacity` wait, and the first
 // failure stops the rest and comes back to the caller.
-#include "app/error.h"
-#include "app/frame_writer.h"
+#include "app/headless/frame_writer.h"
+#include "app/scene/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // --export-gltf: the default scene written with tinygltf's writer and read back draws the same picture, and the
 // shipped asset assets/models/default_scene.glb is exactly what the writer makes today.
-#include "app/default_scene.h"
-#include "app/file_camera_light.h"
-#include "app/image_io.h"
 #include "app/io/gltf_writer.h"
-#include "app/model_loader.h"
-#include "app/renderer.h"
+#include "app/io/image_io.h"
+#include "app/io/model_loader.h"
+#include "app/render/renderer.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/model_cameras_lights.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

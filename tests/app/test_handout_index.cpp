@@ -1,9 +1,9 @@
 // docs/handout.md, the index of the handout's 34 questions: one row per question, and every scene it names exists,
 // loads and draws something.
-#include "app/error.h"
-#include "app/image_io.h"
-#include "app/renderer.h"
-#include "app/scene_json.h"
+#include "app/io/image_io.h"
+#include "app/io/scene_json.h"
+#include "app/render/renderer.h"
+#include "app/scene/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// Image files (app/image_io.h): PPM P3/P6 and PNG round trips, JPEG's bounded loss, the PPM reader's errors, and
+// Image files (app/io/image_io.h): PPM P3/P6 and PNG round trips, JPEG's bounded loss, the PPM reader's errors, and
 // writes that either produce the whole file or leave nothing behind.
-#include "app/error.h"
-#include "app/image_io.h"
+#include "app/io/image_io.h"
+#include "app/scene/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,10 @@
 // A model file's cameras and lights as rendu's camera and light: the conversion, and pictures through them.
-#include "app/file_camera_light.h"
-#include "app/image_io.h"
-#include "app/mesh_ops.h"
-#include "app/model_loader.h"
-#include "app/renderer.h"
+#include "app/io/image_io.h"
+#include "app/io/model_loader.h"
+#include "app/render/renderer.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/model_cameras_lights.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>

@@ -1,10 +1,10 @@
-// Scene JSON (app/scene_json.h) and its rendering (app/render_2d.h): the minimal schema parses and renders as
+// Scene JSON (app/io/scene_json.h) and its rendering (app/render/render_2d.h): the minimal schema parses and renders as
 // the raster drawers would, and every malformed variant is an InputError that starts with the file name and names
 // the key path.
-#include "app/error.h"
-#include "app/json_node.h"
-#include "app/render_2d.h"
-#include "app/scene_json.h"
+#include "app/io/json_node.h"
+#include "app/io/scene_json.h"
+#include "app/render/render_2d.h"
+#include "app/scene/error.h"
 #include "raster/drawer.h"
 
 #include <glm/geometric.hpp>

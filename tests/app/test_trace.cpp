@@ -1,11 +1,11 @@
-// --trace and --trace-pixel (app/trace.h, app/trace_3d.h) and the handout's operator<< (app/handout_print.h): the
+// --trace and --trace-pixel (app/render/trace.h, app/render/trace_3d.h) and the handout's operator<< (app/render/handout_print.h): the
 // printed numbers checked against the handout's formulas, computed here from the formulas alone.
-#include "app/handout_print.h"
-#include "app/image_io.h"
-#include "app/renderer.h"
-#include "app/scene_json.h"
-#include "app/trace.h"
-#include "app/trace_3d.h"
+#include "app/io/image_io.h"
+#include "app/io/scene_json.h"
+#include "app/render/handout_print.h"
+#include "app/render/renderer.h"
+#include "app/render/trace.h"
+#include "app/render/trace_3d.h"
 #include "raster/bresenham.h"
 #include "tests/raster/reference_raster.h"
 

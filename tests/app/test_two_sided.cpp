@@ -1,8 +1,9 @@
 // Double-sided materials (glTF doubleSided): a back face is drawn and lit with its normal reversed, in every shading;
 // a one-sided back face, with culling off, keeps its normal as OpenGL does.
-#include "app/image_io.h"
-#include "app/mesh_ops.h"
-#include "app/renderer.h"
+#include "app/io/image_io.h"
+#include "app/render/renderer.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The command line's value parsers (--size, --camera, --light, --frame-range, --trace-pixel, the numbers and the
 // choices) through parse_cli itself, so CLI11's splitting and rendu's checks both run. Each line of the input is one
 // option: its first byte picks the option, the rest of the line is its value.
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "fuzz_support.h"
 
 #include <cstdio>

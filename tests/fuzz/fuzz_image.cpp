@@ -1,7 +1,7 @@
 // PNG and JPEG through stb_image (compiled here from Debian's header, instrumented: instrumented_libraries.cpp), with
 // rendu's signature and size checks before stb allocates. Inputs that declare more than 4 Mpixels are skipped: an
 // image that large is slow to decode by nature, not by a bug (limits.sh checks the size limit itself).
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "fuzz_support.h"
 
 #include <stb_image.h>

@@ -1,5 +1,5 @@
 // rendu's own PPM reader (P3 and P6, maxval up to 65535).
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

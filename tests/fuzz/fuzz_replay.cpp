@@ -1,5 +1,5 @@
 // The viewer's replay scripts (docs/viewer.md): frames, moves, drags, keys, scrolls, resizes, screenshots, drops.
-#include "app/viewer/replay_script.h"
+#include "app/viewer/models/replay_script.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

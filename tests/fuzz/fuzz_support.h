@@ -3,7 +3,7 @@
 // that escapes, a crash, a hang, a sanitizer report or an allocation over libFuzzer's limit is a finding.
 #pragma once
 
-#include "app/error.h"
+#include "app/scene/error.h"
 
 #include <cstddef>
 #include <cstdint>

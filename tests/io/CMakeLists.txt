@@ -12,5 +12,5 @@ add_executable(test_io
   test_texture.cpp
 )
 target_compile_definitions(test_io PRIVATE RENDU_SHARED_DIR="${RENDU_IO_SHARED_DIR}")
-target_link_libraries(test_io PRIVATE app_scene tinyobjloader::tinyobjloader GTest::gtest_main rendu_warnings)
+target_link_libraries(test_io PRIVATE app_io tinyobjloader::tinyobjloader GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)

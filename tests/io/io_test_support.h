@@ -1,7 +1,7 @@
 // Shared by the io tests: where the model corpus is, a skip when it is absent, and small mesh measurements.
 #pragma once
 
-#include "app/model.h"
+#include "app/scene/model.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

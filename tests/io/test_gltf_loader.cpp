@@ -2,9 +2,9 @@
 // them, node transforms, cameras, sparse data, textures at known uvs, KHR_texture_transform end to end), on the bad/
 // corpus (one-line errors that start with the file name), and on small files written here for what the corpus lacks
 // (interleaved and normalized data, strips and fans, lights, u8 indices).
-#include "app/error.h"
 #include "app/io/gltf_loader.h"
-#include "app/mesh_ops.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_bounds.h"
 
 #include "io_test_support.h"
 

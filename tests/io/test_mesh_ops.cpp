@@ -1,6 +1,9 @@
 // Mesh operations on inputs with known answers (normals, transforms of normals, fitting), polygon triangulation,
 // and the procedural meshes: closed, outward (CCW from outside), with unit normals that agree with the faces.
-#include "app/mesh_ops.h"
+#include "app/io/obj_polygons.h"
+#include "app/scene/mesh_bounds.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 
 #include "io_test_support.h"
 

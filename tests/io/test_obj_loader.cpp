@@ -1,9 +1,10 @@
 // The OBJ loader: every face syntax, polygons, materials and textures on small inline files; the bad/ corpus
 // (each file fails with a one-line message naming it and the line, or loads what is valid); the real models and
 // the handout's seed data, cross-checked against Debian's tinyobjloader where both should agree.
-#include "app/error.h"
 #include "app/io/obj_loader.h"
-#include "app/mesh_ops.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_bounds.h"
+#include "app/scene/mesh_transform.h"
 
 #include "io_test_support.h"
 

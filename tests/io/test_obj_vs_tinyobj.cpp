@@ -1,7 +1,6 @@
 // Our OBJ parser against Debian's tinyobjloader on the files both should read alike (valid, finite, in range):
 // same triangle count, same total area, same bounds of the vertices in use.
 #include "app/io/obj_loader.h"
-#include "app/mesh_ops.h"
 
 #include "io_test_support.h"
 

@@ -12,9 +12,9 @@ add_executable(test_pipeline
 target_link_libraries(test_pipeline PRIVATE raster shaders_cpu GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_pipeline)
 # test_thread_determinism: byte-identical colour and depth on 1, 2, 3, 5 and 8 threads, through the shared render
-# loop (app::render_frame), so it needs app_core; apart from test_pipeline, which depends on raster/ alone.
+# loop (app::render_frame), so it needs app_render; apart from test_pipeline, which depends on raster/ alone.
 add_executable(test_thread_determinism test_thread_determinism.cpp)
-target_link_libraries(test_thread_determinism PRIVATE app_core GTest::gtest_main rendu_warnings)
+target_link_libraries(test_thread_determinism PRIVATE app_render app_io GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_thread_determinism DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 # The same matrix on the portable back end (raster/isa.h), which must be as deterministic as the AVX2 one.
 add_test(NAME thread_determinism_baseline_isa COMMAND test_thread_determinism)

@@ -9,11 +9,11 @@
 // multisampling at each count (per pixel and per sample, textured, with lines, overdraw) and reversed-Z; and a
 // big sphere (160k triangles at 512 x 384: 16 or 24 bands) through raster::draw directly with DrawState::threads.
 // Each case also checks that it drew something, so it cannot pass on an empty frame.
-#include "app/camera.h"
-#include "app/default_scene.h"
-#include "app/mesh_ops.h"
-#include "app/renderer.h"
-#include "app/texture_cache.h"
+#include "app/render/renderer.h"
+#include "app/scene/camera.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/model_textures.h"
+#include "app/scene/procedural_meshes.h"
 #include "raster/draw.h"
 #include "shaders_cpu/phong.h"
 

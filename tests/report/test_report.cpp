@@ -1,11 +1,11 @@
-// rendu report's library side (app/image_error.h, app/report.h): the error figures on hand-made images whose answers
+// rendu report's library side (app/report/image_error.h, app/report/report.h): the error figures on hand-made images whose answers
 // are known, the box filter of the ground truth, the bilinear upscale, the Pareto front, the heat map's colour map,
 // and the converged image of a scene. The command itself is tests/scripts/report.sh.
-#include "app/error.h"
-#include "app/image_error.h"
-#include "app/renderer.h"
-#include "app/report.h"
-#include "app/report_scenes.h"
+#include "app/render/renderer.h"
+#include "app/report/image_error.h"
+#include "app/report/report.h"
+#include "app/report/report_scenes.h"
+#include "app/scene/error.h"
 #include "raster/error.h"
 
 #include <gtest/gtest.h>

@@ -1,13 +1,14 @@
 // The handout's §6 as asset scenes (assets/scenes/handout_6_*.json, listed below, no glob), each drawn with both
 // rasterizers against its goldens in tests/golden3d/ (RENDU_UPDATE_GOLDEN=1 rewrites them; look at them enlarged
 // before committing), then checked against the handout's formulas; and every view mode on the built-in scene.
-#include "app/camera.h"
-#include "app/default_scene.h"
-#include "app/error.h"
-#include "app/image_io.h"
-#include "app/mesh_ops.h"
-#include "app/renderer.h"
-#include "app/scene_json.h"
+#include "app/io/image_io.h"
+#include "app/io/scene_json.h"
+#include "app/render/renderer.h"
+#include "app/scene/camera.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_transform.h"
+#include "app/scene/procedural_meshes.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

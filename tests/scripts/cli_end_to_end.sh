@@ -121,9 +121,9 @@ for kind in stack-overflow abort; do
     # The overflow's 64 frames are all the recursion; an abort's reach main.
     if [ $kind = stack-overflow ]; then
       grep -q "^fatal signal: Segmentation fault" "$log" || fail "the overflow's log does not say the signal"
-      expect=("overflow_stack.* at .*/app/crash_log\.cpp:[0-9]+")
+      expect=("overflow_stack.* at .*/app/cli/crash_log\.cpp:[0-9]+")
     else
-      expect=("crash_on_purpose.* at .*/app/crash_log\.cpp:[0-9]+" "main at .*/app/main\.cpp:[0-9]+")
+      expect=("crash_on_purpose.* at .*/app/cli/crash_log\.cpp:[0-9]+" "main at .*/app/main\.cpp:[0-9]+")
     fi
     for e in "${expect[@]}"; do
       grep -qE "$e" "$log" || fail "$kind: the log has no frame matching '$e': $(head -c 2000 "$log")"

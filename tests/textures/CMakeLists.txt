@@ -2,7 +2,7 @@
 # modes, sRGB), the --texture / --filter options through the rendu binary, the handout's dino, plane and monkey
 # (assets/scenes/handout_*.json with ../shared/seed_data as their data folder; skipped without it) and the glTF texture models, against goldens in golden/.
 add_executable(test_textures test_textures.cpp)
-target_link_libraries(test_textures PRIVATE app_core GTest::gtest_main rendu_warnings)
+target_link_libraries(test_textures PRIVATE app_render app_io GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_textures PRIVATE
   RENDU_BIN="$<TARGET_FILE:rendu>"
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"

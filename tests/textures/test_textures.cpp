@@ -2,13 +2,14 @@
 // ray-plane hit, mip selection far away, wrap modes, sRGB, the texture cache; the --texture and --filter options
 // through the binary; the handout's dino and plane (from ../shared) and the glTF texture models against goldens
 // (RENDU_UPDATE_GOLDEN=1 rewrites them; look at them before committing).
-#include "app/error.h"
-#include "app/image_io.h"
-#include "app/mesh_ops.h"
-#include "app/model_loader.h"
-#include "app/renderer.h"
-#include "app/scene_json.h"
-#include "app/texture_cache.h"
+#include "app/io/image_io.h"
+#include "app/io/model_loader.h"
+#include "app/io/scene_json.h"
+#include "app/render/renderer.h"
+#include "app/scene/error.h"
+#include "app/scene/mesh_bounds.h"
+#include "app/scene/model_textures.h"
+#include "app/scene/texture_cache.h"
 
 #include <glm/trigonometric.hpp>
 

@@ -7,7 +7,7 @@ target_link_libraries(test_viewer_models PRIVATE viewer_models GTest::gtest_main
 gtest_discover_tests(test_viewer_models DISCOVERY_TIMEOUT 30)
 
 add_executable(check_screenshot check_screenshot.cpp)
-target_link_libraries(check_screenshot PRIVATE app_core rendu_warnings)
+target_link_libraries(check_screenshot PRIVATE app_report rendu_warnings)
 
 set(VIEWER_SMOKE "${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.sh")
 add_test(NAME viewer_headless_without_display

@@ -4,9 +4,9 @@
 //   check_screenshot size SHOT.png W H                     the picture is W x H
 //   check_screenshot mostly-black SHOT.png X0 Y0 X1 Y1 P    at most P percent of the rectangle's pixels are not black
 // Prints what it counted; exits 0 when the check holds, 1 when it does not, 2 on bad arguments.
-#include "app/default_scene.h"
-#include "app/error.h"
-#include "app/image_io.h"
+#include "app/io/image_io.h"
+#include "app/scene/default_scene.h"
+#include "app/scene/error.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
 // The step models of the step-by-step windows against the algorithms they explain: every Bresenham step list must
 // draw exactly raster::bresenham's pixels with the handout's error terms, and every scanline step list must build
 // raster::TriangleScanline's table and fill exactly raster::draw_triangle's pixels.
-#include "app/viewer/bresenham_steps.h"
-#include "app/viewer/scanline_steps.h"
+#include "app/viewer/models/bresenham_steps.h"
+#include "app/viewer/models/scanline_steps.h"
 #include "raster/bresenham.h"
 #include "raster/bresenham_octant.h"
 #include "raster/drawer.h"

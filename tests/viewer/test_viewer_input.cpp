@@ -1,11 +1,11 @@
 // The viewer's pieces that need no window: mouse camera control, depth linearisation, input replay scripts, the map
 // from window positions to frame pixels, the 2D and 3D triangle pickers, and the CPU-vs-GL frame comparison.
-#include "app/error.h"
-#include "app/viewer/camera_control.h"
-#include "app/viewer/frame_diff.h"
-#include "app/viewer/frame_placement.h"
-#include "app/viewer/replay_script.h"
-#include "app/viewer/triangle_pick.h"
+#include "app/scene/error.h"
+#include "app/viewer/models/camera_control.h"
+#include "app/viewer/models/frame_diff.h"
+#include "app/viewer/models/frame_placement.h"
+#include "app/viewer/models/replay_script.h"
+#include "app/viewer/models/triangle_pick.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,4 +1,4 @@
-#include "app/viewer/bresenham_steps.h"
+#include "app/viewer/models/bresenham_steps.h"
 
 #include "raster/bresenham.h"
 #include "raster/bresenham_octant.h"

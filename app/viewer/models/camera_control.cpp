@@ -1,6 +1,6 @@
-#include "app/viewer/camera_control.h"
+#include "app/viewer/models/camera_control.h"
 
-#include "app/camera.h"
+#include "app/scene/camera.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

@@ -4,8 +4,8 @@
 // no GL: unit-tested.
 #pragma once
 
-#include "app/render_settings.h"
-#include "app/scene.h"
+#include "app/scene/render_settings.h"
+#include "app/scene/scene.h"
 
 #include <glm/vec3.hpp>
 

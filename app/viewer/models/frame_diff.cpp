@@ -1,4 +1,4 @@
-#include "app/viewer/frame_diff.h"
+#include "app/viewer/models/frame_diff.h"
 
 #include <algorithm>
 #include <array>

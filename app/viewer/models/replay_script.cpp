@@ -1,6 +1,6 @@
-#include "app/viewer/replay_script.h"
+#include "app/viewer/models/replay_script.h"
 
-#include "app/error.h"
+#include "app/scene/error.h"
 
 #include <algorithm>
 #include <cctype>

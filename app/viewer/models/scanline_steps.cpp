@@ -1,4 +1,4 @@
-#include "app/viewer/scanline_steps.h"
+#include "app/viewer/models/scanline_steps.h"
 
 #include "raster/bresenham.h"
 #include "raster/line_interpolation.h"

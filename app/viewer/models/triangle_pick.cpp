@@ -1,6 +1,6 @@
-#include "app/viewer/triangle_pick.h"
+#include "app/viewer/models/triangle_pick.h"
 
-#include "app/camera.h"
+#include "app/scene/camera.h"
 #include "raster/scanline_raster.h"
 #include "raster/triangle_scanline.h"
 

@@ -1,0 +1,16 @@
+# app_io: files in and out. OBJ with our own parser, glTF through Debian's tinygltf and our writer, images (PPM,
+# PNG through libspng and stb, JPEG through stb), scene JSON, texture files.
+add_library(app_io STATIC
+  gltf_loader.cpp
+  gltf_writer.cpp
+  image_io.cpp
+  load_options.cpp
+  model_loader.cpp
+  obj_loader.cpp
+  obj_polygons.cpp
+  scene_3d_json.cpp
+  scene_json.cpp
+  texture_files.cpp
+)
+target_link_libraries(app_io PUBLIC app_scene nlohmann_json::nlohmann_json rendu::stb
+                      PRIVATE rendu::tinygltf rendu::spng rendu_warnings)
