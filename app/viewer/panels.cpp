@@ -4,6 +4,7 @@
 #include "app/scene/model_cameras_lights.h"
 
 #include "app/viewer/models/camera_control.h"
+#include "app/viewer/models/handout_scenes.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -11,7 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <thread>
 
 namespace app::viewer {
@@ -375,6 +380,35 @@ bool stats_panel(const FrameReport& report, const FrameTimeHistory& history, con
 
 // [SECTION] file
 
+namespace {
+
+// The folder's entries under the Open field: a click on a folder goes into it, a click on a file opens it.
+FileRequest file_picker(FilePanelState& state) {
+    FileRequest request;
+    ImGui::TextDisabled("%s", state.listing.folder.string().c_str());
+    const float height = 10.0f * ImGui::GetTextLineHeightWithSpacing();
+    std::optional<std::filesystem::path> enter;
+    if (ImGui::BeginChild("##files", ImVec2(0.0f, height), true)) {
+        if (!state.listing.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", state.listing.error.c_str());
+        for (const FileBrowserEntry& entry : state.listing.entries) {
+            const std::string label = entry.is_folder ? entry.name + "/" : entry.name;
+            if (!ImGui::Selectable(label.c_str())) continue;
+            const std::filesystem::path path = entry.name == ".." ? state.listing.folder.parent_path() : state.listing.folder / entry.name;
+            if (entry.is_folder) enter = path;
+            else {
+                state.open_path = path.string();
+                state.browsing = false;
+                request = {FileRequest::Kind::Open, state.open_path};
+            }
+        }
+    }
+    ImGui::EndChild();
+    if (enter) state.listing = list_folder(*enter);  // after the loop: the loop reads the listing
+    return request;
+}
+
+}  // namespace
+
 FileRequest file_panel(FilePanelState& state, const Scene& scene) {
     FileRequest request;
     ImGui::TextWrapped("Scene: %s (%d x %d, %zu 2D primitives, %zu meshes)", scene.name.c_str(), scene.width, scene.height,
@@ -382,7 +416,25 @@ FileRequest file_panel(FilePanelState& state, const Scene& scene) {
     const bool entered = ImGui::InputText("##open", &state.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !state.open_path.empty()) request = {FileRequest::Kind::Open, state.open_path};
-    ImGui::TextDisabled("or drop a file on the window");
+    ImGui::SameLine();
+    if (ImGui::Button(state.browsing ? "Close list" : "Browse")) {
+        state.browsing = !state.browsing;
+        if (state.browsing) {
+            // Start where the Open field points, else in the working folder.
+            std::error_code error;
+            const std::filesystem::path typed(state.open_path);
+            const std::filesystem::path start = std::filesystem::is_directory(typed, error) ? typed
+                                                : !typed.parent_path().empty() && std::filesystem::is_directory(typed.parent_path(), error)
+                                                    ? typed.parent_path()
+                                                    : std::filesystem::path(".");
+            state.listing = list_folder(start);
+        }
+    }
+    if (state.browsing) {
+        if (const FileRequest picked = file_picker(state); picked.kind != FileRequest::Kind::None) request = picked;
+    } else {
+        ImGui::TextDisabled("or drop a file on the window");
+    }
     ImGui::InputText("##frame", &state.frame_path);
     ImGui::SameLine();
     if (ImGui::Button("Save frame")) request = {FileRequest::Kind::SaveFrame, state.frame_path};
@@ -396,6 +448,32 @@ FileRequest file_panel(FilePanelState& state, const Scene& scene) {
         ImGui::TextWrapped("%s", state.message.c_str());
         if (state.message_is_error) ImGui::PopStyleColor();
     }
+    return request;
+}
+
+// [SECTION] handout
+
+FileRequest handout_panel() {
+    FileRequest request;
+    const std::optional<std::filesystem::path> scenes = asset_scenes_dir();
+    if (!scenes) {
+        ImGui::TextWrapped("The asset scenes are not installed beside this rendu (share/rendu/assets/scenes).");
+        return request;
+    }
+    const char* section = "";
+    bool section_open = false;
+    for (const HandoutScene& scene : handout_scenes()) {
+        if (std::string_view(scene.section) != section) {
+            if (section_open) ImGui::TreePop();
+            section = scene.section;
+            section_open = ImGui::TreeNode(section);
+        }
+        if (!section_open) continue;
+        const std::string label = std::string(scene.caption) + (scene.needs_handout_data ? "  (handout data)" : "");
+        if (ImGui::Selectable(label.c_str())) request = {FileRequest::Kind::Open, (*scenes / scene.file).string(), scene.needs_handout_data};
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("assets/scenes/%s", scene.file);
+    }
+    if (section_open) ImGui::TreePop();
     return request;
 }
 

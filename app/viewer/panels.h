@@ -7,6 +7,7 @@
 #include "app/report/image_error.h"
 #include "app/scene/render_settings.h"
 #include "app/scene/scene.h"
+#include "app/viewer/models/file_browser.h"
 #include "app/viewer/models/frame_diff.h"
 
 #include <array>
@@ -87,11 +88,14 @@ struct FilePanelState {
     std::string window_path = "rendu-window.png";
     std::string message;             // the last action's outcome
     bool message_is_error = false;
+    bool browsing = false;           // the file picker under the Open field is shown
+    FolderListing listing;           // what it shows
 };
 
 struct FileRequest {
     enum class Kind { None, Open, SaveFrame, SaveWindow } kind = Kind::None;
     std::string path;
+    bool needs_handout_data = false;  // a handout scene that names the handout's own files
 };
 
 bool camera_panel(CameraSettings& camera, const CameraSettings& home, const Model& model);
@@ -104,6 +108,8 @@ bool view_source_panel(DisplaySettings& display, const GlCompareReport& report);
 // True when "Measure error" was pressed: the caller renders the ground truth and fills `measurement`.
 bool stats_panel(const FrameReport& report, const FrameTimeHistory& history, const ErrorMeasurement& measurement);
 FileRequest file_panel(FilePanelState& state, const Scene& scene);
+// The handout's pictures by section (handout_scenes.h); a click asks to open one.
+FileRequest handout_panel();
 // Loader warnings and the scene summary; nothing when there are no warnings.
 void warnings_panel(const std::vector<std::string>& warnings);
 

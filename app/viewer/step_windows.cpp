@@ -1,6 +1,8 @@
 // [SECTION] player, grid drawing, Bresenham window, scanline window
 #include "app/viewer/step_windows.h"
 
+#include "app/viewer/models/step_window_places.h"
+
 #include <glm/common.hpp>
 #include <imgui.h>
 
@@ -17,6 +19,8 @@ namespace {
 ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
 ImU32 to_u32(const raster::Color& c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha)); }
 double d(float v) { return static_cast<double>(v); }
+
+constexpr float kFirstFreeColumn = 456.0f;  // right of the settings panel (viewer.cpp: 8 + 440 + 8)
 
 constexpr ImU32 kCurrent = IM_COL32(255, 220, 0, 255);
 constexpr ImU32 kLeftEnd = IM_COL32(255, 60, 255, 255);
@@ -88,6 +92,16 @@ private:
     ImDrawList* draw_ = nullptr;
 };
 
+// Its own first place (step_window_places.h), and an opaque background: the frame behind must not show through the
+// grid, whose dark cells are the pixels not drawn.
+void place_step_window(StepWindow which) {
+    const ImVec2 viewport = ImGui::GetMainViewport()->Size;
+    const WindowPlace place = step_window_place(which, {viewport.x, viewport.y}, kFirstFreeColumn);
+    ImGui::SetNextWindowPos(im(place.position), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(im(place.size), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(1.0f);
+}
+
 // The largest cell size (screen pixels per grid pixel) that fits `extent` into `room`, within [lo, hi].
 float cell_size(const glm::ivec2& extent, const glm::vec2& room, float lo, float hi) {
     const float fit = std::min(room.x / static_cast<float>(std::max(extent.x, 1)), room.y / static_cast<float>(std::max(extent.y, 1)));
@@ -141,8 +155,7 @@ bool StepPlayer::controls(int count) {
 
 void bresenham_step_window(bool& open, BresenhamStepView& view, float seconds) {
     if (!open) return;
-    ImGui::SetNextWindowSize(ImVec2(810.0f, 640.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowPos(ImVec2(462.0f, 40.0f), ImGuiCond_FirstUseEver);
+    place_step_window(StepWindow::Bresenham);
     if (!ImGui::Begin("Bresenham step by step", &open)) {
         ImGui::End();
         return;
@@ -299,8 +312,7 @@ void load_triangle(ScanlineStepView& view, const PickedTriangle& triangle) {
 
 void scanline_step_window(bool& open, ScanlineStepView& view, float seconds) {
     if (!open) return;
-    ImGui::SetNextWindowSize(ImVec2(810.0f, 660.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowPos(ImVec2(462.0f, 30.0f), ImGuiCond_FirstUseEver);
+    place_step_window(StepWindow::Scanline);
     if (!ImGui::Begin("Scanline step by step", &open)) {
         ImGui::End();
         return;

@@ -13,6 +13,7 @@
 #include "app/viewer/models/camera_control.h"
 #include "app/viewer/models/frame_diff.h"
 #include "app/viewer/models/frame_placement.h"
+#include "app/viewer/models/handout_scenes.h"
 #include "app/viewer/models/replay_script.h"
 #include "app/viewer/overlays.h"
 #include "app/viewer/panels.h"
@@ -29,9 +30,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <new>
 #include <stdexcept>
+#include <system_error>
 
 namespace app::viewer {
 namespace {
@@ -65,13 +68,28 @@ struct WindowDeleter {
 };
 using WindowPtr = std::unique_ptr<GLFWwindow, WindowDeleter>;
 
+// Where ImGui remembers the windows' places between runs: $XDG_CONFIG_HOME/rendu/imgui.ini, else ~/.config/rendu/.
+// Empty for a scripted run (a replay, a screenshot, --quit-after), which starts from the same layout every time so
+// that its screenshots stay comparable, and when no such folder can be made.
+std::string layout_file(const Options& options) {
+    if (!options.replay.empty() || !options.screenshot.empty() || options.quit_after > 0) return {};
+    std::filesystem::path config;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg != nullptr && *xdg == '/') config = xdg;
+    else if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/') config = std::filesystem::path(home) / ".config";
+    else return {};
+    std::error_code error;
+    std::filesystem::create_directories(config / "rendu", error);
+    return error ? std::string() : (config / "rendu" / "imgui.ini").string();
+}
+
 struct ImGuiSession {
     bool platform = false, renderer = false;
-    explicit ImGuiSession(GLFWwindow* window) {
+    std::string ini_path;  // ImGui keeps the pointer: it lives as long as the context
+    ImGuiSession(GLFWwindow* window, std::string layout) : ini_path(std::move(layout)) {
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;  // every run starts from the same layout: screenshots stay comparable
+        io.IniFilename = ini_path.empty() ? nullptr : ini_path.c_str();
         ImGui::StyleColorsDark();
         // Chains to the callbacks the viewer installed before, so that both see every event.
         platform = ImGui_ImplGlfw_InitForOpenGL(window, true);
@@ -188,7 +206,9 @@ private:
     }
 
     void apply_replay_events(int frame);
-    void open_file(const std::string& path);
+    // needs_handout_data: a handout scene, whose failure to load says how to give the handout's data.
+    void open_file(const std::string& path, bool needs_handout_data = false);
+    void handle(const FileRequest& request);
     void save_frame(const std::string& path);
     void save_window(const std::string& path, int width, int height);
     void draw_frame(bool final_frame);
@@ -278,7 +298,7 @@ void Viewer::apply_replay_events(int frame) {
 
 // [SECTION] the frame
 
-void Viewer::open_file(const std::string& path) {
+void Viewer::open_file(const std::string& path, bool needs_handout_data) {
     if (!hooks_.load_scene) {
         file_state_.message = "opening files is not available in this build";
         file_state_.message_is_error = true;
@@ -301,9 +321,22 @@ void Viewer::open_file(const std::string& path) {
             for (const std::string& warning : scene_.model.warnings) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
         }
     } catch (const InputError& e) {
-        file_state_.message = e.what();
+        file_state_.message = needs_handout_data ? missing_handout_data_message(e.what()) : e.what();
         file_state_.message_is_error = true;
         if (!options_.quiet) std::fprintf(stderr, "rendu: %s\n", e.what());
+    }
+}
+
+void Viewer::handle(const FileRequest& request) {
+    switch (request.kind) {
+        case FileRequest::Kind::Open: open_file(request.path, request.needs_handout_data); break;
+        case FileRequest::Kind::SaveFrame: save_frame(request.path); break;
+        case FileRequest::Kind::SaveWindow:
+            window_shots_.push_back(request.path);
+            file_state_.message = "saved the window to " + request.path;
+            file_state_.message_is_error = false;
+            break;
+        case FileRequest::Kind::None: break;
     }
 }
 
@@ -526,25 +559,15 @@ void Viewer::measure_frame_error() {
 
 void Viewer::draw_ui(float seconds) {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(kSettingsWidth, std::max(200.0f, viewport->Size.y - 16.0f)), ImGuiCond_Once);
+    // FirstUseEver: a layout remembered in the ini file wins over these first places.
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSettingsWidth, std::max(200.0f, viewport->Size.y - 16.0f)), ImGuiCond_FirstUseEver);
     if (drawn_frames_ == 0) ImGui::SetNextWindowFocus();
     if (ImGui::Begin("rendu")) {
         ImGui::PushItemWidth(-150.0f);  // room for the labels right of the sliders
         warnings_panel(scene_.model.warnings);
-        if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
-            const FileRequest request = file_panel(file_state_, scene_);
-            switch (request.kind) {
-                case FileRequest::Kind::Open: open_file(request.path); break;
-                case FileRequest::Kind::SaveFrame: save_frame(request.path); break;
-                case FileRequest::Kind::SaveWindow:
-                    window_shots_.push_back(request.path);
-                    file_state_.message = "saved the window to " + request.path;
-                    file_state_.message_is_error = false;
-                    break;
-                case FileRequest::Kind::None: break;
-            }
-        }
+        if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) handle(file_panel(file_state_, scene_));
+        if (ImGui::CollapsingHeader("Handout")) handle(handout_panel());
         // Each panel says whether it changed something the frame depends on.
         bool changed = false;
         if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) changed |= camera_panel(camera_, home_camera_, scene_.model);
@@ -560,8 +583,8 @@ void Viewer::draw_ui(float seconds) {
     }
     ImGui::End();
     // Stats in a window of their own, top right, so that the frame rate stays in sight whatever the panel shows.
-    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - kStatsWidth - 8.0f, 8.0f), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(kStatsWidth, 0.0f), ImGuiCond_Once);
+    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - kStatsWidth - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kStatsWidth, 0.0f), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing) && stats_panel(report_, history_, error_measurement_))
         measure_frame_error();
     ImGui::End();
@@ -630,7 +653,7 @@ ViewerOutcome run_viewer(const Options& options, Scene scene, const ViewerHooks&
 
     // The viewer installs its callbacks first; ImGui's backend then chains to them.
     Viewer viewer(window.get(), options, std::move(scene), hooks);
-    ImGuiSession imgui(window.get());
+    ImGuiSession imgui(window.get(), layout_file(options));
     if (!imgui.renderer) return {false, "Dear ImGui could not start its OpenGL 3 backend"};
     std::string error;
     if (!viewer.start(error)) return {false, error};

@@ -12,7 +12,7 @@ add_executable(test_app
   test_frame_writer.cpp
   test_antialiasing_depth.cpp
 )
-target_link_libraries(test_app PRIVATE app_headless app_report GTest::gtest_main rendu_warnings)
+target_link_libraries(test_app PRIVATE app_headless app_report viewer_models GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   RENDU_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -4,6 +4,7 @@
 #include "app/io/scene_json.h"
 #include "app/render/renderer.h"
 #include "app/scene/error.h"
+#include "app/viewer/models/handout_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -86,6 +87,27 @@ TEST(HandoutIndex, EveryNamedSceneExistsAndRenders) {
     }
     EXPECT_GE(rendered, shared.empty() ? 12 : 15);
     if (!skipped.empty()) GTEST_SKIP() << skipped.size() << " scenes need ../shared/seed_data, which is missing";
+}
+
+// The viewer's Handout panel marks the scenes that need the handout's data, to say how to give it when one fails:
+// the mark must be right both ways.
+TEST(HandoutIndex, TheViewersHandoutListKnowsWhichScenesNeedTheHandoutsData) {
+    const std::string shared = RENDU_SHARED_DIR;
+    int marked = 0;
+    for (const app::viewer::HandoutScene& scene : app::viewer::handout_scenes()) {
+        SCOPED_TRACE(scene.file);
+        const fs::path path = fs::path(RENDU_ASSET_SCENE_DIR) / scene.file;
+        if (scene.needs_handout_data) {
+            ++marked;
+            EXPECT_THROW(app::load_scene(path), app::InputError) << "marked as needing the handout's data, but loads without it";
+            if (!shared.empty()) {
+                EXPECT_NO_THROW(app::load_scene(path, {fs::path(shared) / "seed_data"}));
+            }
+        } else {
+            EXPECT_NO_THROW(app::load_scene(path));
+        }
+    }
+    EXPECT_GE(marked, 4);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 # tests/viewer: the viewer's step models and input pieces (no GL, always built), and the viewer end to end under Xvfb.
 add_executable(test_viewer_models
   test_steps.cpp
+  test_viewer_files.cpp
   test_viewer_input.cpp
 )
+target_compile_definitions(test_viewer_models PRIVATE RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(test_viewer_models PRIVATE viewer_models GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_viewer_models DISCOVERY_TIMEOUT 30)
 

@@ -2,7 +2,8 @@
 # The viewer end to end (run by ctest as `viewer_smoke.sh MODE RENDU CHECK_SCREENSHOT`):
 #   screenshot  under Xvfb: the default scene and the panels show; a replayed drag, wheel and R key move the camera;
 #               resizing and minimising do not crash; the OpenGL view shows the scene, the diff view is black and
-#               reports PSNR >= 40 dB; frames are rendered only when something changed
+#               reports PSNR >= 40 dB; frames are rendered only when something changed; the Handout panel opens
+#               the handout's scenes
 #   xdotool     under Xvfb: a real X pointer drag (xdotool) orbits the camera, Escape closes the window
 #   headless    without a display: --frames never needs one, `rendu` alone falls back to a headless render
 # Exit 77 (ctest: skipped) when a tool the mode needs is not installed (scripts/install-deps.sh --test installs them).
@@ -16,6 +17,8 @@ check=$(cd "$(dirname "$check")" && pwd)/$(basename "$check")
 work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_viewer.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
+# The viewer remembers its window layout in $XDG_CONFIG_HOME/rendu/imgui.ini: the test's own, not the user's.
+export XDG_CONFIG_HOME=$work/config
 
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
@@ -143,11 +146,21 @@ SCENE
     fail "Measure error printed no truth_error line: $(cat measure.out)"
   awk '/^truth_error/ { exit !($3 > 0 && $5 > 30 && $5 < 80) }' measure.out || fail "implausible figures: $(grep truth_error measure.out)"
 
+  # The Handout panel: open it, then §3 Lines, then its first picture, Bresenham's line of the handout.
+  printf '%s\n' "3 move 65 171" "4 press left" "5 release left" "7 move 70 207" "8 press left" "9 release left" \
+    "11 move 120 224" "12 press left" "13 release left" >handout.replay
+  xvfb "$rendu" --quit-after 16 --vsync off --replay handout.replay 2>handout.err ||
+    fail "the Handout replay did not run: $(cat handout.err)"
+  grep -q "^rendu: opened .*/assets/scenes/line_handout.json$" handout.err ||
+    fail "a click in the Handout panel did not open line_handout.json: $(cat handout.err)"
+
   # Resizing and minimising: the frame follows the window, a minimised window draws nothing and does not crash.
   printf '%s\n' "3 resize 640 360" "8 screenshot small.png" "10 iconify" "14 restore" "18 screenshot restored.png" >window.replay
   xvfb "$rendu" --quit-after 20 --vsync off --scale 0.5 --replay window.replay 2>window.err ||
     fail "the resize/minimise replay failed: $(cat window.err)"
   "$check" size small.png 640 360 || fail "small.png is not 640 x 360"
+  # Scripted runs (replays, screenshots, --quit-after) start from the same layout: they do not write one.
+  [[ ! -e config/rendu/imgui.ini ]] || fail "a scripted run wrote the window layout"
   ;;
 xdotool)
   need xvfb-run
@@ -170,6 +183,9 @@ wait "$viewer"
 SCRIPT
   xvfb bash drag.sh "$rendu" || fail "the xdotool session failed"
   cat viewer.err
+  # An interactive session remembers where its windows were.
+  grep -q '^\[Window\]\[rendu\]' config/rendu/imgui.ini 2>/dev/null ||
+    fail "the interactive session did not save its window layout in config/rendu/imgui.ini"
   "$check" differ before.png after.png 460 240 1280 720 50 || fail "the X pointer drag did not change the view"
   # The X server's pointer motion is not replayed exactly, so only the direction is checked: dragging right lowers
   # the azimuth. The scene's own azimuth comes from a run without input.
