@@ -14,7 +14,8 @@
 #include "app/viewer/models/frame_diff.h"
 #include "app/viewer/models/frame_placement.h"
 #include "app/viewer/models/handout_scenes.h"
-#include "app/viewer/models/replay_script.h"
+#include "app/viewer/models/mouse_camera.h"
+#include "app/viewer/models/replay_player.h"
 #include "app/viewer/overlays.h"
 #include "app/viewer/panels.h"
 #include "app/viewer/step_windows.h"
@@ -29,7 +30,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <new>
@@ -126,10 +126,7 @@ public:
         display_.resolution_scale = options.scale;
         display_.view_source = options.view_source;
         display_.continuous = options.continuous;
-        if (!options.replay.empty()) {
-            const auto events = load_replay(options.replay);
-            replay_.assign(events.begin(), events.end());
-        }
+        if (!options.replay.empty()) replay_ = ReplayPlayer(load_replay(options.replay));
         glfwSetWindowUserPointer(window_, this);
         glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
             self(w).on_mouse_button(button, action == GLFW_PRESS);
@@ -156,32 +153,13 @@ private:
     // [SECTION] input
 
     // ImGui's capture flags come from the last frame, the state the user saw when they pressed.
-    void on_mouse_button(int button, bool pressed) {
-        if (button > GLFW_MOUSE_BUTTON_MIDDLE) return;
-        if (pressed) {
-            if (drag_button_ >= 0 || ImGui::GetIO().WantCaptureMouse) return;
-            drag_button_ = button;
-            drag_last_ = cursor_;
-        } else if (button == drag_button_) {
-            drag_button_ = -1;
-        }
-    }
+    void on_mouse_button(int button, bool pressed) { mouse_.button(button, pressed, ImGui::GetIO().WantCaptureMouse); }
     void on_cursor(const glm::vec2& position) {
-        cursor_ = position;
-        if (drag_button_ < 0) return;
-        const glm::vec2 delta = position - drag_last_;
-        drag_last_ = position;
         int width = 0, height = 0;
         glfwGetWindowSize(window_, &width, &height);
-        if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) orbit(camera_, delta.x, delta.y);
-        else pan(camera_, delta.x, delta.y, static_cast<float>(height));
-        dirty_ = true;
+        dirty_ |= mouse_.move(position, camera_, static_cast<float>(height));
     }
-    void on_scroll(float steps) {
-        if (ImGui::GetIO().WantCaptureMouse) return;
-        zoom(camera_, steps);
-        dirty_ = true;
-    }
+    void on_scroll(float steps) { dirty_ |= mouse_.scroll(steps, ImGui::GetIO().WantCaptureMouse, camera_); }
     void on_key(int key) {
         if (ImGui::GetIO().WantCaptureKeyboard) return;
         // Every key below but T and Escape changes the camera or the shading.
@@ -217,7 +195,7 @@ private:
     void measure_frame_error();
     // Idle: nothing to render, no script to play, nobody counting frames. The loop then waits for events.
     bool idle() const {
-        return !dirty_ && !display_.continuous && replay_.empty() && options_.quit_after == 0 && quiet_frames_ > 3;
+        return !dirty_ && !display_.continuous && replay_.done() && options_.quit_after == 0 && quiet_frames_ > 3;
     }
 
     GLFWwindow* window_;
@@ -249,14 +227,10 @@ private:
     int renders_ = 0, last_render_frame_ = 0;
     double last_render_time_ = 0.0, render_ms_sum_ = 0.0;
 
-    glm::vec2 cursor_{0.0f}, drag_last_{0.0f};
-    int drag_button_ = -1;
+    MouseCamera mouse_;
     std::vector<std::string> dropped_;
     std::vector<std::string> window_shots_;   // saved at the end of this frame
-    std::deque<ReplayEvent> replay_;
-    std::optional<glm::vec2> replay_mouse_;   // once a replay moves the mouse, ImGui sees the replayed mouse
-    std::array<bool, 3> replay_down_{};
-    float replay_wheel_ = 0.0f;
+    ReplayPlayer replay_;
     bool applied_vsync_ = false, vsync_known_ = false;
     int frames_ = 0, drawn_frames_ = 0;
     double started_ = 0.0, last_time_ = 0.0;
@@ -267,24 +241,15 @@ private:
 
 void Viewer::apply_replay_events(int frame) {
     using Kind = ReplayEvent::Kind;
-    while (!replay_.empty() && replay_.front().frame <= frame) {
-        const ReplayEvent e = replay_.front();
-        replay_.pop_front();
+    for (const ReplayEvent& e : replay_.take_due(frame)) {
         switch (e.kind) {
             case Kind::Move:
-                replay_mouse_ = e.position;
                 glfwSetCursorPos(window_, e.position.x, e.position.y);  // so that the real pointer agrees
                 on_cursor(e.position);
                 break;
             case Kind::Press:
-            case Kind::Release:
-                replay_down_[static_cast<std::size_t>(e.button)] = e.kind == Kind::Press;
-                on_mouse_button(static_cast<int>(e.button), e.kind == Kind::Press);
-                break;
-            case Kind::Scroll:
-                replay_wheel_ += e.scroll;
-                on_scroll(e.scroll);
-                break;
+            case Kind::Release: on_mouse_button(static_cast<int>(e.button), e.kind == Kind::Press); break;
+            case Kind::Scroll: on_scroll(e.scroll); break;
             case Kind::Key: on_key(glfw_key(e.key)); break;
             case Kind::Resize: glfwSetWindowSize(window_, e.size.x, e.size.y); break;
             case Kind::Iconify: glfwIconifyWindow(window_); break;
@@ -413,13 +378,14 @@ void Viewer::draw_frame(bool final_frame) {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    if (replay_mouse_) {
+    if (const ReplayedMouse& replayed = replay_.mouse(); replayed.position) {
         ImGuiIO& io = ImGui::GetIO();
-        io.MousePos = ImVec2(replay_mouse_->x, replay_mouse_->y);
-        for (std::size_t b = 0; b < replay_down_.size(); ++b) io.MouseDown[b] = io.MouseDown[b] || replay_down_[b];
-        io.MouseWheel += replay_wheel_;
+        io.MousePos = ImVec2(replayed.position->x, replayed.position->y);
+        for (std::size_t b = 0; b < replayed.down.size(); ++b) io.MouseDown[b] = io.MouseDown[b] || replayed.down[b];
+        io.MouseWheel += replay_.take_wheel();
+    } else {
+        replay_.take_wheel();
     }
-    replay_wheel_ = 0.0f;
     ImGui::NewFrame();
     const double ui_start = glfwGetTime();
 
@@ -464,7 +430,7 @@ void Viewer::draw_frame(bool final_frame) {
     const double overlays_start = glfwGetTime();
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
-    const auto pixel = io.WantCaptureMouse || drag_button_ >= 0 ? std::nullopt : placement_.pixel_at(mouse);
+    const auto pixel = io.WantCaptureMouse || mouse_.dragging() ? std::nullopt : placement_.pixel_at(mouse);
     hovered_triangle_.reset();
     if (display_.axes) axes_overlay(camera_, window_size - glm::vec2(60.0f, 60.0f), 36.0f);
     if (pixel && display_.scanline_overlay) {

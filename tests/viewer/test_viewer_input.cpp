@@ -4,6 +4,8 @@
 #include "app/viewer/models/camera_control.h"
 #include "app/viewer/models/frame_diff.h"
 #include "app/viewer/models/frame_placement.h"
+#include "app/viewer/models/mouse_camera.h"
+#include "app/viewer/models/replay_player.h"
 #include "app/viewer/models/replay_script.h"
 #include "app/viewer/models/triangle_pick.h"
 
@@ -176,6 +178,58 @@ TEST(ReplayScript, ErrorsNameTheFileAndLine) {
     EXPECT_NE(message("1 move 1").find("expected y"), std::string::npos);
     EXPECT_NE(message("1 quit now").find("unexpected 'now'"), std::string::npos);
     EXPECT_NE(message("1 key F13").find("unknown key 'F13'"), std::string::npos);
+}
+
+TEST(MouseCamera, ALeftDragOrbitsARightDragPansAndThePanelsKeepTheirPresses) {
+    app::CameraSettings start;
+    MouseCamera mouse;
+    app::CameraSettings camera = start;
+    EXPECT_FALSE(mouse.move({100, 100}, camera, 720.0f)) << "moving without a button moves nothing";
+    mouse.button(0, true, /*ui_wants_mouse=*/false);
+    EXPECT_TRUE(mouse.dragging());
+    EXPECT_TRUE(mouse.move({140, 100}, camera, 720.0f));
+    app::CameraSettings orbited = start;
+    orbit(orbited, 40.0f, 0.0f);
+    EXPECT_FLOAT_EQ(camera.azimuth_deg, orbited.azimuth_deg);
+    EXPECT_EQ(camera.target, start.target);
+    mouse.button(1, true, false);  // a second button does not take the drag over
+    mouse.button(0, false, false);
+    EXPECT_FALSE(mouse.dragging());
+
+    camera = start;
+    mouse.button(1, true, false);
+    EXPECT_TRUE(mouse.move({140, 130}, camera, 720.0f));
+    EXPECT_NE(camera.target, start.target) << "a right drag pans";
+    EXPECT_FLOAT_EQ(camera.azimuth_deg, start.azimuth_deg);
+    mouse.button(1, false, false);
+
+    camera = start;
+    mouse.button(0, true, /*ui_wants_mouse=*/true);  // a press on a panel
+    EXPECT_FALSE(mouse.dragging());
+    EXPECT_FALSE(mouse.move({300, 300}, camera, 720.0f));
+    EXPECT_FALSE(mouse.scroll(1.0f, true, camera));
+    EXPECT_TRUE(mouse.scroll(1.0f, false, camera));
+    EXPECT_LT(camera.distance, start.distance) << "the wheel away from the user zooms in";
+}
+
+TEST(ReplayPlayer, HandsOutEachFramesEventsOnceAndKeepsTheReplayedMouse) {
+    ReplayPlayer player(parse_replay("3 move 10 20\n3 press left\n5 scroll 2\n5 release left\n9 quit\n", "r.replay"));
+    EXPECT_TRUE(player.take_due(2).empty());
+    EXPECT_FALSE(player.mouse().position.has_value());
+    EXPECT_EQ(player.take_due(3).size(), 2u);
+    ASSERT_TRUE(player.mouse().position.has_value());
+    EXPECT_EQ(*player.mouse().position, glm::vec2(10, 20));
+    EXPECT_TRUE(player.mouse().down[0]);
+    EXPECT_TRUE(player.take_due(4).empty());
+    EXPECT_EQ(player.take_due(6).size(), 2u) << "frame 5's events, taken late, still come";
+    EXPECT_FALSE(player.mouse().down[0]);
+    EXPECT_FLOAT_EQ(player.take_wheel(), 2.0f);
+    EXPECT_FLOAT_EQ(player.take_wheel(), 0.0f);
+    EXPECT_FALSE(player.done());
+    const auto last = player.take_due(9);
+    ASSERT_EQ(last.size(), 1u);
+    EXPECT_EQ(last[0].kind, ReplayEvent::Kind::Quit);
+    EXPECT_TRUE(player.done());
 }
 
 TEST(FramePlacement, TwoDCanvasFitsAtAWholeZoom) {

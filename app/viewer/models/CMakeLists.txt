@@ -5,6 +5,8 @@ add_library(viewer_models STATIC
   file_browser.cpp
   frame_diff.cpp
   handout_scenes.cpp
+  mouse_camera.cpp
+  replay_player.cpp
   replay_script.cpp
   scanline_steps.cpp
   triangle_pick.cpp
