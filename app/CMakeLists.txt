@@ -6,6 +6,7 @@
 #   cli/      app_cli       the command line, its render overrides, the input it names, the crash log
 #   headless/ app_headless  --frames: rendering without a window, the frame writer
 #   report/   app_report    `rendu report`: image error against time, depth precision
+#   gl/       app_gl        the GLSL of every shading mode, compile, link and error checks; OpenGL alone, none of app/
 #   viewer/   app_viewer    the window, panels and GL views; viewer/models/ (viewer_models) its GL-free models
 # app_cli needs scene and io only, not render: the fuzz tree (tests/fuzz) builds it without the pipeline's shaders.
 add_subdirectory(scene)
@@ -14,6 +15,7 @@ add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(headless)
 add_subdirectory(report)
+add_subdirectory(gl)
 # The viewer's step models build always (their tests run without GL); app_viewer only with RENDU_VIEWER and its packages.
 add_subdirectory(viewer)
 

@@ -12,7 +12,7 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET)                                     # libgl-dev: OpenGL::GL
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)           # libimgui-dev: -I/usr/include/imgui, -limgui -lstb
 find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS /usr/include/imgui/backends NO_DEFAULT_PATH)
-if(NOT glfw3_FOUND OR NOT OpenGL_FOUND OR NOT IMGUI_FOUND OR NOT IMGUI_BACKENDS_DIR)
+if(NOT glfw3_FOUND OR NOT OpenGL_FOUND OR NOT TARGET app_gl OR NOT IMGUI_FOUND OR NOT IMGUI_BACKENDS_DIR)
   message(WARNING "rendu: viewer disabled, missing libglfw3-dev, libgl-dev or libimgui-dev "
                   "(glfw3: ${glfw3_FOUND}, OpenGL: ${OpenGL_FOUND}, imgui: ${IMGUI_FOUND}); rendu will render headless")
   return()
@@ -32,4 +32,5 @@ add_library(app_viewer
 target_include_directories(app_viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
 target_link_libraries(app_viewer
   PUBLIC viewer_models app_cli app_render app_report
+  PRIVATE app_gl
   PRIVATE PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS} rendu_warnings)

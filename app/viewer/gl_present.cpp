@@ -1,10 +1,13 @@
 #include "app/viewer/gl_present.h"
 
+#include "app/gl/shading_programs.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 
 namespace app::viewer {
 namespace {
@@ -26,18 +29,6 @@ out vec4 color;
 void main() { color = texture(frame, uv); }
 )";
 
-bool compile(GLuint shader, const char* source, std::string& error) {
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok == GL_TRUE) return true;
-    char log[1024] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("shader compilation failed: ") + log;
-    return false;
-}
-
 }  // namespace
 
 FramePresenter::~FramePresenter() {
@@ -47,23 +38,12 @@ FramePresenter::~FramePresenter() {
 }
 
 bool FramePresenter::init(std::string& error) {
-    const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
-    const bool compiled = compile(vs, kVertexShader, error) && compile(fs, kFragmentShader, error);
-    if (compiled) {
-        program_ = glCreateProgram();
-        glAttachShader(program_, vs);
-        glAttachShader(program_, fs);
-        glLinkProgram(program_);
-    }
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    if (!compiled) return false;
-    GLint linked = GL_FALSE;
-    glGetProgramiv(program_, GL_LINK_STATUS, &linked);
-    if (linked != GL_TRUE) {
-        char log[1024] = {};
-        glGetProgramInfoLog(program_, sizeof log, nullptr, log);
-        error = std::string("shader link failed: ") + log;
+    try {
+        program_ = gl::link_program({gl::compile_shader(GL_VERTEX_SHADER, kVertexShader, "frame presenter"),
+                                     gl::compile_shader(GL_FRAGMENT_SHADER, kFragmentShader, "frame presenter")},
+                                    "frame presenter");
+    } catch (const std::runtime_error& e) {
+        error = e.what();
         return false;
     }
     // A core profile draws nothing without a bound vertex array, even with no attributes.

@@ -4,6 +4,7 @@
 // the viewer can show it or compare it with the CPU frame. Needs the viewer's current GL 3.3 core context.
 #pragma once
 
+#include "app/gl/shading_programs.h"
 #include "app/scene/render_settings.h"
 #include "app/scene/scene.h"
 #include "raster/color.h"
@@ -43,7 +44,7 @@ private:
     struct GpuMesh;
     void upload_scene(const Scene& scene);
     void resize_target(int width, int height);
-    unsigned program(int mode, bool affine, bool textured);
+    unsigned program(gl::ShadingMode mode, bool affine, bool textured);
     // One GL texture per scene texture, made again when the sRGB switch changes (it picks the internal format).
     void upload_textures(const Scene& scene, bool srgb);
 

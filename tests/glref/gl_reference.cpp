@@ -3,6 +3,8 @@
 // (docs/conventions.md, "Phong lighting").
 #include "tests/glref/gl_reference.h"
 
+#include "app/gl/shading_programs.h"
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/glcorearb.h>
@@ -28,7 +30,7 @@ namespace glref {
 namespace {
 
 // Attribute locations, shared by the C++ side and every program.
-constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kColorLocation = 2, kUvLocation = 3;
+using app::gl::kColorLocation, app::gl::kNormalLocation, app::gl::kPositionLocation, app::gl::kUvLocation;
 
 std::string egl_error_text(const char* what) {
     char code[32];
@@ -47,191 +49,18 @@ bool has_extension(const char* extension_list, const char* name) {
     return false;
 }
 
-// [SECTION] GLSL. One source, specialised per mode by a #define, so all modes share the same lighting code.
-
-constexpr const char* kLightingGlsl = R"glsl(
-uniform float u_ka, u_kd, u_ks, u_shininess;
-uniform vec3 u_light_position_view, u_light_color;
-uniform vec3 u_terms;  // ambient, diffuse, specular: 1 on, 0 off (a product with 1.0 is exact)
-
-// The handout: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, <a, b> = clamp(dot(a, b), 0, 1); the eye is the origin.
-// The light colour scales the diffuse and specular terms, not the ambient one (as shaders_cpu/lighting.h).
-vec3 handout_lighting(vec3 n, vec3 pos_view, vec3 albedo) {
-    vec3 to_light = normalize(u_light_position_view - pos_view);
-    vec3 to_eye = normalize(-pos_view);
-    float diffuse = clamp(dot(n, to_light), 0.0, 1.0);
-#ifdef SHADING_BLINN
-    float specular_base = clamp(dot(n, normalize(to_light + to_eye)), 0.0, 1.0);
-#else
-    float specular_base = clamp(dot(reflect(-to_light, n), to_eye), 0.0, 1.0);
-#endif
-    // shaders_cpu's specular_power: GLSL leaves pow(0, es) undefined.
-    float specular = specular_base > 0.0 ? pow(specular_base, u_shininess) : (u_shininess > 0.0 ? 0.0 : 1.0);
-    return u_terms.x * u_ka * albedo + u_terms.y * u_kd * diffuse * u_light_color * albedo
-         + u_terms.z * u_ks * specular * u_light_color;
-}
-
-// A zero vector (a degenerate normal) stays zero instead of becoming NaN.
-vec3 safe_normalize(vec3 v) {
-    float length_squared = dot(v, v);
-    return length_squared > 0.0 ? v / sqrt(length_squared) : vec3(0.0);
-}
-
-// Flat shading hands one colour per face to every fragment, uninterpolated.
-#ifdef SHADING_FLAT
-#define FACE_CONSTANT flat
-#else
-#define FACE_CONSTANT
-#endif
-)glsl";
-
-constexpr const char* kVertexGlsl = R"glsl(
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec3 a_color;
-layout(location = 3) in vec2 a_uv;
-uniform mat4 u_clip_from_view, u_view_from_model;
-uniform mat3 u_normal_view_from_model;
-out Varyings {  // without a geometry stage (all but Flat) the fragment stage reads these
-    vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
-} vs_out;
-
-void main() {
-    vec4 pos_view = u_view_from_model * vec4(a_position, 1.0);
-    vs_out.pos_view = pos_view.xyz;
-    vs_out.normal_view = safe_normalize(u_normal_view_from_model * a_normal);
-#ifdef SHADING_GOURAUD
-    vs_out.color = handout_lighting(vs_out.normal_view, vs_out.pos_view, a_color);
-#else
-    vs_out.color = a_color;
-#endif
-    gl_Position = u_clip_from_view * pos_view;
-}
-)glsl";
-
-// Flat only: one lighting evaluation per triangle, with the face normal (from the winding: counter-clockwise is
-// front, facing +n) at the centroid and the mean albedo. That is what rendu's FlatShader computes, and it cannot be
-// had from dFdx/dFdy (which light every fragment at its own position) nor from a provoking vertex (a vertex normal).
-constexpr const char* kGeometryGlsl = R"glsl(
-layout(triangles) in;
-layout(triangle_strip, max_vertices = 3) out;
-in Varyings {
-    vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
-} gs_in[];
-out Varyings {
-    flat vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
-} gs_out;
-
-void main() {
-    vec3 p0 = gs_in[0].pos_view, p1 = gs_in[1].pos_view, p2 = gs_in[2].pos_view;
-    vec3 face_normal = safe_normalize(cross(p1 - p0, p2 - p0));
-    vec3 albedo_mean = (gs_in[0].color + gs_in[1].color + gs_in[2].color) / 3.0;
-    vec3 face_color = handout_lighting(face_normal, (p0 + p1 + p2) / 3.0, albedo_mean);
-    for (int i = 0; i < 3; ++i) {
-        gl_Position = gl_in[i].gl_Position;
-        gs_out.color = face_color;
-        gs_out.pos_view = gs_in[i].pos_view;
-        gs_out.normal_view = face_normal;
-        EmitVertex();
-    }
-    EndPrimitive();
-}
-)glsl";
-
-constexpr const char* kFragmentGlsl = R"glsl(
-in Varyings {
-    FACE_CONSTANT vec3 color;
-    vec3 pos_view;
-    vec3 normal_view;
-} fs_in;
-layout(location = 0) out vec4 o_color;
-
-void main() {
-#if defined(SHADING_UNLIT) || defined(SHADING_GOURAUD) || defined(SHADING_FLAT)
-    vec3 c = fs_in.color;
-#elif defined(SHADING_PHONG) || defined(SHADING_BLINN)
-    vec3 c = handout_lighting(safe_normalize(fs_in.normal_view), fs_in.pos_view, fs_in.color);
-#elif defined(SHADING_NORMALS)
-    vec3 c = safe_normalize(fs_in.normal_view) * 0.5 + 0.5;
-#elif defined(SHADING_DEPTH)
-    vec3 c = vec3(gl_FragCoord.z);
-#endif
-    o_color = vec4(c, 1.0);
-}
-)glsl";
-
-const char* shading_define(Shading shading) {
+// The GLSL is app/gl's, the viewer's own: the reference draws with what the OpenGL view draws with.
+app::gl::ShadingMode shading_mode(Shading shading) {
     switch (shading) {
-        case Shading::Unlit: return "SHADING_UNLIT";
-        case Shading::Flat: return "SHADING_FLAT";
-        case Shading::Gouraud: return "SHADING_GOURAUD";
-        case Shading::Phong: return "SHADING_PHONG";
-        case Shading::Blinn: return "SHADING_BLINN";
-        case Shading::Normals: return "SHADING_NORMALS";
-        case Shading::Depth: return "SHADING_DEPTH";
+        case Shading::Unlit: return app::gl::ShadingMode::Unlit;
+        case Shading::Flat: return app::gl::ShadingMode::Flat;
+        case Shading::Gouraud: return app::gl::ShadingMode::Gouraud;
+        case Shading::Phong: return app::gl::ShadingMode::Phong;
+        case Shading::Blinn: return app::gl::ShadingMode::Blinn;
+        case Shading::Normals: return app::gl::ShadingMode::Normals;
+        case Shading::Depth: return app::gl::ShadingMode::Depth;
     }
     throw std::invalid_argument("unknown shading mode " + std::to_string(static_cast<int>(shading)));
-}
-
-GLuint compile_shader(GLenum stage, const std::string& source) {
-    const GLuint shader = glCreateShader(stage);
-    const char* text = source.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        std::array<char, 4096> log{};
-        glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
-        glDeleteShader(shader);
-        const char* name = stage == GL_VERTEX_SHADER ? "vertex" : stage == GL_GEOMETRY_SHADER ? "geometry" : "fragment";
-        throw std::runtime_error(std::string(name) + " shader does not compile: " + log.data());
-    }
-    return shader;
-}
-
-GLuint link_program(Shading shading) {
-    const std::string header = std::string("#version 330 core\n#define ") + shading_define(shading) + "\n";
-    std::vector<GLuint> stages = {compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl),
-                                  compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl)};
-    if (shading == Shading::Flat) stages.push_back(compile_shader(GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl));
-    const GLuint program = glCreateProgram();
-    for (GLuint stage : stages) glAttachShader(program, stage);
-    glLinkProgram(program);
-    for (GLuint stage : stages) glDeleteShader(stage);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-        std::array<char, 4096> log{};
-        glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-        glDeleteProgram(program);
-        throw std::runtime_error(std::string("program for ") + shading_define(shading) + " does not link: " + log.data());
-    }
-    return program;
-}
-
-// docs/conventions.md, "Area-weighted normals": sum the unnormalised face cross products at each vertex, then
-// normalise.
-std::vector<glm::vec3> area_weighted_normals(const GlScene& scene) {
-    std::vector<glm::vec3> normals(scene.positions.size(), glm::vec3(0.0f));
-    for (std::size_t i = 0; i + 2 < scene.indices.size(); i += 3) {
-        const std::uint32_t a = scene.indices[i], b = scene.indices[i + 1], c = scene.indices[i + 2];
-        const glm::vec3 face = glm::cross(scene.positions[b] - scene.positions[a], scene.positions[c] - scene.positions[a]);
-        normals[a] += face;
-        normals[b] += face;
-        normals[c] += face;
-    }
-    for (glm::vec3& n : normals) {
-        const float length = glm::length(n);
-        n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-    }
-    return normals;
 }
 
 void validate(const GlScene& scene) {
@@ -247,17 +76,13 @@ void validate(const GlScene& scene) {
     check_stream(scene.normals.size(), "normals");
     check_stream(scene.colors.size(), "colors");
     check_stream(scene.uvs.size(), "uvs");
+    if (scene.normals.empty() && scene.shading != Shading::Unlit && scene.shading != Shading::Depth)
+        fail("a lit or normals view needs normals (the tests compute them with app::compute_normals, as the app does)");
     for (std::uint32_t index : scene.indices)
         if (index >= n) fail("index " + std::to_string(index) + " outside " + std::to_string(n) + " positions");
 }
 
-void check_gl(const char* what) {
-    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-        char code[16];
-        std::snprintf(code, sizeof code, "0x%04x", error);
-        throw std::runtime_error(std::string(what) + ": GL error " + code);
-    }
-}
+void check_gl(const char* what) { app::gl::check_gl("GL reference", what); }
 
 }  // namespace
 
@@ -325,7 +150,8 @@ struct GlReference::State {
 
     GLuint program(Shading shading) {
         auto found = programs.find(shading);
-        if (found == programs.end()) found = programs.emplace(shading, link_program(shading)).first;
+        if (found == programs.end())
+            found = programs.emplace(shading, app::gl::build_program({shading_mode(shading)}, "GL reference")).first;
         return found->second;
     }
 };
@@ -426,7 +252,7 @@ Image GlReference::render(const GlScene& scene) {
     // Every attribute is always an array (defaults filled in here), so the vertex layout, and with it
     // llvmpipe's JIT-compiled fetch code, is the same for every scene.
     const std::size_t n = scene.positions.size();
-    const std::vector<glm::vec3> normals = scene.normals.empty() ? area_weighted_normals(scene) : scene.normals;
+    const std::vector<glm::vec3> normals = scene.normals.empty() ? std::vector<glm::vec3>(n, glm::vec3(0.0f, 0.0f, 1.0f)) : scene.normals;
     const std::vector<glm::vec3> colors = scene.colors.empty() ? std::vector<glm::vec3>(n, glm::vec3(1.0f)) : scene.colors;
     const std::vector<glm::vec2> uvs = scene.uvs.empty() ? std::vector<glm::vec2>(n, glm::vec2(0.0f)) : scene.uvs;
 
@@ -461,6 +287,15 @@ Image GlReference::render(const GlScene& scene) {
     glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(l.light_position_view));
     glUniform3fv(uniform("u_light_color"), 1, glm::value_ptr(l.light_color));
     glUniform3f(uniform("u_terms"), l.ambient ? 1.0f : 0.0f, l.diffuse ? 1.0f : 0.0f, l.specular ? 1.0f : 0.0f);
+    // What a GlScene does not have: one-sided, white material, untextured, and the handout's depth picture
+    // gray = (z + 1) / 2 of NDC z, which is window depth.
+    glUniform1i(uniform("u_two_sided"), 0);
+    glUniform3f(uniform("u_base_color"), 1.0f, 1.0f, 1.0f);
+    const glm::mat2 identity(1.0f);
+    glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
+    glUniform2f(uniform("u_uv_offset"), 0.0f, 0.0f);
+    glUniform4f(uniform("u_depth_abcd"), 0.5f, 0.5f, 1.0f, 0.0f);
+    glUniform2f(uniform("u_depth_range"), 0.0f, 1.0f);
 
     // The recipe's state: depth range [0, 1], LESS, depth cleared to 1, no dither, no blend, CCW front.
     glBindFramebuffer(GL_FRAMEBUFFER, multisample ? s.ms_framebuffer : s.framebuffer);

@@ -1,6 +1,7 @@
 // An OpenGL reference renderer for tests, benchmarks and the viewer's diff view: Mesa's llvmpipe in a headless
 // (surfaceless EGL) context draws a GlScene into its own RGBA8 + 32-bit float depth framebuffer.
-// Depends on nothing in rendu but GLM; see docs/gl_reference.md for the conventions it follows.
+// It draws with app/gl's shading programs, the viewer's own, and depends on nothing else in rendu but GLM; see
+// docs/gl_reference.md for the conventions it follows.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -34,8 +35,8 @@ struct Lighting {
     bool ambient = true, diffuse = true, specular = true;
 };
 
-// One mesh, one camera, one draw. Empty normals/colors/uvs mean "not given": lit modes then use area-weighted
-// vertex normals (docs/conventions.md), colours default to white, uvs to (0, 0).
+// One mesh, one camera, one draw. Empty colors/uvs mean "not given": colours default to white, uvs to (0, 0). The lit
+// modes and the normals view need normals: a test computes them as the app does (app::compute_normals).
 struct GlScene {
     int width = 0, height = 0;
     std::vector<glm::vec3> positions;

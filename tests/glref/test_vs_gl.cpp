@@ -1,6 +1,7 @@
 // rendu's default pipeline (halfspace rasterizer, shaders_cpu/) against OpenGL (llvmpipe) on the same scenes:
 // the same pixels covered, exactly, and the same colours up to rounding. Each case prints its figures: coverage
 // mismatches, max colour difference, RMSE, PSNR, pixels that differ, and the largest depth difference.
+#include "app/scene/mesh_transform.h"
 #include "raster/draw.h"
 #include "raster/multisample.h"
 #include "shaders_cpu/debug_views.h"
@@ -154,16 +155,14 @@ Mesh snap_tie_probes() {
     return probes(shapes, 64);
 }
 
-// The default for meshes without normals (docs/conventions.md, "Area-weighted normals"); both renderers get the
-// same ones.
+// The default for meshes without normals, the app's own (app::compute_normals: area-weighted, docs/conventions.md);
+// both renderers get the same ones.
 void add_area_weighted_normals(Mesh& m) {
-    m.normals.assign(m.positions.size(), glm::vec3(0.0f));
-    for (std::size_t i = 0; i < m.indices.size(); i += 3) {
-        const std::uint32_t a = m.indices[i], b = m.indices[i + 1], c = m.indices[i + 2];
-        const glm::vec3 face = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
-        for (std::uint32_t v : {a, b, c}) m.normals[v] += face;
-    }
-    for (glm::vec3& n : m.normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    app::Mesh mesh;
+    mesh.positions = m.positions;
+    for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) mesh.triangles.push_back({m.indices[i], m.indices[i + 1], m.indices[i + 2]});
+    app::compute_normals(mesh, app::NormalWeighting::Area, app::NormalSharing::ByIndex);
+    m.normals = mesh.normals;
 }
 
 Mesh colored(Mesh m) {
