@@ -59,6 +59,7 @@ app::gl::ShadingMode shading_mode(Shading shading) {
         case Shading::Blinn: return app::gl::ShadingMode::Blinn;
         case Shading::Normals: return app::gl::ShadingMode::Normals;
         case Shading::Depth: return app::gl::ShadingMode::Depth;
+        case Shading::Overdraw: return app::gl::ShadingMode::Overdraw;
     }
     throw std::invalid_argument("unknown shading mode " + std::to_string(static_cast<int>(shading)));
 }
@@ -76,7 +77,7 @@ void validate(const GlScene& scene) {
     check_stream(scene.normals.size(), "normals");
     check_stream(scene.colors.size(), "colors");
     check_stream(scene.uvs.size(), "uvs");
-    if (scene.normals.empty() && scene.shading != Shading::Unlit && scene.shading != Shading::Depth)
+    if (scene.normals.empty() && scene.shading != Shading::Unlit && scene.shading != Shading::Depth && scene.shading != Shading::Overdraw)
         fail("a lit or normals view needs normals (the tests compute them with app::compute_normals, as the app does)");
     for (std::uint32_t index : scene.indices)
         if (index >= n) fail("index " + std::to_string(index) + " outside " + std::to_string(n) + " positions");
@@ -287,9 +288,9 @@ Image GlReference::render(const GlScene& scene) {
     glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(l.light_position_view));
     glUniform3fv(uniform("u_light_color"), 1, glm::value_ptr(l.light_color));
     glUniform3f(uniform("u_terms"), l.ambient ? 1.0f : 0.0f, l.diffuse ? 1.0f : 0.0f, l.specular ? 1.0f : 0.0f);
-    // What a GlScene does not have: one-sided, white material, untextured, and the handout's depth picture
+    // What a GlScene does not have: a white material, no texture, and the handout's depth picture
     // gray = (z + 1) / 2 of NDC z, which is window depth.
-    glUniform1i(uniform("u_two_sided"), 0);
+    glUniform1i(uniform("u_two_sided"), scene.two_sided ? 1 : 0);
     glUniform3f(uniform("u_base_color"), 1.0f, 1.0f, 1.0f);
     const glm::mat2 identity(1.0f);
     glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
@@ -301,15 +302,23 @@ Image GlReference::render(const GlScene& scene) {
     glBindFramebuffer(GL_FRAMEBUFFER, multisample ? s.ms_framebuffer : s.framebuffer);
     glViewport(0, 0, scene.width, scene.height);
     glDepthRange(0.0, 1.0);
-    glEnable(GL_DEPTH_TEST);
+    const bool overdraw = scene.shading == Shading::Overdraw;
+    if (overdraw) glDisable(GL_DEPTH_TEST);
+    else glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_DITHER);
-    glDisable(GL_BLEND);
+    if (overdraw) {  // 8-bit unorm sums saturate at 255, as rendu's count does
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+        glDisable(GL_BLEND);
+    }
     if (multisample) glEnable(GL_MULTISAMPLE);
     else glDisable(GL_MULTISAMPLE);
     glFrontFace(GL_CCW);
-    if (scene.cull_back) {
+    if (scene.cull_back && !overdraw) {
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
     } else {

@@ -24,6 +24,7 @@ enum class Shading {
     Blinn,    // as Phong, with the half vector: Ks <n, h>^es
     Normals,  // view-space normal (unit per vertex, interpolated, renormalised) as colour: n * 0.5 + 0.5
     Depth,    // window depth (NDC z / 2 + 1 / 2) as grey, the handout's z-buffer picture
+    Overdraw, // one 8-bit step of red per fragment, summed by additive blending; depth test and culling off
 };
 
 // The handout's lighting: c = (Ka + Kd <n, uL>) c + Ks <s, t>^es, with <a, b> = clamp(dot(a, b), 0, 1);
@@ -47,6 +48,7 @@ struct GlScene {
     glm::mat4 clip_from_view{1.0f};      // the projection
     glm::mat4 view_from_model{1.0f};
     bool cull_back = false;              // counter-clockwise triangles are front faces
+    bool two_sided = false;              // a back face is lit with its normal turned to the eye (MeshShaderBase)
     glm::vec3 clear_color{0.0f, 0.0f, 0.0f};
     Shading shading = Shading::Unlit;
     Lighting lighting;

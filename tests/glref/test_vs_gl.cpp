@@ -182,6 +182,7 @@ struct Case {
     float azimuth_deg, elevation_deg;
     bool ndc_positions = false;  // positions are NDC already: identity matrices (the pixel-centre probes)
     int samples = 1;             // > 1: multisampled on both sides, then resolved
+    bool two_sided = false;      // back faces lit with the normal turned to the eye, on both sides
 };
 
 // gtest names a failing case by this instead of its bytes.
@@ -215,6 +216,7 @@ Rendered render_gl(glref::GlReference& gl, const Case& c) {
     scene.clip_from_view = clip_from_view(c);
     scene.view_from_model = view_from_model(c);
     scene.cull_back = c.cull_back;
+    scene.two_sided = c.two_sided;
     scene.shading = c.shading;
     scene.samples = c.samples;
     Rendered out;
@@ -228,8 +230,13 @@ void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangle
     const Mesh& m = *c.mesh;
     shader.mesh = raster::MeshView{m.positions, m.normals, m.colors, {}, triangles};
     shader.transforms = shaders::Transforms::make(view_from_model(c), clip_from_view(c));
+    shader.two_sided = c.two_sided;
     raster::DrawState state;
     state.cull = c.cull_back ? raster::Cull::Back : raster::Cull::None;
+    if (c.shading == Shading::Overdraw) {  // as render_3d draws the overdraw view
+        state.cull = raster::Cull::None;
+        state.depth_test = false;
+    }
     state.rasterizer = raster::Rasterizer::Halfspace;
     raster::draw(shader, static_cast<std::uint32_t>(m.positions.size()), std::span<const glm::uvec3>(triangles), state, fb);
 }
@@ -251,6 +258,7 @@ void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triang
             depth.hi = 1.0f;
             return draw_rendu(depth, c, triangles, fb);
         }
+        case Shading::Overdraw: return draw_rendu(shaders::OverdrawShader{}, c, triangles, fb);
     }
 }
 
@@ -304,7 +312,10 @@ Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl) {
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) {
             const std::size_t i = static_cast<std::size_t>(x + c.width * y);
-            const bool in_rendu = rendu.depth[i] != 1.0f, in_gl = gl.depth[i] != 1.0f;
+            // Overdraw writes no depth: what a renderer drew is where it counted a fragment.
+            const bool by_count = c.shading == Shading::Overdraw;
+            const bool in_rendu = by_count ? rendu.rgba[4 * i] != 0 : rendu.depth[i] != 1.0f;
+            const bool in_gl = by_count ? gl.rgba[4 * i] != 0 : gl.depth[i] != 1.0f;
             if (!in_rendu && !in_gl) continue;
             ++r.covered;
             if (in_rendu != in_gl) {
@@ -312,7 +323,7 @@ Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl) {
                 if (listed++ < 8) r.first_mismatches += " (" + std::to_string(x) + ", " + std::to_string(y) + ") " + (in_rendu ? "rendu" : "gl");
                 continue;
             }
-            r.max_depth_diff = std::max(r.max_depth_diff, std::abs(double(rendu.depth[i]) - double(gl.depth[i])));
+            if (!by_count) r.max_depth_diff = std::max(r.max_depth_diff, std::abs(double(rendu.depth[i]) - double(gl.depth[i])));
             int pixel_max = 0;
             for (int k = 0; k < 3; ++k) {
                 const int d = std::abs(int(rendu.rgba[4 * i + k]) - int(gl.rgba[4 * i + k]));
@@ -370,6 +381,10 @@ TEST_P(VsGl, SameCoverageAndColours) {
     // A handful of pixels may round differently by more than one step, e.g. where two soup triangles are nearly
     // equally deep and each renderer's depth plane picks another one: at most 0.1% of the covered pixels.
     EXPECT_LE(r.beyond_tolerance, r.covered / 1000) << "max diff " << r.max_diff;
+    // Counts are integers on both sides: any difference is a fragment one side drew and the other did not.
+    if (c.shading == Shading::Overdraw) {
+        EXPECT_EQ(r.max_diff, 0);
+    }
 }
 
 const Mesh& sphere_mesh() {
@@ -389,6 +404,27 @@ const Mesh& soup_mesh() {
         Mesh soup = triangle_soup(200, 12345);
         add_area_weighted_normals(soup);
         return soup;
+    }();
+    return m;
+}
+
+// A wavy open sheet in the XY plane facing +Z, normals from the app's rule: seen from azimuth 160, its back.
+const Mesh& sheet_mesh() {
+    static const Mesh m = [] {
+        Mesh sheet;
+        constexpr int kCells = 12;
+        for (int j = 0; j <= kCells; ++j)
+            for (int i = 0; i <= kCells; ++i) {
+                const float x = -1.0f + 2.0f * static_cast<float>(i) / kCells, y = -1.0f + 2.0f * static_cast<float>(j) / kCells;
+                sheet.positions.push_back({x, y, 0.25f * std::sin(3.0f * x) * std::cos(2.0f * y)});
+            }
+        for (int j = 0; j < kCells; ++j)
+            for (int i = 0; i < kCells; ++i) {
+                const auto at = [](int a, int b) { return static_cast<std::uint32_t>(a + (kCells + 1) * b); };
+                sheet.indices.insert(sheet.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+            }
+        add_area_weighted_normals(sheet);
+        return sheet;
     }();
     return m;
 }
@@ -420,6 +456,18 @@ std::vector<Case> cases() {
         all.push_back({std::string("sphere_") + s.name + "_nocull_96x64", &sphere_mesh(), 96, 64, s.shading, false, 30.0f, 20.0f});
         all.push_back({std::string("cube_") + s.name + "_nocull_128x128", &cube_mesh(), 128, 128, s.shading, false, 35.0f, 25.0f});
     }
+    // Two-sided lighting: the soup turns about half its triangles away from the eye, and an open sheet shows its
+    // back; both sides light a back face with its normal turned to the eye.
+    for (const auto& s : shadings) {
+        if (s.shading == Shading::Unlit || s.shading == Shading::Normals || s.shading == Shading::Depth) continue;
+        all.push_back({std::string("soup_") + s.name + "_two_sided_128x128", &soup_mesh(), 128, 128, s.shading, false, 10.0f, 10.0f,
+                       false, 1, true});
+        all.push_back({std::string("sheet_") + s.name + "_two_sided_128x96", &sheet_mesh(), 128, 96, s.shading, false, 160.0f, 25.0f,
+                       false, 1, true});
+    }
+    // Overdraw: every fragment counted, culling and depth test off; the counts must agree exactly (below).
+    all.push_back({"soup_overdraw_128x128", &soup_mesh(), 128, 128, Shading::Overdraw, false, 10.0f, 10.0f});
+    all.push_back({"sphere_overdraw_96x64", &sphere_mesh(), 96, 64, Shading::Overdraw, true, 30.0f, 20.0f});
     return all;
 }
 
