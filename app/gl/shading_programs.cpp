@@ -221,11 +221,32 @@ unsigned compile_shader(unsigned stage, const std::string& source, const std::st
     return shader;
 }
 
-unsigned link_program(std::initializer_list<unsigned> stages, const std::string& who) {
+unsigned build_program(const ShadingProgram& program, const std::string& who) {
+    const bool flat = program.mode == ShadingMode::Flat;
+    // Flat's varyings keep the default qualifiers unless textured: then its uv follows the setting.
+    const bool noperspective = program.affine && (!flat || program.textured);
+    const std::string header = std::string("#version 330 core\n#define ") + kModeDefines[static_cast<int>(program.mode)] +
+                               "\n#define VARYING " + (noperspective ? "noperspective" : "") + "\n" +
+                               (program.textured ? "#define TEXTURED\n" : "");
+    const std::string name = who + " (" + kModeDefines[static_cast<int>(program.mode)] + ")";
+    const std::string vertex = header + kLightingGlsl + kVertexGlsl, fragment = header + kLightingGlsl + kFragmentGlsl;
+    if (!flat) return compile_and_link({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}, name);
+    return compile_and_link({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment},
+                             {GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl}}, name);
+}
+
+unsigned compile_and_link(std::initializer_list<StageSource> stages, const std::string& who) {
+    std::vector<GLuint> compiled;
+    try {
+        for (const StageSource& stage : stages) compiled.push_back(compile_shader(stage.stage, stage.source, who));
+    } catch (...) {  // the stages compiled so far go with the error
+        for (GLuint stage : compiled) glDeleteShader(stage);
+        throw;
+    }
     const GLuint program = glCreateProgram();
-    for (GLuint stage : stages) glAttachShader(program, stage);
+    for (GLuint stage : compiled) glAttachShader(program, stage);
     glLinkProgram(program);
-    for (GLuint stage : stages) glDeleteShader(stage);
+    for (GLuint stage : compiled) glDeleteShader(stage);
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
@@ -235,27 +256,6 @@ unsigned link_program(std::initializer_list<unsigned> stages, const std::string&
         throw std::runtime_error(who + ": the program does not link: " + log.data());
     }
     return program;
-}
-
-unsigned build_program(const ShadingProgram& program, const std::string& who) {
-    const bool flat = program.mode == ShadingMode::Flat;
-    // Flat's varyings keep the default qualifiers unless textured: then its uv follows the setting.
-    const bool noperspective = program.affine && (!flat || program.textured);
-    const std::string header = std::string("#version 330 core\n#define ") + kModeDefines[static_cast<int>(program.mode)] +
-                               "\n#define VARYING " + (noperspective ? "noperspective" : "") + "\n" +
-                               (program.textured ? "#define TEXTURED\n" : "");
-    const std::string name = who + " (" + kModeDefines[static_cast<int>(program.mode)] + ")";
-    const GLuint vertex = compile_shader(GL_VERTEX_SHADER, header + kLightingGlsl + kVertexGlsl, name);
-    GLuint fragment = 0, geometry = 0;
-    try {
-        fragment = compile_shader(GL_FRAGMENT_SHADER, header + kLightingGlsl + kFragmentGlsl, name);
-        if (flat) geometry = compile_shader(GL_GEOMETRY_SHADER, header + kLightingGlsl + kGeometryGlsl, name);
-    } catch (...) {
-        glDeleteShader(vertex);
-        if (fragment) glDeleteShader(fragment);
-        throw;
-    }
-    return flat ? link_program({vertex, fragment, geometry}, name) : link_program({vertex, fragment}, name);
 }
 
 void check_gl(const std::string& who, const char* what) {

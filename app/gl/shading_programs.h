@@ -32,8 +32,13 @@ unsigned build_program(const ShadingProgram& program, const std::string& who);
 
 // One stage from source; throws std::runtime_error naming `who`, the stage and the log.
 unsigned compile_shader(unsigned stage, const std::string& source, const std::string& who);
-// Attaches, links and deletes the stages; throws std::runtime_error naming `who` and the log.
-unsigned link_program(std::initializer_list<unsigned> stages, const std::string& who);
+struct StageSource {
+    unsigned stage;  // GL_VERTEX_SHADER, ...
+    std::string source;
+};
+// Compiles the stages, links them and deletes them, on success or failure; throws std::runtime_error naming `who`
+// and the log when a stage does not compile or the program does not link.
+unsigned compile_and_link(std::initializer_list<StageSource> stages, const std::string& who);
 // Throws std::runtime_error "who, what: GL error 0x0502" when glGetError reports one.
 void check_gl(const std::string& who, const char* what);
 

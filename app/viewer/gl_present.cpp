@@ -39,9 +39,7 @@ FramePresenter::~FramePresenter() {
 
 bool FramePresenter::init(std::string& error) {
     try {
-        program_ = gl::link_program({gl::compile_shader(GL_VERTEX_SHADER, kVertexShader, "frame presenter"),
-                                     gl::compile_shader(GL_FRAGMENT_SHADER, kFragmentShader, "frame presenter")},
-                                    "frame presenter");
+        program_ = gl::compile_and_link({{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}}, "frame presenter");
     } catch (const std::runtime_error& e) {
         error = e.what();
         return false;

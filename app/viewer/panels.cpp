@@ -455,7 +455,8 @@ FileRequest file_panel(FilePanelState& state, const Scene& scene) {
 
 FileRequest handout_panel() {
     FileRequest request;
-    const std::optional<std::filesystem::path> scenes = asset_scenes_dir();
+    // Where the executable lies does not change while it runs: looked up once, not on every frame.
+    static const std::optional<std::filesystem::path> scenes = asset_scenes_dir();
     if (!scenes) {
         ImGui::TextWrapped("The asset scenes are not installed beside this rendu (share/rendu/assets/scenes).");
         return request;
