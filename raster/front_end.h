@@ -48,6 +48,14 @@ inline glm::ivec2 pixel_of_snapped(std::int64_t x, std::int64_t y) {
 
 // The pixels a triangle's wireframe may touch, inside the viewport (empty when none).
 inline PixelRect edge_rect(const TriangleEdges& e, const PixelRect& viewport) {
+    if (e.gl_lines) {  // a line reaches at most a pixel past its ends' pixels
+        const auto [x_lo, x_hi] = std::minmax({e.window_up[0].x, e.window_up[1].x, e.window_up[2].x});
+        const auto [y_lo, y_hi] = std::minmax({e.window_up[0].y, e.window_up[1].y, e.window_up[2].y});
+        // Window coordinates are held within the guard band, so the pixel numbers fit an int.
+        const auto pixel = [](float v) { return static_cast<int>(std::floor(v)); };
+        return {std::max(pixel(x_lo) - 1, viewport.x0), std::max(viewport.y1 - pixel(y_hi) - 2, viewport.y0),
+                std::min(pixel(x_hi) + 2, viewport.x1), std::min(viewport.y1 - pixel(y_lo) + 1, viewport.y1)};
+    }
     const int x0 = std::min({e.pixel[0].x, e.pixel[1].x, e.pixel[2].x}), x1 = std::max({e.pixel[0].x, e.pixel[1].x, e.pixel[2].x}) + 1;
     const int y0 = std::min({e.pixel[0].y, e.pixel[1].y, e.pixel[2].y}), y1 = std::max({e.pixel[0].y, e.pixel[1].y, e.pixel[2].y}) + 1;
     return {std::max(x0, viewport.x0), std::max(y0, viewport.y0), std::min(x1, viewport.x1), std::min(y1, viewport.y1)};
@@ -187,6 +195,7 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             // Counter-clockwise in OpenGL's y-up window is counter-clockwise on screen too: a negative area in y-down.
             const bool front = area < 0.0;
             if (!front && cull == Cull::Back) continue;
+            const std::array<WindowVertex, 3> given = w3;  // OpenGL draws the edges in this order
             unsigned mask = edge_mask;
             if (front) {  // the rasterizer wants positive area: (v0, v2, v1), which swaps edges 0 and 2
                 std::swap(id[1], id[2]);
@@ -200,7 +209,11 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             PixelRect reach;
             if constexpr (R == Rasterizer::Halfspace) {
                 const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
-                if (!setup_triangle<N>(w3, v3, viewport, item.tri, state.multisample)) continue;
+                // One that covers no pixel centre fills nothing, but its edges are still drawn.
+                if (!setup_triangle<N>(w3, v3, viewport, item.tri, state.multisample)) {
+                    if (!wireframe) continue;
+                    item.tri = {};
+                }
                 reach = item.tri.bounds;
             } else {
                 item.tri.p = classic_p;
@@ -224,12 +237,20 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             if constexpr (HasFace<S>) item.face = shader.face(t.x, t.y, t.z);
             TriangleEdges e;
             if (wireframe) {
-                for (int i = 0; i < 3; ++i) {
-                    if constexpr (R == Rasterizer::Halfspace) e.pixel[i] = pixel_of_snapped(X[i], Y[i]);
-                    else e.pixel[i] = classic_p[i];
-                    e.z[i] = w3[i].z;
+                if constexpr (R == Rasterizer::Halfspace) {
+                    for (int i = 0; i < 3; ++i) {
+                        e.window_up[i] = {static_cast<float>(given[i].x), static_cast<float>(viewport.y1 - given[i].y)};
+                        e.z[i] = given[i].z;
+                    }
+                    e.mask = edge_mask;
+                    e.gl_lines = true;
+                } else {
+                    for (int i = 0; i < 3; ++i) {
+                        e.pixel[i] = classic_p[i];
+                        e.z[i] = w3[i].z;
+                    }
+                    e.mask = mask;
                 }
-                e.mask = mask;
                 reach = union_of(reach, edge_rect(e, viewport));
             }
             any_drawn = true;

@@ -79,11 +79,16 @@ struct TriangleSetup {
     float area = 0.0f;  // in pixels: how much shading the triangle may cost a tile
 };
 
-// A triangle's edges as the wireframe draws them: Bresenham between the pixels holding the snapped vertices.
+// A triangle's edges as the wireframe draws them. With the halfspace rasterizer, OpenGL's lines (raster/gl_line.h)
+// between the vertices' window positions, each edge in the direction the triangle was given, as glPolygonMode(GL_LINE)
+// draws them (a line's end pixels depend on its direction). With the handout's scanline rasterizer, Bresenham between
+// the pixels holding its vertices.
 struct TriangleEdges {
-    std::array<glm::ivec2, 3> pixel;
+    std::array<glm::ivec2, 3> pixel;     // scanline
+    std::array<glm::vec2, 3> window_up;  // halfspace: OpenGL's window coordinates, y up, in float as OpenGL holds them
     std::array<float, 3> z;
     unsigned mask = 7;  // the edges that belong to the original polygon (a clipped polygon's fan adds inner ones)
+    bool gl_lines = false;
 };
 
 inline constexpr std::int64_t kNarrowEdgeLimit = std::int64_t{1} << 20;

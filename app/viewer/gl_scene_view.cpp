@@ -2,6 +2,7 @@
 // programs (the ones test_glref_vs_gl holds to shaders_cpu/), in the mode render_3d would pick on the CPU.
 #include "app/viewer/gl_scene_view.h"
 
+#include "app/gl/draw_state.h"
 #include "app/gl/shading_programs.h"
 #include "app/scene/camera.h"
 #include "app/scene/mesh_transform.h"
@@ -228,9 +229,10 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
     const bool overdraw = settings.view == ViewMode::Overdraw;
     if (overdraw) mode = kOverdraw;
     const bool wire_only = settings.view == ViewMode::Wireframe, wire_over = settings.view == ViewMode::ShadedWireframe;
-    if (wire_only || wire_over)
-        note_ = "GL draws its own lines (the diamond-exit rule, not Bresenham between the vertices' pixels): edges may "
-                "differ by a pixel at their ends and where they step. ";
+    // The wireframe alone is drawn by the same line rule on both sides (raster/gl_line.h).
+    if (wire_over)
+        note_ = "Over the shading, GL hides an edge behind the surface by a polygon offset, the CPU by a depth tolerance: "
+                "edges near silhouettes and crossings may differ. ";
     if (settings.rasterizer == RasterizerKind::Scanline)
         note_ += "The CPU uses the handout's scanline rasterizer (truncated vertices, shared edges): coverage differs. ";
     if (!scene.draws.empty()) note_ += "The scene's 2D primitives are drawn by the CPU only. ";
@@ -290,34 +292,10 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         glUniform3f(uniform("u_wire_color"), settings.wireframe_color.r, settings.wireframe_color.g, settings.wireframe_color.b);
     };
 
-    // The reference recipe's state (docs/gl_reference.md): LESS, depth cleared to 1, no dither, blend or MSAA, CCW front.
+    // The reference recipe's state (app/gl/draw_state.h, docs/gl_reference.md); depth cleared to 1.
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glViewport(0, 0, width, height);
-    glDisable(GL_SCISSOR_TEST);
-    glDepthRange(0.0, 1.0);
-    // Overdraw: every fragment counts and no depth is written, as on the CPU with its depth test off.
-    if (overdraw) glDisable(GL_DEPTH_TEST);
-    else glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_DITHER);
-    if (overdraw) {
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE, GL_ONE);  // 8-bit unorm sums saturate at 255, as the CPU's count does
-    } else {
-        glDisable(GL_BLEND);
-    }
-    glDisable(GL_MULTISAMPLE);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glFrontFace(GL_CCW);
-    if (settings.cull_back && !overdraw) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
+    gl::apply_draw_state({.overdraw = overdraw, .cull_back = settings.cull_back});
     // The CPU clears to the background's 8-bit value: clearing to byte / 255 gives GL the same byte.
     const raster::Rgba8 clear = raster::to_rgba8(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background);
     glClearColor(clear.r / 255.0f, clear.g / 255.0f, clear.b / 255.0f, 1.0f);

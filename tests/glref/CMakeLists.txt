@@ -13,5 +13,9 @@ target_link_libraries(test_glref_fill_rule PRIVATE glref GTest::gtest_main rendu
 gtest_discover_tests(test_glref_fill_rule TEST_PREFIX "glref." PROPERTIES TIMEOUT 60)
 
 add_executable(test_glref_vs_gl test_vs_gl.cpp)
-target_link_libraries(test_glref_vs_gl PRIVATE glref app_scene raster shaders_cpu GTest::gtest_main rendu_warnings)
+target_link_libraries(test_glref_vs_gl PRIVATE glref app_render app_scene raster shaders_cpu GTest::gtest_main rendu_warnings)
 gtest_discover_tests(test_glref_vs_gl TEST_PREFIX "glref." PROPERTIES TIMEOUT 120)
+
+add_executable(test_glref_lines test_gl_lines.cpp)
+target_link_libraries(test_glref_lines PRIVATE glref raster GTest::gtest_main rendu_warnings)
+gtest_discover_tests(test_glref_lines TEST_PREFIX "glref." PROPERTIES TIMEOUT 120)

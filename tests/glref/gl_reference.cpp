@@ -3,6 +3,7 @@
 // (docs/conventions.md, "Phong lighting").
 #include "tests/glref/gl_reference.h"
 
+#include "app/gl/draw_state.h"
 #include "app/gl/shading_programs.h"
 
 #include <EGL/egl.h>
@@ -77,10 +78,42 @@ void validate(const GlScene& scene) {
     check_stream(scene.normals.size(), "normals");
     check_stream(scene.colors.size(), "colors");
     check_stream(scene.uvs.size(), "uvs");
-    if (scene.normals.empty() && scene.shading != Shading::Unlit && scene.shading != Shading::Depth && scene.shading != Shading::Overdraw)
+    if (scene.normals.empty() && !scene.wireframe && scene.shading != Shading::Unlit && scene.shading != Shading::Depth && scene.shading != Shading::Overdraw)
         fail("a lit or normals view needs normals (the tests compute them with app::compute_normals, as the app does)");
     for (std::uint32_t index : scene.indices)
         if (index >= n) fail("index " + std::to_string(index) + " outside " + std::to_string(n) + " positions");
+    const auto& levels = scene.texture.levels;
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+        const GlTexture::Level& level = levels[l];
+        // GL's mip chain halves each size, rounding down, to 1 x 1; a shorter chain ends early (GL_TEXTURE_MAX_LEVEL).
+        const bool size_follows = l == 0 ? level.width > 0 && level.height > 0
+                                         : level.width == std::max(1, levels[l - 1].width / 2) &&
+                                               level.height == std::max(1, levels[l - 1].height / 2);
+        if (!size_follows)
+            fail("texture level " + std::to_string(l) + " is " + std::to_string(level.width) + " x " + std::to_string(level.height) +
+                 ", not half the level above");
+        if (level.rgba.size() != std::size_t(level.width) * std::size_t(level.height) * 4)
+            fail("texture level " + std::to_string(l) + " has " + std::to_string(level.rgba.size()) + " bytes, not 4 per texel");
+    }
+    if (!levels.empty() && scene.uvs.empty()) fail("a textured scene needs uvs");
+}
+
+GLint gl_filter(Filter filter, bool minifying) {
+    switch (filter) {
+        case Filter::Nearest: return GL_NEAREST;
+        case Filter::Bilinear: return GL_LINEAR;
+        case Filter::Trilinear: return minifying ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR;
+    }
+    throw std::invalid_argument("unknown texture filter " + std::to_string(static_cast<int>(filter)));
+}
+
+GLint gl_wrap(Wrap wrap) {
+    switch (wrap) {
+        case Wrap::Repeat: return GL_REPEAT;
+        case Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+        case Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    }
+    throw std::invalid_argument("unknown texture wrap " + std::to_string(static_cast<int>(wrap)));
 }
 
 void check_gl(const char* what) { app::gl::check_gl("GL reference", what); }
@@ -95,12 +128,13 @@ struct GlReference::State {
     GLuint framebuffer = 0, color_buffer = 0, depth_buffer = 0;
     GLuint ms_framebuffer = 0, ms_color_buffer = 0, ms_depth_buffer = 0;  // multisampled; resolved into the above
     int ms_width = 0, ms_height = 0, ms_samples = 0;
-    GLuint vertex_array = 0, index_buffer = 0;
+    GLuint vertex_array = 0, index_buffer = 0, texture = 0;
     std::array<GLuint, 4> attribute_buffers{};  // by attribute location
     int framebuffer_width = 0, framebuffer_height = 0;
-    std::map<Shading, GLuint> programs;
-    // (shading, cull) pairs drawn once already: llvmpipe has JIT-compiled their variants.
-    std::set<std::tuple<Shading, bool, int>> warmed_up;
+    std::map<std::pair<Shading, bool>, GLuint> programs;  // by (shading, textured)
+    GLuint wire = 0;
+    // (shading, cull, samples, texture filter or -1) drawn once already: llvmpipe has JIT-compiled their variants.
+    std::set<std::tuple<Shading, bool, int, int>> warmed_up;
 
     void make_current() const {
         if (eglGetCurrentContext() != context && !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
@@ -149,11 +183,45 @@ struct GlReference::State {
         ms_samples = samples;
     }
 
-    GLuint program(Shading shading) {
-        auto found = programs.find(shading);
-        if (found == programs.end())
-            found = programs.emplace(shading, app::gl::build_program({shading_mode(shading)}, "GL reference")).first;
+    GLuint program(Shading shading, bool textured) {
+        auto found = programs.find({shading, textured});
+        if (found == programs.end()) {
+            app::gl::ShadingProgram wanted{shading_mode(shading)};
+            wanted.textured = textured;
+            found = programs.emplace(std::pair{shading, textured}, app::gl::build_program(wanted, "GL reference")).first;
+        }
         return found->second;
+    }
+
+    GLuint wire_program() {
+        if (wire == 0) wire = app::gl::build_program({app::gl::ShadingMode::Wire}, "GL reference");
+        return wire;
+    }
+
+    // Every level as given, bottom row first: GL's t = 0 is the first row uploaded, rendu's v = 0 the bottom row.
+    void upload_texture(const GlTexture& t) {
+        if (texture == 0) glGenTextures(1, &texture);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        std::vector<std::uint8_t> bottom_first;
+        for (std::size_t l = 0; l < t.levels.size(); ++l) {
+            const GlTexture::Level& level = t.levels[l];
+            const std::size_t row_bytes = std::size_t(level.width) * 4;
+            bottom_first.resize(level.rgba.size());
+            for (int y = 0; y < level.height; ++y)
+                std::memcpy(bottom_first.data() + row_bytes * std::size_t(y), level.rgba.data() + row_bytes * std::size_t(level.height - 1 - y),
+                            row_bytes);
+            glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         bottom_first.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t.levels.size()) - 1);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, gl_filter(t.filter, true));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, gl_filter(t.filter, false));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(t.wrap_s));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(t.wrap_t));
     }
 };
 
@@ -162,7 +230,9 @@ GlReference::GlReference(std::unique_ptr<State> state) : state_(std::move(state)
 GlReference::~GlReference() {
     State& s = *state_;
     if (eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context)) {
-        for (const auto& [shading, program] : s.programs) glDeleteProgram(program);
+        for (const auto& [key, program] : s.programs) glDeleteProgram(program);
+        if (s.texture != 0) glDeleteTextures(1, &s.texture);
+        if (s.wire != 0) glDeleteProgram(s.wire);
         glDeleteBuffers(static_cast<GLsizei>(s.attribute_buffers.size()), s.attribute_buffers.data());
         glDeleteBuffers(1, &s.index_buffer);
         glDeleteVertexArrays(1, &s.vertex_array);
@@ -272,7 +342,9 @@ Image GlReference::render(const GlScene& scene) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(std::uint32_t)),
                  scene.indices.data(), GL_STREAM_DRAW);
 
-    const GLuint program = s.program(scene.shading);
+    const bool textured = !scene.texture.levels.empty();
+    if (textured) s.upload_texture(scene.texture);
+    const GLuint program = scene.wireframe ? s.wire_program() : s.program(scene.shading, textured);
     glUseProgram(program);
     auto uniform = [program](const char* name) { return glGetUniformLocation(program, name); };
     // The inverse transpose of the whole modelview, as rendu computes it (shaders_cpu/transforms.h).
@@ -288,42 +360,24 @@ Image GlReference::render(const GlScene& scene) {
     glUniform3fv(uniform("u_light_position_view"), 1, glm::value_ptr(l.light_position_view));
     glUniform3fv(uniform("u_light_color"), 1, glm::value_ptr(l.light_color));
     glUniform3f(uniform("u_terms"), l.ambient ? 1.0f : 0.0f, l.diffuse ? 1.0f : 0.0f, l.specular ? 1.0f : 0.0f);
-    // What a GlScene does not have: a white material, no texture, and the handout's depth picture
+    // What a GlScene does not have: a white material, an identity texture transform, and the handout's depth picture
     // gray = (z + 1) / 2 of NDC z, which is window depth.
     glUniform1i(uniform("u_two_sided"), scene.two_sided ? 1 : 0);
     glUniform3f(uniform("u_base_color"), 1.0f, 1.0f, 1.0f);
     const glm::mat2 identity(1.0f);
     glUniformMatrix2fv(uniform("u_uv_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
-    glUniform2f(uniform("u_uv_offset"), 0.0f, 0.0f);
+    glUniform2f(uniform("u_uv_offset"), scene.uv_offset.x, scene.uv_offset.y);
+    glUniform1i(uniform("u_texture"), 0);
+    glUniform3f(uniform("u_wire_color"), 1.0f, 1.0f, 1.0f);
     glUniform4f(uniform("u_depth_abcd"), 0.5f, 0.5f, 1.0f, 0.0f);
     glUniform2f(uniform("u_depth_range"), 0.0f, 1.0f);
 
-    // The recipe's state: depth range [0, 1], LESS, depth cleared to 1, no dither, no blend, CCW front.
+    // The recipe's state, the viewer's too (app/gl/draw_state.h); depth cleared to 1.
     glBindFramebuffer(GL_FRAMEBUFFER, multisample ? s.ms_framebuffer : s.framebuffer);
     glViewport(0, 0, scene.width, scene.height);
-    glDepthRange(0.0, 1.0);
-    const bool overdraw = scene.shading == Shading::Overdraw;
-    if (overdraw) glDisable(GL_DEPTH_TEST);
-    else glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_DITHER);
-    if (overdraw) {  // 8-bit unorm sums saturate at 255, as rendu's count does
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE, GL_ONE);
-    } else {
-        glDisable(GL_BLEND);
-    }
-    if (multisample) glEnable(GL_MULTISAMPLE);
-    else glDisable(GL_MULTISAMPLE);
-    glFrontFace(GL_CCW);
-    if (scene.cull_back && !overdraw) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
+    const bool overdraw = scene.shading == Shading::Overdraw && !scene.wireframe;
+    app::gl::apply_draw_state({.overdraw = overdraw, .depth_test = !scene.wireframe, .cull_back = scene.cull_back,
+                               .wireframe = scene.wireframe, .multisample = multisample});
     glClearColor(scene.clear_color.r, scene.clear_color.g, scene.clear_color.b, 1.0f);
     glClearDepth(1.0);
     check_gl("setting up the draw");
@@ -333,7 +387,8 @@ Image GlReference::render(const GlScene& scene) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
     };
-    if (s.warmed_up.insert({scene.shading, scene.cull_back, scene.samples}).second) {
+    const int program_key = scene.wireframe ? -2 : textured ? static_cast<int>(scene.texture.filter) : -1;
+    if (s.warmed_up.insert({scene.shading, scene.cull_back, scene.samples, program_key}).second) {
         clear_and_draw();
         glFinish();
     }

@@ -36,6 +36,20 @@ struct Lighting {
     bool ambient = true, diffuse = true, specular = true;
 };
 
+// A texture as rendu holds it: every mip level given, so that both renderers sample the same texels (GL's
+// glGenerateMipmap would round its own). Level 0 first, each level's rows top first, as raster::Texture2D stores them.
+enum class Filter { Nearest, Bilinear, Trilinear };  // GL_NEAREST, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR
+enum class Wrap { Repeat, MirroredRepeat, ClampToEdge };
+struct GlTexture {
+    struct Level {
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> rgba;
+    };
+    std::vector<Level> levels;  // empty: untextured
+    Filter filter = Filter::Bilinear;
+    Wrap wrap_s = Wrap::Repeat, wrap_t = Wrap::Repeat;
+};
+
 // One mesh, one camera, one draw. Empty colors/uvs mean "not given": colours default to white, uvs to (0, 0). The lit
 // modes and the normals view need normals: a test computes them as the app does (app::compute_normals).
 struct GlScene {
@@ -53,6 +67,11 @@ struct GlScene {
     Shading shading = Shading::Unlit;
     Lighting lighting;
     int samples = 1;                     // > 1: a multisampled framebuffer, resolved by glBlitFramebuffer
+    GlTexture texture;                   // given: albedo times the texel at the uv (app/gl's TEXTURED programs)
+    glm::vec2 uv_offset{0.0f};           // added to every uv (u_uv_offset): a test moves the texture by a fraction of a texel
+    // glPolygonMode(GL_LINE): the edges of the triangles that pass culling in white, no depth test (the wireframe
+    // view); `shading` is not used.
+    bool wireframe = false;
 };
 
 // RGBA8, row 0 at the top of the view (glReadPixels' rows flipped), offset = 4 * (x + width * y).

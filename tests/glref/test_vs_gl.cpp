@@ -1,9 +1,12 @@
 // rendu's default pipeline (halfspace rasterizer, shaders_cpu/) against OpenGL (llvmpipe) on the same scenes:
 // the same pixels covered, exactly, and the same colours up to rounding. Each case prints its figures: coverage
 // mismatches, max colour difference, RMSE, PSNR, pixels that differ, and the largest depth difference.
+#include "app/render/render_textured.h"
 #include "app/scene/mesh_transform.h"
 #include "raster/draw.h"
+#include "raster/draw_batch.h"
 #include "raster/multisample.h"
+#include "raster/texture.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/flat.h"
 #include "shaders_cpu/gouraud.h"
@@ -20,6 +23,7 @@
 #include <ostream>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,6 +35,7 @@ using glref::Shading;
 
 struct Mesh {
     std::vector<glm::vec3> positions, normals, colors;
+    std::vector<glm::vec2> uvs;
     std::vector<std::uint32_t> indices;
 };
 
@@ -44,6 +49,8 @@ Mesh uv_sphere(int stacks, int slices) {
             const glm::vec3 p{std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)};
             m.positions.push_back(p);
             m.normals.push_back(p);
+            // Twice around in u (a wrap mode shows), v = 0 at the south pole.
+            m.uvs.push_back({2.0f * static_cast<float>(j) / static_cast<float>(slices), 1.0f - static_cast<float>(i) / static_cast<float>(stacks)});
         }
     }
     const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
@@ -67,10 +74,30 @@ Mesh cube() {
             for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
                 m.positions.push_back(n + c.x * u + c.y * v);
                 m.normals.push_back(n);
+                m.uvs.push_back(0.5f + 0.75f * c);  // [-0.25, 1.25]: the border shows the wrap mode
             }
             // u x v = n (side folded into u), so (0, 1, 2) runs counter-clockwise seen from outside.
             m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
         }
+    return m;
+}
+
+// A floor under the orbit, y = -0.6, 12 x 12 across in a 12 x 12 grid, uv = (x, z) / 1.5: seen from a low camera it
+// recedes to the horizon, so the texture is minified over the whole range of levels. Normals up.
+Mesh floor_grid() {
+    Mesh m;
+    constexpr int kCells = 12;
+    for (int j = 0; j <= kCells; ++j)
+        for (int i = 0; i <= kCells; ++i) {
+            const float x = -6.0f + 12.0f * static_cast<float>(i) / kCells, z = -6.0f + 12.0f * static_cast<float>(j) / kCells;
+            m.positions.push_back({x, -0.6f, z});
+            m.normals.push_back({0.0f, 1.0f, 0.0f});
+            m.uvs.push_back(glm::vec2(x, z) / 1.5f);
+        }
+    const auto at = [](int i, int j) { return static_cast<std::uint32_t>(i + (kCells + 1) * j); };
+    for (int j = 0; j < kCells; ++j)
+        for (int i = 0; i < kCells; ++i)  // counter-clockwise seen from above
+            m.indices.insert(m.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i + 1, j)});
     return m;
 }
 
@@ -171,6 +198,63 @@ Mesh colored(Mesh m) {
     return m;
 }
 
+// [SECTION] Textures, built by rendu as the app builds them (raster::Texture2D with its mip chain).
+
+// High contrast: 8 x 8 texel squares of light and dark over a colour ramp, so that a texel picked or weighed
+// differently shows, and each mip level differs from the next.
+raster::Texture2D checker_texture() {
+    raster::Image<raster::Rgba8> image(64, 64);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool light = ((x / 8) + (y / 8)) % 2 == 0;
+            const auto ramp = [](int i) { return static_cast<std::uint8_t>(i * 4); };
+            image(x, y) = light ? raster::Rgba8{static_cast<std::uint8_t>(200 + x / 2), ramp(y), 230, 255}
+                                : raster::Rgba8{20, static_cast<std::uint8_t>(30 + y), ramp(x), 255};
+        }
+    return raster::Texture2D(image);
+}
+
+// Smooth and not square, with odd-sized levels below level 2 (48 x 40, 24 x 20, 12 x 10, 6 x 5, 3 x 2, 1 x 1).
+raster::Texture2D smooth_texture() {
+    raster::Image<raster::Rgba8> image(48, 40);
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 48; ++x) {
+            const float u = static_cast<float>(x) / 48.0f, v = static_cast<float>(y) / 40.0f;
+            const auto byte = [](float f) { return static_cast<std::uint8_t>(std::lround(255.0f * glm::clamp(f, 0.0f, 1.0f))); };
+            image(x, y) = {byte(0.5f + 0.45f * std::sin(6.283f * u)), byte(0.5f + 0.45f * std::cos(6.283f * (u + v))), byte(v), 255};
+        }
+    return raster::Texture2D(image);
+}
+
+const raster::Texture2D& checker() {
+    static const raster::Texture2D t = checker_texture();
+    return t;
+}
+const raster::Texture2D& smooth() {
+    static const raster::Texture2D t = smooth_texture();
+    return t;
+}
+
+glref::GlTexture gl_texture(const raster::Texture2D& t, const raster::Sampler& sampler) {
+    glref::GlTexture out;
+    for (int l = 0; l < t.level_count(); ++l) {
+        glref::GlTexture::Level level{t.width(l), t.height(l), {}};
+        for (int y = 0; y < level.height; ++y)
+            for (int x = 0; x < level.width; ++x) {
+                const raster::Rgba8 p = t.texel_bytes(l, x, y);
+                level.rgba.insert(level.rgba.end(), {p.r, p.g, p.b, p.a});
+            }
+        out.levels.push_back(std::move(level));
+    }
+    out.filter = static_cast<glref::Filter>(static_cast<int>(sampler.filter));
+    const auto wrap = [](raster::TextureWrap w) { return static_cast<glref::Wrap>(static_cast<int>(w)); };
+    out.wrap_s = wrap(sampler.wrap_s);
+    out.wrap_t = wrap(sampler.wrap_t);
+    return out;
+}
+static_assert(int(glref::Filter::Trilinear) == int(raster::TextureFilter::Trilinear) && int(glref::Filter::Nearest) == 0);
+static_assert(int(glref::Wrap::ClampToEdge) == int(raster::TextureWrap::ClampToEdge) && int(glref::Wrap::Repeat) == 0);
+
 // [SECTION] Cases.
 
 struct Case {
@@ -183,6 +267,9 @@ struct Case {
     bool ndc_positions = false;  // positions are NDC already: identity matrices (the pixel-centre probes)
     int samples = 1;             // > 1: multisampled on both sides, then resolved
     bool two_sided = false;      // back faces lit with the normal turned to the eye, on both sides
+    const raster::Texture2D* texture = nullptr;  // given: the mesh's uvs sample it with `sampler`, on both sides
+    raster::Sampler sampler{};
+    bool wireframe = false;      // the wireframe view: the edges of the triangles that pass culling, white, no depth test
 };
 
 // gtest names a failing case by this instead of its bytes.
@@ -205,7 +292,7 @@ struct Rendered {
     std::vector<float> depth;
 };
 
-Rendered render_gl(glref::GlReference& gl, const Case& c) {
+Rendered render_gl(glref::GlReference& gl, const Case& c, glm::vec2 uv_offset = glm::vec2(0.0f)) {
     glref::GlScene scene;
     scene.width = c.width;
     scene.height = c.height;
@@ -219,9 +306,13 @@ Rendered render_gl(glref::GlReference& gl, const Case& c) {
     scene.two_sided = c.two_sided;
     scene.shading = c.shading;
     scene.samples = c.samples;
+    scene.uvs = c.mesh->uvs;
+    scene.wireframe = c.wireframe;
+    if (c.texture != nullptr) scene.texture = gl_texture(*c.texture, c.sampler);
+    scene.uv_offset = uv_offset;
     Rendered out;
     out.rgba = gl.render(scene).rgba;
-    if (c.samples == 1) out.depth = gl.read_depth().depth;
+    if (c.samples == 1 && !c.wireframe) out.depth = gl.read_depth().depth;
     return out;
 }
 
@@ -236,6 +327,10 @@ void draw_rendu(S shader, const Case& c, const std::vector<glm::uvec3>& triangle
     if (c.shading == Shading::Overdraw) {  // as render_3d draws the overdraw view
         state.cull = raster::Cull::None;
         state.depth_test = false;
+    }
+    if (c.wireframe) {  // as render_3d draws the wireframe view
+        state.polygon_mode = raster::PolygonMode::Line;
+        state.line_color = raster::Color(1.0f);
     }
     state.rasterizer = raster::Rasterizer::Halfspace;
     raster::draw(shader, static_cast<std::uint32_t>(m.positions.size()), std::span<const glm::uvec3>(triangles), state, fb);
@@ -262,6 +357,35 @@ void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triang
     }
 }
 
+// The textured draws go through the app's own (app::add_textured): the same shader for each filter that render_3d picks.
+void draw_rendu_textured(const Case& c, const std::vector<glm::uvec3>& triangles, const raster::RenderTarget& fb) {
+    const Mesh& m = *c.mesh;
+    app::Mesh mesh;
+    mesh.positions = m.positions;
+    mesh.normals = m.normals;
+    mesh.colors = m.colors;
+    mesh.uvs = m.uvs;
+    mesh.triangles = triangles;
+    const app::TexturedDraw draw{mesh, shaders::Transforms::make(view_from_model(c), clip_from_view(c)), glm::vec3(1.0f),
+                                 shaders::LightingUniforms{}, shaders::TextureBinding{c.texture, c.sampler}, c.two_sided};
+    raster::DrawState state;
+    state.cull = c.cull_back ? raster::Cull::Back : raster::Cull::None;
+    state.rasterizer = raster::Rasterizer::Halfspace;
+    const auto shading = [&] {
+        switch (c.shading) {
+            case Shading::Unlit: return app::Shading::Unlit;
+            case Shading::Flat: return app::Shading::Flat;
+            case Shading::Gouraud: return app::Shading::Gouraud;
+            case Shading::Blinn: return app::Shading::Blinn;
+            case Shading::Phong: return app::Shading::Phong;
+            default: throw std::invalid_argument(c.name + ": the debug views are not textured");
+        }
+    }();
+    raster::DrawBatch batch(fb, 2);
+    app::add_textured(draw, shading, state, batch);
+    batch.submit();
+}
+
 Rendered render_rendu(const Case& c) {
     const Mesh& m = *c.mesh;
     std::vector<glm::uvec3> triangles;
@@ -274,7 +398,8 @@ Rendered render_rendu(const Case& c) {
         multisampled.load(fb, 1);
     }
     const raster::RenderTarget target = c.samples > 1 ? multisampled.target(false) : raster::RenderTarget(fb);
-    if (m.colors.empty()) draw_rendu_with_albedo<shaders::Albedo::Uniform>(c, triangles, target);
+    if (c.texture != nullptr) draw_rendu_textured(c, triangles, target);
+    else if (m.colors.empty()) draw_rendu_with_albedo<shaders::Albedo::Uniform>(c, triangles, target);
     else draw_rendu_with_albedo<shaders::Albedo::VertexColor>(c, triangles, target);
     if (c.samples > 1) multisampled.resolve(fb, 1);
     Rendered out;
@@ -296,6 +421,7 @@ struct Comparison {
     int max_diff = 0;               // per channel, over pixels both drew
     double rmse = 0.0, psnr_db = 0.0;
     int differing = 0, beyond_tolerance = 0;
+    int at_texel_edges = 0;         // nearest: pixels at a texel edge, which may take either texel (not counted beyond)
     double max_depth_diff = 0.0;
 };
 
@@ -305,15 +431,16 @@ struct Comparison {
 constexpr int kTolerance = 1;
 constexpr double kDepthTolerance = 2e-4;
 
-Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl) {
+// texel_edge: nearest sampling's pixels whose centre lies at a texel edge (below), or empty.
+Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl, const std::vector<bool>& texel_edge = {}) {
     Comparison r;
     double squared_sum = 0.0;
     int channels = 0, listed = 0;
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) {
             const std::size_t i = static_cast<std::size_t>(x + c.width * y);
-            // Overdraw writes no depth: what a renderer drew is where it counted a fragment.
-            const bool by_count = c.shading == Shading::Overdraw;
+            // Overdraw and the wireframe write no depth: what a renderer drew is where it wrote red.
+            const bool by_count = c.shading == Shading::Overdraw || c.wireframe;
             const bool in_rendu = by_count ? rendu.rgba[4 * i] != 0 : rendu.depth[i] != 1.0f;
             const bool in_gl = by_count ? gl.rgba[4 * i] != 0 : gl.depth[i] != 1.0f;
             if (!in_rendu && !in_gl) continue;
@@ -333,7 +460,8 @@ Comparison compare(const Case& c, const Rendered& rendu, const Rendered& gl) {
             }
             r.max_diff = std::max(r.max_diff, pixel_max);
             if (pixel_max > 0) ++r.differing;
-            if (pixel_max > kTolerance) ++r.beyond_tolerance;
+            if (pixel_max > kTolerance && !texel_edge.empty() && texel_edge[i]) ++r.at_texel_edges;
+            else if (pixel_max > kTolerance) ++r.beyond_tolerance;
         }
     r.rmse = channels > 0 ? std::sqrt(squared_sum / channels) : 0.0;
     r.psnr_db = r.rmse > 0.0 ? 20.0 * std::log10(255.0 / r.rmse) : std::numeric_limits<double>::infinity();
@@ -360,16 +488,32 @@ protected:
 glref::GlReference* VsGl::gl_ = nullptr;
 std::string VsGl::skip_reason_;
 
+// Nearest sampling is a step function of the texture coordinate, and each side interpolates it from its own float
+// planes: a pixel centre whose coordinate lies at a texel edge may take either texel, as a colour within 1e-4 of a
+// rounding boundary may take either byte. Such a pixel is one whose texel changes in OpenGL's own image when the
+// texture moves by 1/128 texel either way; those are reported apart and not counted beyond the tolerance.
+std::vector<bool> texel_edges(glref::GlReference& gl, const Case& c, const Rendered& at_rest) {
+    if (c.texture == nullptr || c.sampler.filter != raster::TextureFilter::Nearest) return {};
+    const glm::vec2 texel = 1.0f / glm::vec2(static_cast<float>(c.texture->width()), static_cast<float>(c.texture->height()));
+    const Rendered ahead = render_gl(gl, c, texel / 128.0f), behind = render_gl(gl, c, -texel / 128.0f);
+    std::vector<bool> edge(at_rest.rgba.size() / 4);
+    for (std::size_t i = 0; i < edge.size(); ++i)
+        for (std::size_t k = 0; k < 3; ++k)
+            edge[i] = edge[i] || ahead.rgba[4 * i + k] != at_rest.rgba[4 * i + k] || behind.rgba[4 * i + k] != at_rest.rgba[4 * i + k];
+    return edge;
+}
+
 TEST_P(VsGl, SameCoverageAndColours) {
     const Case& c = GetParam();
     const Rendered gl = render_gl(*gl_, c);
     const double gl_ms = gl_->last_draw_ms();
     const Rendered rendu = render_rendu(c);
-    const Comparison r = compare(c, rendu, gl);
+    const Comparison r = compare(c, rendu, gl, texel_edges(*gl_, c, gl));
     std::printf("%-24s %4d x %-4d covered %6d, coverage mismatches %d (rendu only %d, gl only %d), max diff %d, "
-                "RMSE %.3f, PSNR %.1f dB, %d pixels differ (%d by more than %d), max depth diff %.3g; GL draw %.2f ms\n",
+                "RMSE %.3f, PSNR %.1f dB, %d pixels differ (%d by more than %d, %d more at texel edges), max depth diff %.3g; "
+                "GL draw %.2f ms\n",
                 c.name.c_str(), c.width, c.height, r.covered, r.only_rendu + r.only_gl, r.only_rendu, r.only_gl, r.max_diff,
-                r.rmse, r.psnr_db, r.differing, r.beyond_tolerance, kTolerance, r.max_depth_diff, gl_ms);
+                r.rmse, r.psnr_db, r.differing, r.beyond_tolerance, kTolerance, r.at_texel_edges, r.max_depth_diff, gl_ms);
     RecordProperty("coverage_mismatches", r.only_rendu + r.only_gl);
     RecordProperty("max_diff", r.max_diff);
     RecordProperty("differing_pixels", r.differing);
@@ -378,11 +522,20 @@ TEST_P(VsGl, SameCoverageAndColours) {
     // Window depth is interpolated from differently set-up float planes on each side: observed within 5e-5. More
     // means the two drew different surfaces, e.g. opposite faces culled.
     EXPECT_LE(r.max_depth_diff, kDepthTolerance) << "the renderers drew different surfaces (culling? winding?)";
+    if (c.texture != nullptr && c.sampler.filter == raster::TextureFilter::Trilinear) {
+        // llvmpipe picks one level of detail per 2 x 2 quad, from the differences of its pixels' coordinates; rendu one
+        // per pixel, from the exact derivatives (the OpenGL formula). The two blend the same levels (rendu's own,
+        // uploaded) by weights a little apart: observed max 13 steps, RMSE under 1.8 where the floor recedes over every
+        // level.
+        EXPECT_LE(r.max_diff, 16);
+        EXPECT_LE(r.rmse, 2.5);
+        return;
+    }
     // A handful of pixels may round differently by more than one step, e.g. where two soup triangles are nearly
     // equally deep and each renderer's depth plane picks another one: at most 0.1% of the covered pixels.
     EXPECT_LE(r.beyond_tolerance, r.covered / 1000) << "max diff " << r.max_diff;
     // Counts are integers on both sides: any difference is a fragment one side drew and the other did not.
-    if (c.shading == Shading::Overdraw) {
+    if (c.shading == Shading::Overdraw || c.wireframe) {
         EXPECT_EQ(r.max_diff, 0);
     }
 }
@@ -429,6 +582,11 @@ const Mesh& sheet_mesh() {
     return m;
 }
 
+const Mesh& floor_mesh() {
+    static const Mesh m = floor_grid();
+    return m;
+}
+
 const Mesh& pixel_centre_mesh() {
     static const Mesh m = pixel_centre_probes();
     return m;
@@ -468,6 +626,41 @@ std::vector<Case> cases() {
     // Overdraw: every fragment counted, culling and depth test off; the counts must agree exactly (below).
     all.push_back({"soup_overdraw_128x128", &soup_mesh(), 128, 128, Shading::Overdraw, false, 10.0f, 10.0f});
     all.push_back({"sphere_overdraw_96x64", &sphere_mesh(), 96, 64, Shading::Overdraw, true, 30.0f, 20.0f});
+    // The wireframe view: every edge of every triangle that passes culling, by OpenGL's line rule.
+    all.push_back({"sphere_wireframe_128x128", &sphere_mesh(), 128, 128, Shading::Unlit, true, -40.0f, -10.0f});
+    all.push_back({"sphere_wireframe_nocull_96x64", &sphere_mesh(), 96, 64, Shading::Unlit, false, 30.0f, 20.0f});
+    all.push_back({"cube_wireframe_128x128", &cube_mesh(), 128, 128, Shading::Unlit, true, 35.0f, 25.0f});
+    all.push_back({"soup_wireframe_128x128", &soup_mesh(), 128, 128, Shading::Unlit, false, 10.0f, 10.0f});
+    all.push_back({"floor_wireframe_128x96", &floor_mesh(), 128, 96, Shading::Unlit, true, 20.0f, 60.0f});
+    for (std::size_t i = all.size() - 5; i < all.size(); ++i) all[i].wireframe = true;
+    // Textured, with each filter: the same texels on both sides (rendu's mip chain uploaded level by level), the wrap
+    // modes at the borders, a floor receding to the horizon for the levels of detail.
+    const struct { const char* name; raster::TextureFilter filter; } filters[] = {
+        {"nearest", raster::TextureFilter::Nearest}, {"bilinear", raster::TextureFilter::Bilinear}, {"trilinear", raster::TextureFilter::Trilinear}};
+    using raster::TextureWrap;
+    for (const auto& f : filters) {
+        const std::string suffix = std::string("_") + f.name;
+        auto textured = [&](std::string name, const Mesh& mesh, int width, int height, Shading shading, bool cull, float azimuth,
+                            float elevation, const raster::Texture2D& texture, TextureWrap wrap) {
+            Case c{name + suffix, &mesh, width, height, shading, cull, azimuth, elevation};
+            c.texture = &texture;
+            c.sampler = {f.filter, wrap, wrap};
+            all.push_back(c);
+        };
+        // Without mips, a texture minified many times over aliases: a pixel's colour then hangs on where exactly its
+        // centre falls, which no two float pipelines agree on. The floor is for the filter that filters it.
+        if (f.filter == raster::TextureFilter::Trilinear) {
+            textured("floor_checker_unlit_128x96", floor_mesh(), 128, 96, Shading::Unlit, true, 20.0f, 8.0f, checker(), TextureWrap::Repeat);
+            textured("floor_checker_phong_128x96", floor_mesh(), 128, 96, Shading::Phong, true, -35.0f, 15.0f, checker(), TextureWrap::Repeat);
+            textured("floor_smooth_unlit_128x96", floor_mesh(), 128, 96, Shading::Unlit, true, 60.0f, 10.0f, smooth(),
+                     TextureWrap::MirroredRepeat);
+        }
+        textured("sphere_checker_gouraud_128x128", sphere_mesh(), 128, 128, Shading::Gouraud, true, -40.0f, -10.0f, checker(),
+                 TextureWrap::MirroredRepeat);
+        textured("sphere_smooth_blinn_96x64", sphere_mesh(), 96, 64, Shading::Blinn, true, 30.0f, 20.0f, smooth(), TextureWrap::Repeat);
+        textured("cube_checker_flat_128x128", cube_mesh(), 128, 128, Shading::Flat, true, 35.0f, 25.0f, checker(), TextureWrap::ClampToEdge);
+        textured("cube_smooth_unlit_96x64", cube_mesh(), 96, 64, Shading::Unlit, true, -20.0f, 40.0f, smooth(), TextureWrap::ClampToEdge);
+    }
     return all;
 }
 
