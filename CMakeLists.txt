@@ -48,6 +48,13 @@ if(RENDU_FUZZ)
 endif()
 if(RENDU_SANITIZE OR RENDU_SANITIZE_THREAD OR RENDU_FUZZ)
   add_compile_definitions(RENDU_NO_FLATTEN)   # raster/isa.h: the same code, built in a fraction of the time
+  set(rendu_avx2_default OFF)                 # the robustness trees build the one ISA they check
+else()
+  set(rendu_avx2_default ON)
+endif()
+option(RENDU_AVX2 "Compile the hot path a second time for AVX2, chosen at run time (raster/isa.h)" ${rendu_avx2_default})
+if(NOT RENDU_AVX2)
+  add_compile_definitions(RENDU_NO_AVX2)
 endif()
 # Frame pointers keep the crash log's stack trace readable in Release builds, and line tables (-g1: no types, no
 # variables; the code generated is the same) let it name each frame's file and line. The package is stripped.

@@ -246,10 +246,10 @@ int main(int argc, char** argv) {
     register_draw<PhongShader<Albedo::VertexColor, Specular::Phong>>("phong_vertex_color", true);
     register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
     using raster::TextureFilter;
-    register_draw<TexturedUnlitShader<Albedo::Uniform, TextureFilter::Nearest>>("textured_unlit_nearest", false);
+    register_draw<TexturedUnlitShader<Albedo::Texture, TextureFilter::Nearest>>("textured_unlit_nearest", false);
     register_draw<TexturedGouraudShader<TextureFilter::Bilinear>>("textured_gouraud_bilinear", false);
-    register_draw<TexturedPhongShader<Albedo::Uniform, Specular::Phong, TextureFilter::Bilinear>>("textured_phong_bilinear", false);
-    register_draw<TexturedPhongShader<Albedo::Uniform, Specular::Phong, TextureFilter::Trilinear>>("textured_phong_trilinear", false);
+    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Bilinear>>("textured_phong_bilinear", false);
+    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>("textured_phong_trilinear", false);
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
     // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.

@@ -1,6 +1,7 @@
 # raster: the pipeline and nothing else. No I/O, no window; depends on GLM, and on oneTBB for its threads.
 add_library(raster
   error.cpp
+  draw.cpp
   bresenham.cpp
   drawer.cpp
   lines_points.cpp

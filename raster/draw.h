@@ -4,23 +4,21 @@
 // It is a template over the shader, so it interpolates exactly the shader's varyings. Runtime state (depth test,
 // perspective correction, rasterizer) picks one instantiation per draw; nothing is decided per pixel.
 // Each tile walks its triangles in submission order, so the image does not depend on the thread count.
+//
+// This header only declares the pipeline of a shader: raster/draw_job.h defines it, and each shader's pipeline is
+// compiled once, in the files that shaders_cpu/CMakeLists.txt lists (docs/build.md says why). A program that draws
+// with a shader no such file instantiates fails to link, rather than compiling the pipeline again.
 #pragma once
 
-#include "raster/back_end.h"
-#include "raster/front_end.h"
-#include "raster/isa.h"
 #include "raster/multisample.h"
-#include "raster/parallel.h"
 #include "raster/pipeline_state.h"
-#include "raster/scratch.h"
 #include "raster/shader_contract.h"
-#include "raster/tiles.h"
 
-#include <algorithm>
-#include <deque>
-#include <new>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <memory>
 #include <span>
-#include <vector>
 
 namespace raster {
 
@@ -32,390 +30,39 @@ struct DrawState : PipelineState {
     Color line_color{1.0f, 1.0f, 1.0f};
 };
 
-namespace detail {
-
-// Memory a draw reuses (scratch.h): after the first frames, a draw allocates nothing.
-struct ChunkBuffers {
-    ScratchBuffer items, spans, edges, bin_offsets, bin_index;
-};
-struct DrawScratch {
-    ScratchBuffer vertices, projected, chunk_outputs, chunk_bins, tile_fragments;
-    std::vector<ChunkBuffers> chunks;
-};
-
-// The calling thread's scratch, one per draw in flight: a draw, or each draw of a batch (draw_batch.h), holds its own
-// until it ends, so draws prepared side by side never share buffers.
-class DrawScratchPool {
+// A draw set up and waiting to run, with its own copy of the shader and its own scratch. It runs in three stages, each
+// a list of independent tasks: vertices, then the front end and binning, then the tiles. A stage may start once every
+// task of the stage before it is done; draw() runs one draw's stages, a batch (draw_batch.h) runs the stages of all its
+// draws together.
+class PreparedDraw {
 public:
-    DrawScratch& acquire() {
-        if (free_.empty()) return all_.emplace_back();
-        DrawScratch& s = *free_.back();
-        free_.pop_back();
-        return s;
-    }
-    void release(DrawScratch& s) { free_.push_back(&s); }
-
-private:
-    std::deque<DrawScratch> all_;  // a deque: growing it moves no element
-    std::vector<DrawScratch*> free_;
-};
-inline DrawScratchPool& draw_scratch_pool() {
-    thread_local DrawScratchPool pool;
-    return pool;
-}
-
-// Enough chunks to keep every thread busy through the front end, each big enough to be worth a task.
-inline int chunk_count_for(std::size_t triangles, int threads) {
-    constexpr std::size_t kMinChunk = 512;
-    const std::size_t by_size = (triangles + kMinChunk - 1) / kMinChunk;
-    return static_cast<int>(std::clamp<std::size_t>(by_size, 1, static_cast<std::size_t>(threads) * 8));
-}
-
-// Everything a tile's back end reads.
-template <class S, Rasterizer R, bool kDepth, bool kPerspective, class Item>
-struct TileJob {
-    static constexpr int N = kFloatCount<typename S::Varyings>;
-    const S& shader;
-    const RenderTarget& target;
-    Framebuffer& fb;  // the target's first sample: the whole target when it has one
-    DepthMode depth_mode;
-    const TileGrid& grid;
-    const ChunkOutput<Item>* outputs;
-    const TileBins* bins;
-    int chunk_count;
-    bool fill, lines;
-    Rgba8 line_color;
-    unsigned long long* tile_fragments;
-
-    // Deferred shading needs the less-than test to decide each pixel alone, and a colour write that only replaces.
-    static constexpr bool kCanDefer = R == Rasterizer::Halfspace && kDepth && color_write_of<S>() == ColorWrite::Replace;
-
-    void run(int t) const {
-        tile_fragments[t] = 0;
-        // A tile that none of the draw's triangles reach costs the draw nothing: in a batch of many small meshes, most
-        // draws miss most tiles.
-        bool reached = false;
-        for (int c = 0; c < chunk_count && !reached; ++c) reached = bins[c].offset[t] != bins[c].offset[t + 1];
-        if (!reached) return;
-        const PixelRect tile = grid.rect(t);
-        unsigned long long shaded = 0;
-        if (fill) {
-            if constexpr (R == Rasterizer::Halfspace) {
-                if (target.samples() > 1) shaded = run_multisample(t, tile);
-                else if constexpr (kCanDefer) shaded = overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
-                else shaded = run_immediate(t, tile);
-            } else {
-                // The handout's rasterizer has one sample per pixel: each sample of a multisampled target gets it.
-                for (Framebuffer& plane : target.planes) {
-                    unsigned long long n = 0;
-                    for_each_item(t, [&](const Item& item) { n += fill_scanline<S, kDepth, kPerspective>(shader, item, tile, plane); });
-                    if (&plane == &fb) shaded = n;
-                }
-            }
-        }
-        if (lines) {
-            // Lines have no coverage of their own to sample: a line pixel is drawn in every sample of it.
-            for (Framebuffer& plane : target.planes)
-                for (int c = 0; c < chunk_count; ++c) {
-                    const auto [first, last] = bins[c].of(t);
-                    for (const std::uint32_t* i = first; i != last; ++i)
-                        draw_triangle_edges(outputs[c].edges[*i], tile, fill, line_color, depth_mode, plane);
-                }
-        }
-        tile_fragments[t] = shaded;
-    }
-
-    // Calls f(item) for each triangle of tile t, in submission order.
-    template <class F>
-    void for_each_item(int t, F&& f) const {
-        for (int c = 0; c < chunk_count; ++c) {
-            const auto [first, last] = bins[c].of(t);
-            for (const std::uint32_t* i = first; i != last; ++i) f(outputs[c].items[*i]);
-        }
-    }
-
-    // Multisampling (multisample.h), triangle by triangle: coverage and depth at each sample by the ordinary rasterizer on
-    // the setup moved there, then one shading per pixel with a sample won, at the pixel centre, into the shading plane,
-    // whose colour then goes to the samples won. Sample shading (and counting overdraw, which must count per sample)
-    // instead runs the one-sample fill at each sample with every plane moved there. Out of line: the flattened copies
-    // of the hot path stay as they were.
-    [[gnu::noinline]] unsigned long long run_multisample(int t, const PixelRect& tile) const {
-        const SamplePattern& pattern = *target.pattern;
-        const int samples = target.samples();
-        std::array<CoarseDepth, kMaxSamples> coarse;
-        unsigned long long shaded = 0;
-        if (target.sample_shading || target.shading == nullptr || color_write_of<S>() != ColorWrite::Replace) {
-            for_each_item(t, [&](const Item& item) {
-                for (int s = 0; s < samples; ++s) {
-                    Item at = item;
-                    at.tri = setup_at_sample(item.tri, pattern, s, true);
-                    TileFill<S, kDepth, kPerspective, Item> visit(shader, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
-                    visit.item = &at;
-                    rasterize_blocks(at.tri, tile, visit);
-                    visit.flush();
-                    shaded += visit.shaded;
-                }
-            });
-            return shaded;
-        }
-        thread_local SampleMasks masks;
-        CoarseDepth unused;
-        Framebuffer& shading = *target.shading;
-        for_each_item(t, [&](const Item& item) {
-            const PixelRect reach{std::max(item.tri.bounds.x0, tile.x0), std::max(item.tri.bounds.y0, tile.y0), std::min(item.tri.bounds.x1, tile.x1),
-                                  std::min(item.tri.bounds.y1, tile.y1)};
-            if (reach.empty()) return;
-            bool won = false;
-            for (int s = 0; s < samples; ++s) {
-                const TriangleSetup<N> at = setup_at_sample(item.tri, pattern, s, false);
-                SampleCoverage<N, kDepth> cover(target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)], at, masks, s);
-                rasterize_blocks(at, tile, cover);
-                won = won || cover.won_any;
-            }
-            if (!won) return;
-            TileFill<S, false, kPerspective, Item> shade(shader, shading, tile, unused);
-            shade.item = &item;
-            for (int y = reach.y0; y < reach.y1; ++y)
-                for (int x = block_floor(reach.x0); x < reach.x1; x += kLanes)
-                    if (const unsigned pixels = masks.pixels_won(tile, x, y)) shade.row(x, y, pixels);
-            shade.flush();
-            shaded += shade.shaded;
-            for (int y = reach.y0; y < reach.y1; ++y) {
-                const Rgba8* color = shading.color.row(y).data();
-                std::uint16_t* m = masks.row(tile, y) - tile.x0;
-                for (int x = reach.x0; x < reach.x1; ++x) {
-                    for (unsigned bits = m[x]; bits; bits &= bits - 1)
-                        target.planes[static_cast<std::size_t>(std::countr_zero(bits))].color.row(y)[static_cast<std::size_t>(x)] = color[x];
-                    m[x] = 0;
-                }
-            }
-        });
-        return shaded;
-    }
-
-    // More triangle area than 2.5 times the tile: enough hidden pixels that finding each pixel's winner first, and
-    // shading it once, beats shading every pixel that passes the test on the way.
-    bool overdraw_expected(int t, const PixelRect& tile) const {
-        const float tile_area = static_cast<float>((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
-        float sum = 0.0f;
-        for_each_item(t, [&](const Item& item) { sum += std::min(item.tri.area, tile_area); });
-        return sum > 2.5f * tile_area;
-    }
-
-    unsigned long long run_immediate(int t, const PixelRect& tile) const {
-        CoarseDepth coarse;
-        TileFill<S, kDepth, kPerspective, Item> visit(shader, fb, tile, coarse);
-        for_each_item(t, [&](const Item& item) {
-            visit.item = &item;
-            rasterize_blocks(item.tri, tile, visit);
-            visit.flush();  // before the next triangle tests depth against these pixels
-        });
-        return visit.shaded;
-    }
-
-    // Deferred shading: a depth pass finds the triangle on top at each pixel, then each triangle on top somewhere
-    // shades just those pixels. The same triangle wins each pixel as in immediate mode (the last to pass the test),
-    // at the same depth, so the image is the same; the count of fragments that passed is the same too.
-    unsigned long long run_deferred(int t, const PixelRect& tile) const {
-        thread_local TileWinners winners;
-        thread_local ScratchBuffer won_buffer;
-        winners.id.fill(TileWinners::kNone);
-        CoarseDepth coarse;
-        DepthPass<Item> depth(fb, tile, coarse, winners);
-        std::uint32_t count = 0;
-        for_each_item(t, [&](const Item& item) {
-            depth.item = &item;
-            depth.id = count++;
-            rasterize_blocks(item.tri, tile, depth);
-        });
-        std::uint8_t* won = won_buffer.reserve<std::uint8_t>(count);
-        std::fill(won, won + count, std::uint8_t{0});
-        for (const std::uint32_t id : winners.id)
-            if (id != TileWinners::kNone) won[id] = 1;
-        TileFill<S, false, kPerspective, Item, true> shade(shader, fb, tile, coarse);
-        shade.winners = &winners;
-        std::uint32_t id = 0;
-        for_each_item(t, [&](const Item& item) {
-            if (won[id]) {
-                shade.item = &item;
-                shade.id = id;
-                rasterize_blocks(item.tri, tile, shade);
-                shade.flush();
-            }
-            ++id;
-        });
-        return depth.passed;
-    }
-};
-
-// The tile's whole back end compiled twice: flatten inlines every stage into one function, which the target
-// attribute then compiles for AVX2 (8 lanes in one register) or for baseline x86-64 (8 lanes in two SSE registers).
-// Inlined library code takes the caller's target; out-of-line copies stay baseline, so nothing leaks to old CPUs.
-template <class Job>
-RENDU_FLATTEN void run_tile_baseline(const Job& job, int t) {
-    job.run(t);
-}
-template <class Job>
-RENDU_FLATTEN __attribute__((target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
-    job.run(t);
-}
-// The other variants (the scanline rasterizer, depth off, affine varyings: the handout's teaching paths) are left to
-// the compiler's own inlining: flattening them too made app/render/render_textured.cpp take 1009 s to build, not 648 s.
-template <class Job>
-void run_tile_plain(const Job& job, int t) {
-    job.run(t);
-}
-
-// One draw in three stages, each a list of independent tasks: vertices, then the front end and binning, then the
-// tiles. A stage may start once every task of the stage before it is done; draw() runs one draw's stages, a batch
-// runs the stages of all its draws together.
-template <class S, Rasterizer R, bool kDepth, bool kPerspective>
-class DrawJob {
-    using V = typename S::Varyings;
-    using Face = typename FaceOf<S>::type;
-    static constexpr int N = kFloatCount<V>;
-    using Item = Prepared<N, Face, R, WantsDerivatives<S>>;
-    static constexpr std::uint32_t kVertexChunk = 4096;
-
-public:
-    DrawJob(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
-            const RenderTarget& target, int threads, DrawScratch& scratch)
-        : shader_(shader),
-          vertex_count_(vertex_count),
-          triangles_(triangles),
-          state_(state),
-          target_(target),
-          fb_(target.first()),
-          scratch_(scratch),
-          viewport_{0, 0, fb_.width(), fb_.height()},
-          grid_(fb_.width(), fb_.height()),
-          empty_(fb_.width() == 0 || fb_.height() == 0 || triangles.empty()),
-          chunk_count_(empty_ ? 0 : chunk_count_for(triangles.size(), threads)) {
-        if (empty_) return;
-        vertices_ = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
-        projected_ = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
-        if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count_)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count_));
-        outputs_ = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count_));
-        bins_ = scratch.chunk_bins.reserve<TileBins>(static_cast<std::size_t>(chunk_count_));
-        tile_fragments_ = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid_.count()));
-        // The AVX2 copy is compiled only where it pays for its build time: a shader with a lane form on the hot path.
-        if constexpr (LaneShader<S> && kHotPath) {
-            if (active_isa() == Isa::Avx2) run_tile_ = &run_tile_avx2<Tiles>;
-        }
-    }
-
-    // Stage 1: the vertex shader, then divide and viewport, once per vertex and shared by every triangle using it.
-    int vertex_tasks() const { return empty_ ? 0 : static_cast<int>((vertex_count_ + kVertexChunk - 1) / kVertexChunk); }
-    void vertex_task(int c) const {
-        const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
-        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
-            vertices_[i] = shader_.vertex(i);
-            projected_[i] = project<kPerspective>(vertices_[i], viewport_, state_.depth_mode);
-        }
-    }
-
-    // Stage 2: the front end and binning of a chunk of triangles.
-    int front_tasks() const { return chunk_count_; }
-    void front_task(int c) const {
-        const std::size_t count = triangles_.size(), chunks = static_cast<std::size_t>(chunk_count_);
-        const std::size_t begin = count * static_cast<std::size_t>(c) / chunks, end = count * static_cast<std::size_t>(c + 1) / chunks;
-        ChunkBuffers& buffers = scratch_.chunks[static_cast<std::size_t>(c)];
-        ChunkOutput<Item>& out = *new (&outputs_[c]) ChunkOutput<Item>{ScratchVector<Item>(buffers.items, end - begin),
-                                                                       ScratchVector<TileSpan>(buffers.spans, end - begin),
-                                                                       ScratchVector<TriangleEdges>(buffers.edges), DrawStats{}};
-        // Bounds reach every sample only where triangles are filled: a wireframe alone is the same at any sample count.
-        const bool multisample = R == Rasterizer::Halfspace && target_.samples() > 1 && state_.polygon_mode != PolygonMode::Line;
-        const FrontEndState front{state_.cull, state_.depth_mode, lines(), multisample};
-        run_front_end<S, R, kPerspective>(shader_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
-                                          front, out);
-        bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
-    }
-
-    // Stage 3: the back end of one tile, which walks the chunks in submission order.
-    int tile_tasks() const { return empty_ ? 0 : grid_.count(); }
-    void tile_task(int t) const {
-        const Tiles job{shader_, target_, fb_, state_.depth_mode, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line,
-                        lines(), to_rgba8(state_.line_color), tile_fragments_};
-        run_tile_(job, t);
-    }
-
+    virtual ~PreparedDraw() = default;
+    virtual int vertex_tasks() const = 0;
+    virtual void vertex_task(int) const = 0;
+    virtual int front_tasks() const = 0;
+    virtual void front_task(int) const = 0;
+    virtual int tile_tasks() const = 0;
+    virtual void tile_task(int) const = 0;
     // After the last stage.
-    DrawStats stats() const {
-        DrawStats stats;
-        if (empty_) stats.triangles_in = triangles_.size();
-        for (int c = 0; c < chunk_count_; ++c) stats += outputs_[c].stats;
-        for (int t = 0; t < tile_tasks(); ++t) stats.fragments_shaded += tile_fragments_[t];
-        return stats;
-    }
+    virtual DrawStats stats() const = 0;
 
-private:
-    using Tiles = TileJob<S, R, kDepth, kPerspective, Item>;
-    bool lines() const { return state_.polygon_mode != PolygonMode::Fill; }
-
-    const S& shader_;
-    std::uint32_t vertex_count_;
-    std::span<const glm::uvec3> triangles_;
-    DrawState state_;
-    RenderTarget target_;
-    Framebuffer& fb_;
-    DrawScratch& scratch_;
-    PixelRect viewport_;
-    TileGrid grid_;
-    bool empty_;
-    int chunk_count_;
-    VertexOut<V>* vertices_ = nullptr;
-    ProjectedVertex<N>* projected_ = nullptr;
-    ChunkOutput<Item>* outputs_ = nullptr;
-    TileBins* bins_ = nullptr;
-    unsigned long long* tile_fragments_ = nullptr;
-    // The halfspace rasterizer with depth and perspective-correct varyings: what every frame but a teaching view draws.
-    static constexpr bool kHotPath = R == Rasterizer::Halfspace && kDepth && kPerspective;
-    static constexpr auto default_run_tile() {
-        if constexpr (kHotPath) return &run_tile_baseline<Tiles>;
-        else return &run_tile_plain<Tiles>;
-    }
-    void (*run_tile_)(const Tiles&, int) = default_run_tile();
+    // The three stages on up to `threads` threads.
+    DrawStats run(int threads) const;
 };
 
-// Picks the DrawJob instantiation for the draw's runtime state and hands it to f.
-template <class S, class F>
-decltype(auto) with_draw_job(const DrawState& state, F&& f) {
-    const bool halfspace = state.rasterizer != Rasterizer::Scanline, depth = state.depth_test, perspective = state.perspective_correct;
-    auto pick = [&]<Rasterizer R>() -> decltype(auto) {
-        if (depth && perspective) return f.template operator()<DrawJob<S, R, true, true>>();
-        if (depth) return f.template operator()<DrawJob<S, R, true, false>>();
-        if (perspective) return f.template operator()<DrawJob<S, R, false, true>>();
-        return f.template operator()<DrawJob<S, R, false, false>>();
-    };
-    if (halfspace) return pick.template operator()<Rasterizer::Halfspace>();
-    return pick.template operator()<Rasterizer::Scanline>();
-}
+// Sets up a draw of indexed triangles (indices into the shader's vertices [0, vertex_count)) into a framebuffer, or
+// into the samples of a multisampled one (multisample.h). The triangles and whatever the shader points to (its mesh,
+// its texture) must stay alive until it has run.
+template <ShaderProgram S>
+std::unique_ptr<PreparedDraw> prepare_draw(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles,
+                                           const DrawState& state, const RenderTarget& target, int threads);
 
-// Returns a scratch to the pool when the draw that held it ends, exception or not.
-struct ScratchLease {
-    DrawScratch& scratch = draw_scratch_pool().acquire();
-    ScratchLease() = default;
-    ScratchLease(const ScratchLease&) = delete;
-    ScratchLease& operator=(const ScratchLease&) = delete;
-    ~ScratchLease() { draw_scratch_pool().release(scratch); }
-};
-
-}  // namespace detail
-
-// Draws indexed triangles (indices into the shader's vertices [0, vertex_count)) into a framebuffer, or into the samples
-// of a multisampled one (multisample.h).
+// Draws indexed triangles into a framebuffer, or into the samples of a multisampled one.
 template <ShaderProgram S>
 DrawStats draw(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
                const RenderTarget& target) {
     const int threads = std::max(1, state.threads);
-    return detail::with_draw_job<S>(state, [&]<class Job>() {
-        const detail::ScratchLease lease;
-        const Job job(shader, vertex_count, triangles, state, target, threads, lease.scratch);
-        parallel_for(job.vertex_tasks(), threads, [&](int c) { job.vertex_task(c); });
-        parallel_for(job.front_tasks(), threads, [&](int c) { job.front_task(c); });
-        parallel_for(job.tile_tasks(), threads, [&](int t) { job.tile_task(t); });
-        return job.stats();
-    });
+    return prepare_draw(shader, vertex_count, triangles, state, target, threads)->run(threads);
 }
 
 }  // namespace raster

@@ -6,7 +6,10 @@
 #pragma once
 
 #include "raster/draw.h"
+#include "raster/parallel.h"
+#include "raster/tiles.h"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -25,9 +28,7 @@ public:
     // to (its mesh, its texture) must stay alive until submit().
     template <ShaderProgram S>
     void add(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state) {
-        detail::with_draw_job<S>(state, [&]<class Job>() {
-            draws_.push_back(std::make_unique<Queued<S, Job>>(shader, vertex_count, triangles, state, target_, threads_));
-        });
+        draws_.push_back(prepare_draw(shader, vertex_count, triangles, state, target_, threads_));
     }
 
     // Runs every queued draw and empties the batch. Call it before drawing anything else into fb.
@@ -49,34 +50,7 @@ public:
     bool empty() const { return draws_.empty(); }
 
 private:
-    struct Draw {
-        virtual ~Draw() = default;
-        virtual int vertex_tasks() const = 0;
-        virtual void vertex_task(int) const = 0;
-        virtual int front_tasks() const = 0;
-        virtual void front_task(int) const = 0;
-        virtual int tile_tasks() const = 0;
-        virtual void tile_task(int) const = 0;
-        virtual DrawStats stats() const = 0;
-    };
-
-    // A draw waiting for submit(): its own copy of the shader, its own scratch, its job.
-    template <class S, class Job>
-    struct Queued final : Draw {
-        Queued(const S& s, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
-               const RenderTarget& target, int threads)
-            : shader(s), job(shader, vertex_count, triangles, state, target, threads, lease.scratch) {}
-        S shader;
-        detail::ScratchLease lease;
-        Job job;
-        int vertex_tasks() const override { return job.vertex_tasks(); }
-        void vertex_task(int i) const override { job.vertex_task(i); }
-        int front_tasks() const override { return job.front_tasks(); }
-        void front_task(int i) const override { job.front_task(i); }
-        int tile_tasks() const override { return job.tile_tasks(); }
-        void tile_task(int i) const override { job.tile_task(i); }
-        DrawStats stats() const override { return job.stats(); }
-    };
+    using Draw = PreparedDraw;
 
     // One stage of every draw as one parallel loop over all their tasks.
     void run_together(int (Draw::*tasks)() const, void (Draw::*task)(int) const) {

@@ -17,8 +17,6 @@
 
 namespace raster {
 
-enum class Rasterizer { Halfspace, Scanline };
-
 namespace detail {
 
 struct NoPlanes {};

@@ -8,7 +8,9 @@ namespace raster {
 namespace {
 
 bool has_avx2() {
-#if defined(__x86_64__) || defined(__i386__)
+#if defined(RENDU_NO_AVX2)
+    return false;
+#elif defined(__x86_64__) || defined(__i386__)
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else

@@ -11,12 +11,20 @@
 #else
 #define RENDU_FLATTEN __attribute__((flatten))
 #endif
+// The baseline copy of the back end is the fallback for processors without AVX2: the compiler's own inlining serves it
+// at a third of the build time (docs/build.md has the figures). RENDU_FLATTEN_BASELINE_COPY flattens it too.
+#if defined(RENDU_FLATTEN_BASELINE_COPY)
+#define RENDU_FLATTEN_BASELINE RENDU_FLATTEN
+#else
+#define RENDU_FLATTEN_BASELINE
+#endif
 
 namespace raster {
 
 enum class Isa { Baseline, Avx2 };
 
 // The processor's best supported path, or RENDU_ISA's choice (baseline | avx2) when it names one the processor has.
+// A build with RENDU_NO_AVX2 (the robustness trees: one ISA, built in half the time) has the baseline path alone.
 Isa active_isa();
 const char* isa_name(Isa isa);
 

@@ -8,6 +8,9 @@ namespace raster {
 
 enum class Cull { None, Back };
 
+// The fast path's half-space rasterizer (OpenGL's coverage), or the handout's scanline rasterizer.
+enum class Rasterizer { Halfspace, Scanline };
+
 // How clip-space z becomes the stored depth. Standard: OpenGL's default, clip z in [-w, w], window depth
 // z / w / 2 + 1 / 2 in [0, 1], near at 0. Reversed: reversed-Z as glClipControl(GL_ZERO_TO_ONE) with a greater-than
 // test: clip z in [0, w], window depth z / w with near at 1 and far at 0, where floats are densest, so that far

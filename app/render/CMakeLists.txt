@@ -9,4 +9,4 @@ add_library(app_render STATIC
   trace.cpp
   trace_3d.cpp
 )
-target_link_libraries(app_render PUBLIC app_scene PRIVATE rendu_warnings)
+target_link_libraries(app_render PUBLIC app_scene shader_pipelines PRIVATE rendu_warnings)

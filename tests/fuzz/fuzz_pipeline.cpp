@@ -10,6 +10,7 @@
 // counters add up, and nothing is drawn outside the projected vertices' bounds when every vertex is in front of the
 // eye (w > 0). Memory outside the frame is the sanitizers' to watch.
 #include "raster/draw.h"
+#include "tests/fuzz/fuzz_shaders.h"
 #include "raster/multisample.h"
 
 #include <glm/geometric.hpp>
@@ -25,6 +26,9 @@
 #include <vector>
 
 namespace {
+
+using fuzzing::ColorShader;
+using fuzzing::CountShader;
 
 [[noreturn]] void finding(const char* what, long a = 0, long b = 0) {
     std::fprintf(stderr, "fuzz_pipeline: %s (%ld, %ld)\n", what, a, b);
@@ -53,25 +57,6 @@ private:
     const std::uint8_t* data_;
     std::size_t size_;
     std::size_t at_ = 0;
-};
-
-struct CountShader {
-    struct Varyings {};
-    std::span<const glm::vec4> clip;
-    static constexpr raster::ColorWrite kColorWrite = raster::ColorWrite::CountInRed;
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
-    glm::vec3 fragment(const Varyings&, const raster::FragmentInput&) const { return glm::vec3(0.0f); }
-};
-
-struct ColorShader {
-    struct Varyings {
-        glm::vec3 color;
-        glm::vec2 uv;
-    };
-    std::span<const glm::vec4> clip;
-    std::span<const glm::vec3> colors;
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {colors[i], glm::vec2(colors[i])}}; }
-    glm::vec3 fragment(const Varyings& v, const raster::FragmentInput&) const { return v.color * (0.5f + 0.5f * v.uv.x); }
 };
 
 struct Draw {

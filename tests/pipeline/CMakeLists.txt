@@ -9,7 +9,10 @@ add_executable(test_pipeline
   test_lines_points.cpp
   test_multisample.cpp
 )
-target_link_libraries(test_pipeline PRIVATE raster shaders_cpu GTest::gtest_main rendu_warnings)
+target_link_libraries(test_pipeline PRIVATE shader_pipelines GTest::gtest_main rendu_warnings)
+# The tests' own shaders (probe_shaders.h), their pipelines compiled as the project's are (shaders_cpu/CMakeLists.txt).
+rendu_pipelines(test_pipeline probes NAMESPACE probes HEADERS tests/pipeline/probe_shaders.h
+                TYPES ClipSpaceShader SolidShader FacingShader PositionShader ViewSpaceShader PlaneShader)
 gtest_discover_tests(test_pipeline)
 # test_thread_determinism: byte-identical colour and depth on 1, 2, 3, 5 and 8 threads, through the shared render
 # loop (app::render_frame), so it needs app_render; apart from test_pipeline, which depends on raster/ alone.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "raster/draw.h"
+#include "tests/pipeline/probe_shaders.h"
 #include "shaders_cpu/debug_views.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -45,14 +46,7 @@ inline TestMesh uv_sphere(int stacks, int slices) {
     return m;
 }
 
-// Vertices given directly in clip space: what a test needs to place a triangle exactly.
-struct ClipSpaceShader {
-    struct Varyings {};
-    std::vector<glm::vec4> clip;
-    static constexpr raster::ColorWrite kColorWrite = raster::ColorWrite::CountInRed;
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
-    glm::vec3 fragment(const Varyings&, const raster::FragmentInput&) const { return glm::vec3(0.0f); }
-};
+using probes::ClipSpaceShader;
 
 // Clip-space positions from window pixel coordinates (y down) for a W x H target, at w = 1.
 inline glm::vec4 clip_from_window(float x, float y, float width, float height, float z = 0.0f) {

@@ -1,5 +1,7 @@
 // Clipping in homogeneous space: vertices behind the camera, a camera inside a mesh, w = 0, and extreme coordinates.
 #include "pipeline_fixtures.h"
+#include "raster/clip.h"
+#include "raster/front_end.h"
 
 #include <gtest/gtest.h>
 
@@ -9,14 +11,9 @@ using namespace fixtures;
 
 namespace {
 
-// Window pixels covered by a triangle given in view space, through a 90-degree perspective on a 64 x 64 target.
-struct ViewSpaceShader {
-    struct Varyings { float depth_view; };
-    std::vector<glm::vec3> view;
-    glm::mat4 projection = glm::perspective(glm::half_pi<float>(), 1.0f, 0.5f, 50.0f);
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {projection * glm::vec4(view[i], 1.0f), {-view[i].z}}; }
-    glm::vec3 fragment(const Varyings& v, const raster::FragmentInput&) const { return glm::vec3(v.depth_view / 64.0f); }
-};
+using probes::ViewSpaceShader;
+
+// Window pixels covered by a triangle given in view space.
 
 raster::Framebuffer render(const ViewSpaceShader& s, raster::DrawStats* stats = nullptr) {
     raster::Framebuffer fb(64, 64);
@@ -137,13 +134,7 @@ TEST(Clipping, CutPointsFromAHugeEndStayInsideTheClipVolume) {
 // plane by a rounding error, at z / w = -1.0e9, and drew a depth of -1.3e7. Their depth is held within the depth
 // range, in both depth modes.
 TEST(Clipping, ACutPointAtADenormalWKeepsItsDepthInTheRange) {
-    struct ClipShader {
-        struct Varyings {};
-        std::vector<glm::vec4> clip;
-        raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
-        glm::vec3 fragment(const Varyings&, const raster::FragmentInput&) const { return glm::vec3(1.0f); }
-    };
-    const ClipShader s{{{3.125f, 0.0f, -1e-30f, -0.03125f}, {-0.0f, 0.0f, 0.0f, 1.64608f}, {-1e38f, -0.03125f, -0.03125f, -0.03125f}}};
+    const probes::SolidShader s{{{3.125f, 0.0f, -1e-30f, -0.03125f}, {-0.0f, 0.0f, 0.0f, 1.64608f}, {-1e38f, -0.03125f, -0.03125f, -0.03125f}}};
     const std::vector<glm::uvec3> tris = {{0, 1, 2}};
     for (const raster::DepthMode mode : {raster::DepthMode::Standard, raster::DepthMode::Reversed}) {
         raster::Framebuffer fb(76, 77);

@@ -7,15 +7,7 @@ using namespace fixtures;
 
 namespace {
 
-// A plane y = -1 from z = -1 to z = -21, u = 0..1 across x, v = 0..1 along depth; the fragment returns v.
-struct PlaneShader {
-    struct Varyings { float u, v; };
-    std::vector<glm::vec3> pos = {{-2, -1, -1}, {2, -1, -1}, {2, -1, -21}, {-2, -1, -21}};
-    std::vector<glm::vec2> uv = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    glm::mat4 projection = glm::perspective(1.0f, 1.0f, 0.5f, 50.0f);
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {projection * glm::vec4(pos[i], 1.0f), {uv[i].x, uv[i].y}}; }
-    glm::vec3 fragment(const Varyings& in, const raster::FragmentInput&) const { return {in.u, in.v, 0.0f}; }
-};
+using probes::PlaneShader;
 
 // v where the ray through pixel centre (x, y) meets the plane y = -1.
 float analytic_v(const glm::mat4& projection, int x, int y, int size) {

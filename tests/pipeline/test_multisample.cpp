@@ -12,28 +12,8 @@
 
 namespace {
 
-// One colour, vertices in clip space.
-struct SolidShader {
-    struct Varyings {};
-    std::vector<glm::vec4> clip;
-    glm::vec3 color{1.0f};
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
-    glm::vec3 fragment(const Varyings&, const raster::FragmentInput&) const { return color; }
-};
-
-// A colour per pixel that shows where it was shaded: red = the fragment's x, green = its y, in 1/256 of the frame.
-struct PositionShader {
-    struct Varyings {
-        float x, y;
-    };
-    std::vector<glm::vec4> clip;
-    float width = 1.0f, height = 1.0f;
-    raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
-        const glm::vec4 p = clip[i];
-        return {p, {(p.x / p.w + 1.0f) * 0.5f, (1.0f - p.y / p.w) * 0.5f}};
-    }
-    glm::vec3 fragment(const Varyings& v, const raster::FragmentInput&) const { return {v.x, v.y, 0.0f}; }
-};
+using probes::PositionShader;
+using probes::SolidShader;
 
 constexpr int kW = 64, kH = 48;
 

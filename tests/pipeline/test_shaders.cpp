@@ -1,5 +1,6 @@
 // Shaders called directly on known inputs, against the handout's formula written out by hand.
 #include "raster/draw.h"
+#include "tests/pipeline/probe_shaders.h"
 #include "shaders_cpu/debug_views.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/flat.h"
@@ -185,12 +186,7 @@ TEST(Shaders, VaryingCountsArePaidOnlyForWhatIsUsed) {
 }
 
 TEST(Culling, CounterClockwiseInOpenGLIsTheFrontFace) {
-    struct Tri {
-        struct Varyings {};
-        std::vector<glm::vec4> clip;
-        raster::VertexOut<Varyings> vertex(std::uint32_t i) const { return {clip[i], {}}; }
-        glm::vec3 fragment(const Varyings&, const raster::FragmentInput& f) const { return glm::vec3(f.front_facing ? 1.0f : 0.5f); }
-    } s{{{-0.5f, -0.5f, 0, 1}, {0.5f, -0.5f, 0, 1}, {0.0f, 0.5f, 0, 1}}};  // counter-clockwise with y up
+    const probes::FacingShader s{{{-0.5f, -0.5f, 0, 1}, {0.5f, -0.5f, 0, 1}, {0.0f, 0.5f, 0, 1}}};  // counter-clockwise with y up
     for (const bool reversed : {false, true}) {
         raster::Framebuffer fb(16, 16);
         fb.clear(glm::vec3(0.0f));
