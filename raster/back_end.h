@@ -41,15 +41,13 @@ void write_color(Rgba8& dst, const glm::vec3& c) {
 }
 
 // Depth test, fragment stage and colour write of one fragment.
-template <class S, bool kDepth>
-bool shade_and_write(const S& shader, Framebuffer& fb, int x, int y, float z, const typename S::Varyings& v, bool front,
+template <class S, class Sw>
+bool shade_and_write(const S& shader, Sw sw, Framebuffer& fb, int x, int y, float z, const typename S::Varyings& v, bool front,
                      const typename FaceOf<S>::type& face, const Derivatives<typename S::Varyings>* d) {
     float& stored = fb.depth.row(y)[static_cast<std::size_t>(x)];
-    if constexpr (kDepth) {
-        if (!(z < stored)) return false;
-    }
+    if (sw.depth && !(z < stored)) return false;
     write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x)], shade_fragment(shader, v, FragmentInput{x, y, z, front}, face, d));
-    if constexpr (kDepth) stored = z;
+    if (sw.depth) stored = z;
     return true;
 }
 
@@ -189,25 +187,26 @@ struct SampleMasks {
 
 // Multisampling, a triangle's first pass at one sample: coverage and depth test there (the setup moved to the sample,
 // setup_at_sample), the depth written, and the sample marked won in the masks.
-template <int N, bool kDepth>
+template <int N, class Sw>
 struct SampleCoverage : CoarseDepthWalk {
-    SampleCoverage(Framebuffer& f, const PixelRect& t, CoarseDepth& c, const TriangleSetup<N>& s, SampleMasks& m, int sample)
-        : CoarseDepthWalk(f, t, c), tri(s), masks(m), bit(static_cast<std::uint16_t>(1u << sample)) {}
+    SampleCoverage(Sw s, Framebuffer& f, const PixelRect& t, CoarseDepth& c, const TriangleSetup<N>& setup, SampleMasks& m, int sample)
+        : CoarseDepthWalk(f, t, c), sw(s), tri(setup), masks(m), bit(static_cast<std::uint16_t>(1u << sample)) {}
+    [[no_unique_address]] Sw sw;
     const TriangleSetup<N>& tri;
     SampleMasks& masks;
     std::uint16_t bit;
     bool won_any = false;
 
     bool enter(const PixelRect& b, bool covered) {
-        if constexpr (kDepth) return enter_block(tri, b, covered);
+        if (sw.depth) return enter_block(tri, b, covered);
         return true;
     }
     void leave() {
-        if constexpr (kDepth) leave_block();
+        if (sw.depth) leave_block();
     }
     void row(int x, int y, unsigned mask) {
         unsigned pass = mask;
-        if constexpr (kDepth) {
+        if (sw.depth) {
             const Float8 ox = to_float8(Int8{} + (x - tri.bounds.x0) + kLaneIndex);
             const Float8 z = tri.z.at(ox, static_cast<float>(y - tri.bounds.y0));
             float* depth = fb.depth.row(y).data() + x;
@@ -227,23 +226,24 @@ struct SampleCoverage : CoarseDepthWalk {
 // Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
 // varyings and the fragment stage for the pixels that passed. kWinnersOnly: the second pass of deferred shading,
 // which shades only the pixels this triangle won in the first (depth is final by then: no test, no write).
-template <class S, bool kDepth, bool kPerspective, class Item, bool kWinnersOnly = false>
+template <class S, class Sw, class Item, bool kWinnersOnly = false>
 struct TileFill : CoarseDepthWalk {
     using V = typename S::Varyings;
     static constexpr int N = kFloatCount<V>;
-    TileFill(const S& s, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s) {}
+    TileFill(const S& s, Sw switches, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s), sw(switches) {}
     const S& shader;
+    [[no_unique_address]] Sw sw;
     const Item* item = nullptr;
     unsigned long long shaded = 0;
     const TileWinners* winners = nullptr;  // kWinnersOnly
     std::uint32_t id = 0;
 
     bool enter(const PixelRect& b, bool covered) {
-        if constexpr (kDepth) return enter_block(item->tri, b, covered);
+        if (sw.depth) return enter_block(item->tri, b, covered);
         return true;
     }
     void leave() {
-        if constexpr (kDepth) leave_block();
+        if (sw.depth) leave_block();
     }
 
     // Pixels that passed the depth test and wait for the fragment stage: shading runs on full batches of 8, however
@@ -259,7 +259,7 @@ struct TileFill : CoarseDepthWalk {
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
         unsigned pass = mask;
-        if constexpr (kDepth) {
+        if (sw.depth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
             const float* depth = fb.depth.row(y).data() + x;
             const int lanes = fb.width() - x;
@@ -318,7 +318,7 @@ struct TileFill : CoarseDepthWalk {
         const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
         std::array<Float8, N> f;
         Float8 w = Float8{} + 1.0f;
-        if constexpr (kPerspective && N > 0) {
+        if (sw.perspective && N > 0) {
             w = 1.0f / s.inv_w.at(ox, oy);
             for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
         } else {
@@ -332,8 +332,8 @@ struct TileFill : CoarseDepthWalk {
             // varying_derivatives, lane by lane.
             std::array<Float8, N> dx, dy;
             for (int k = 0; k < N; ++k) {
-                dx[k] = kPerspective ? (s.v[k].dx - f[k] * s.inv_w.dx) * w : Float8{} + s.v[k].dx;
-                dy[k] = kPerspective ? (s.v[k].dy - f[k] * s.inv_w.dy) * w : Float8{} + s.v[k].dy;
+                dx[k] = sw.perspective ? (s.v[k].dx - f[k] * s.inv_w.dx) * w : Float8{} + s.v[k].dx;
+                dy[k] = sw.perspective ? (s.v[k].dy - f[k] * s.inv_w.dy) * w : Float8{} + s.v[k].dy;
             }
             Derivatives<LaneVaryings<S>> d;
             std::memcpy(&d.ddx, dx.data(), sizeof d.ddx);
@@ -346,12 +346,12 @@ struct TileFill : CoarseDepthWalk {
         const bool one_row = count == kLanes && sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu;
         if (one_row) {  // 8 pixels side by side: two wide stores
             std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
-            if constexpr (kDepth) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
+            if (sw.depth) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
             return;
         }
         for (int i = 0; i < count; ++i) {
             std::memcpy(static_cast<void*>(fb.color.row(py[i]).data() + px[i]), reinterpret_cast<const char*>(&words) + 4 * i, 4);
-            if constexpr (kDepth) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
+            if (sw.depth) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
         }
     }
 
@@ -361,7 +361,7 @@ struct TileFill : CoarseDepthWalk {
         const float ox = static_cast<float>(x - s.bounds.x0), oy = static_cast<float>(y - s.bounds.y0);
         FloatArray<V> f;
         float w = 1.0f;
-        if constexpr (kPerspective && N > 0) {
+        if (sw.perspective && N > 0) {
             w = 1.0f / s.inv_w.at(ox, oy);
             for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
         } else {
@@ -370,13 +370,13 @@ struct TileFill : CoarseDepthWalk {
         const FragmentInput in{x, y, z, s.front_facing};
         glm::vec3 c;
         if constexpr (WantsDerivatives<S>) {
-            const Derivatives<V> d = varying_derivatives<V, N>(s.v, s.inv_w, f, w, kPerspective);
+            const Derivatives<V> d = varying_derivatives<V, N>(s.v, s.inv_w, f, w, sw.perspective);
             c = shade_fragment(shader, from_floats<V>(f), in, item->face, &d);
         } else {
             c = shade_fragment(shader, from_floats<V>(f), in, item->face, nullptr);
         }
         write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x)], c);
-        if constexpr (kDepth) fb.depth.row(y)[static_cast<std::size_t>(x)] = z;
+        if (sw.depth) fb.depth.row(y)[static_cast<std::size_t>(x)] = z;
     }
 };
 
@@ -428,22 +428,22 @@ inline void draw_triangle_edges(const TriangleEdges& e, const PixelRect& rect, b
 }
 
 // One scanline triangle over a tile: the handout's rules, pixel by pixel.
-template <class S, bool kDepth, bool kPerspective, class Item>
-unsigned long long fill_scanline(const S& shader, const Item& item, const PixelRect& rect, Framebuffer& fb) {
+template <class S, class Sw, class Item>
+unsigned long long fill_scanline(const S& shader, Sw sw, const Item& item, const PixelRect& rect, Framebuffer& fb) {
     using V = typename S::Varyings;
     constexpr int N = kFloatCount<V>;
     unsigned long long shaded = 0;
     const auto& tri = item.tri;
     rasterize_scanline(tri, rect, [&](int x, int y, const ScanlineValues<N>& values) {
         FloatArray<V> f;
-        const float w = kPerspective ? 1.0f / values.v[1] : 1.0f;
+        const float w = sw.perspective ? 1.0f / values.v[1] : 1.0f;
         for (int k = 0; k < N; ++k) f[k] = values.v[k + 2] * w;
         bool wrote;
         if constexpr (WantsDerivatives<S>) {
-            const Derivatives<V> d = varying_derivatives<V, N>(item.planes.v, item.planes.inv_w, f, w, kPerspective);
-            wrote = shade_and_write<S, kDepth>(shader, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, &d);
+            const Derivatives<V> d = varying_derivatives<V, N>(item.planes.v, item.planes.inv_w, f, w, sw.perspective);
+            wrote = shade_and_write(shader, sw, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, &d);
         } else {
-            wrote = shade_and_write<S, kDepth>(shader, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, nullptr);
+            wrote = shade_and_write(shader, sw, fb, x, y, values.v[0], from_floats<V>(f), tri.front_facing, item.face, nullptr);
         }
         shaded += wrote;
     });

@@ -12,12 +12,14 @@
 #include "raster/pipeline_state.h"
 #include "raster/scratch.h"
 #include "raster/shader_contract.h"
+#include "raster/switches.h"
 #include "raster/tiles.h"
 
 #include <algorithm>
 #include <deque>
 #include <new>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace raster {
@@ -62,10 +64,11 @@ inline int chunk_count_for(std::size_t triangles, int threads) {
 }
 
 // Everything a tile's back end reads.
-template <class S, Rasterizer R, bool kDepth, bool kPerspective, class Item>
+template <class S, Rasterizer R, class Sw, class Item>
 struct TileJob {
     static constexpr int N = kFloatCount<typename S::Varyings>;
     const S& shader;
+    [[no_unique_address]] Sw sw;
     const RenderTarget& target;
     Framebuffer& fb;  // the target's first sample: the whole target when it has one
     DepthMode depth_mode;
@@ -78,7 +81,8 @@ struct TileJob {
     unsigned long long* tile_fragments;
 
     // Deferred shading needs the less-than test to decide each pixel alone, and a colour write that only replaces.
-    static constexpr bool kCanDefer = R == Rasterizer::Halfspace && kDepth && color_write_of<S>() == ColorWrite::Replace;
+    // With the switches read at run time, the depth test is checked once per tile.
+    static constexpr bool kCanDefer = R == Rasterizer::Halfspace && Sw::kMayTestDepth && color_write_of<S>() == ColorWrite::Replace;
 
     void run(int t) const {
         tile_fragments[t] = 0;
@@ -92,13 +96,13 @@ struct TileJob {
         if (fill) {
             if constexpr (R == Rasterizer::Halfspace) {
                 if (target.samples() > 1) shaded = run_multisample(t, tile);
-                else if constexpr (kCanDefer) shaded = overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
+                else if constexpr (kCanDefer) shaded = sw.depth && overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
                 else shaded = run_immediate(t, tile);
             } else {
                 // The handout's rasterizer has one sample per pixel: each sample of a multisampled target gets it.
                 for (Framebuffer& plane : target.planes) {
                     unsigned long long n = 0;
-                    for_each_item(t, [&](const Item& item) { n += fill_scanline<S, kDepth, kPerspective>(shader, item, tile, plane); });
+                    for_each_item(t, [&](const Item& item) { n += fill_scanline(shader, sw, item, tile, plane); });
                     if (&plane == &fb) shaded = n;
                 }
             }
@@ -139,7 +143,7 @@ struct TileJob {
                 for (int s = 0; s < samples; ++s) {
                     Item at = item;
                     at.tri = setup_at_sample(item.tri, pattern, s, true);
-                    TileFill<S, kDepth, kPerspective, Item> visit(shader, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
+                    TileFill<S, Sw, Item> visit(shader, sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
                     visit.item = &at;
                     rasterize_blocks(at.tri, tile, visit);
                     visit.flush();
@@ -158,12 +162,12 @@ struct TileJob {
             bool won = false;
             for (int s = 0; s < samples; ++s) {
                 const TriangleSetup<N> at = setup_at_sample(item.tri, pattern, s, false);
-                SampleCoverage<N, kDepth> cover(target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)], at, masks, s);
+                SampleCoverage<N, Sw> cover(sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)], at, masks, s);
                 rasterize_blocks(at, tile, cover);
                 won = won || cover.won_any;
             }
             if (!won) return;
-            TileFill<S, false, kPerspective, Item> shade(shader, shading, tile, unused);
+            TileFill<S, decltype(sw.without_depth()), Item> shade(shader, sw.without_depth(), shading, tile, unused);
             shade.item = &item;
             for (int y = reach.y0; y < reach.y1; ++y)
                 for (int x = block_floor(reach.x0); x < reach.x1; x += kLanes)
@@ -194,7 +198,7 @@ struct TileJob {
 
     unsigned long long run_immediate(int t, const PixelRect& tile) const {
         CoarseDepth coarse;
-        TileFill<S, kDepth, kPerspective, Item> visit(shader, fb, tile, coarse);
+        TileFill<S, Sw, Item> visit(shader, sw, fb, tile, coarse);
         for_each_item(t, [&](const Item& item) {
             visit.item = &item;
             rasterize_blocks(item.tri, tile, visit);
@@ -222,7 +226,7 @@ struct TileJob {
         std::fill(won, won + count, std::uint8_t{0});
         for (const std::uint32_t id : winners.id)
             if (id != TileWinners::kNone) won[id] = 1;
-        TileFill<S, false, kPerspective, Item, true> shade(shader, fb, tile, coarse);
+        TileFill<S, decltype(sw.without_depth()), Item, true> shade(shader, sw.without_depth(), fb, tile, coarse);
         shade.winners = &winners;
         std::uint32_t id = 0;
         for_each_item(t, [&](const Item& item) {
@@ -262,7 +266,7 @@ template <class S, Rasterizer R>
 using ItemOf = Prepared<kFloatCount<typename S::Varyings>, typename FaceOf<S>::type, R, WantsDerivatives<S>>;
 // The halfspace rasterizer with depth and perspective-correct varyings: what every frame but a teaching view draws.
 template <class S>
-using HotTiles = TileJob<S, Rasterizer::Halfspace, true, true, ItemOf<S, Rasterizer::Halfspace>>;
+using HotTiles = TileJob<S, Rasterizer::Halfspace, FixedSwitches<true, true>, ItemOf<S, Rasterizer::Halfspace>>;
 
 // The AVX2 copy of a shader's hot back end, or null where there is none: it is compiled only where it pays for its
 // build time, for a shader with a lane form.
@@ -272,7 +276,7 @@ struct Avx2Pipeline {
     static Runner runner();
 };
 
-template <class S, Rasterizer R, bool kDepth, bool kPerspective>
+template <class S, Rasterizer R, class Sw>
 class DrawJob {
     using V = typename S::Varyings;
     using Face = typename FaceOf<S>::type;
@@ -289,6 +293,7 @@ public:
           state_(state),
           target_(target),
           fb_(target.first()),
+          sw_(switches_of<Sw>(state.depth_test, state.perspective_correct)),
           scratch_(scratch),
           viewport_{0, 0, fb_.width(), fb_.height()},
           grid_(fb_.width(), fb_.height()),
@@ -315,7 +320,8 @@ public:
         const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
         for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
             vertices_[i] = shader_.vertex(i);
-            projected_[i] = project<kPerspective>(vertices_[i], viewport_, state_.depth_mode);
+            projected_[i] = sw_.perspective ? project<true>(vertices_[i], viewport_, state_.depth_mode)
+                                            : project<false>(vertices_[i], viewport_, state_.depth_mode);
         }
     }
 
@@ -331,7 +337,7 @@ public:
         // Bounds reach every sample only where triangles are filled: a wireframe alone is the same at any sample count.
         const bool multisample = R == Rasterizer::Halfspace && target_.samples() > 1 && state_.polygon_mode != PolygonMode::Line;
         const FrontEndState front{state_.cull, state_.depth_mode, lines(), multisample};
-        run_front_end<S, R, kPerspective>(shader_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
+        run_front_end<S, R>(shader_, sw_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
                                           front, out);
         bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     }
@@ -339,7 +345,7 @@ public:
     // Stage 3: the back end of one tile, which walks the chunks in submission order.
     int tile_tasks() const { return empty_ ? 0 : grid_.count(); }
     void tile_task(int t) const {
-        const Tiles job{shader_, target_, fb_, state_.depth_mode, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line,
+        const Tiles job{shader_, sw_, target_, fb_, state_.depth_mode, grid_, outputs_, bins_, chunk_count_, state_.polygon_mode != PolygonMode::Line,
                         lines(), to_rgba8(state_.line_color), tile_fragments_};
         run_tile_(job, t);
     }
@@ -354,7 +360,7 @@ public:
     }
 
 private:
-    using Tiles = TileJob<S, R, kDepth, kPerspective, Item>;
+    using Tiles = TileJob<S, R, Sw, Item>;
     bool lines() const { return state_.polygon_mode != PolygonMode::Fill; }
 
     const S& shader_;
@@ -363,6 +369,7 @@ private:
     DrawState state_;
     RenderTarget target_;
     Framebuffer& fb_;
+    [[no_unique_address]] Sw sw_;
     DrawScratch& scratch_;
     PixelRect viewport_;
     TileGrid grid_;
@@ -373,7 +380,7 @@ private:
     ChunkOutput<Item>* outputs_ = nullptr;
     TileBins* bins_ = nullptr;
     unsigned long long* tile_fragments_ = nullptr;
-    static constexpr bool kHotPath = R == Rasterizer::Halfspace && kDepth && kPerspective;
+    static constexpr bool kHotPath = R == Rasterizer::Halfspace && std::is_same_v<Sw, FixedSwitches<true, true>>;
     static constexpr auto default_run_tile() {
         if constexpr (kHotPath) return &run_tile_baseline<Tiles>;
         else return &run_tile_plain<Tiles>;
@@ -408,10 +415,10 @@ struct Queued final : PreparedDraw {
     DrawStats stats() const override { return job.stats(); }
 };
 
-template <class S, Rasterizer R, bool kDepth, bool kPerspective>
+template <class S, Rasterizer R, class Sw>
 std::unique_ptr<PreparedDraw> queue(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const DrawState& state,
                                     const RenderTarget& target, int threads) {
-    return std::make_unique<Queued<S, DrawJob<S, R, kDepth, kPerspective>>>(shader, vertex_count, triangles, state, target, threads);
+    return std::make_unique<Queued<S, DrawJob<S, R, Sw>>>(shader, vertex_count, triangles, state, target, threads);
 }
 
 // A shader's pipeline in three parts, each compiled in a file of its own: the hot path, the teaching variants, and
@@ -431,24 +438,19 @@ struct TeachingPipeline {
 template <class S>
 std::unique_ptr<PreparedDraw> HotPipeline<S>::prepare(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles,
                                                       const DrawState& state, const RenderTarget& target, int threads) {
-    return queue<S, Rasterizer::Halfspace, true, true>(shader, vertex_count, triangles, state, target, threads);
+    return queue<S, Rasterizer::Halfspace, FixedSwitches<true, true>>(shader, vertex_count, triangles, state, target, threads);
 }
 
 template <class S>
 std::unique_ptr<PreparedDraw> TeachingPipeline<S>::prepare(const S& shader, std::uint32_t vertex_count, std::span<const glm::uvec3> triangles,
                                                            const DrawState& state, const RenderTarget& target, int threads) {
-    const bool depth = state.depth_test, perspective = state.perspective_correct;
-    auto pick = [&]<Rasterizer R>() {
-        if (depth && perspective) return queue<S, R, true, true>(shader, vertex_count, triangles, state, target, threads);
-        if (depth) return queue<S, R, true, false>(shader, vertex_count, triangles, state, target, threads);
-        if (perspective) return queue<S, R, false, true>(shader, vertex_count, triangles, state, target, threads);
-        return queue<S, R, false, false>(shader, vertex_count, triangles, state, target, threads);
-    };
-    if (state.rasterizer == Rasterizer::Scanline) return pick.template operator()<Rasterizer::Scanline>();
-    // The hot path is HotPipeline's: only the three other halfspace variants come here.
-    if (depth) return queue<S, Rasterizer::Halfspace, true, false>(shader, vertex_count, triangles, state, target, threads);
-    if (perspective) return queue<S, Rasterizer::Halfspace, false, true>(shader, vertex_count, triangles, state, target, threads);
-    return queue<S, Rasterizer::Halfspace, false, false>(shader, vertex_count, triangles, state, target, threads);
+    const bool both = state.depth_test && state.perspective_correct;
+    if (state.rasterizer == Rasterizer::Scanline) {
+        if (both) return queue<S, Rasterizer::Scanline, FixedSwitches<true, true>>(shader, vertex_count, triangles, state, target, threads);
+        return queue<S, Rasterizer::Scanline, RuntimeSwitches>(shader, vertex_count, triangles, state, target, threads);
+    }
+    // Both on is HotPipeline's: the three other halfspace settings come here.
+    return queue<S, Rasterizer::Halfspace, RuntimeSwitches>(shader, vertex_count, triangles, state, target, threads);
 }
 
 template <class S>

@@ -128,8 +128,8 @@ struct FrontEndState {
 };
 
 // Runs the front end over triangles [begin, end) into out.
-template <class S, Rasterizer R, bool kPerspective, class Item>
-void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* vertices, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
+template <class S, Rasterizer R, class Sw, class Item>
+void run_front_end(const S& shader, Sw sw, const VertexOut<typename S::Varyings>* vertices, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
                    std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, const FrontEndState& state,
                    ChunkOutput<Item>& out) {
     const Cull cull = state.cull;
@@ -161,7 +161,9 @@ void run_front_end(const S& shader, const VertexOut<typename S::Varyings>* verti
             bool usable = true;
             for (int i = 0; i < count && usable; ++i) {
                 usable = poly[i].pos.w > 0.0f;
-                if (usable) project_vertex<N, kPerspective>(poly[i].pos, poly[i].v, width, height, state.depth, win[i], vary[i]);
+                if (!usable) break;
+                if (sw.perspective) project_vertex<N, true>(poly[i].pos, poly[i].v, width, height, state.depth, win[i], vary[i]);
+                else project_vertex<N, false>(poly[i].pos, poly[i].v, width, height, state.depth, win[i], vary[i]);
             }
             if (!usable) continue;
         } else {

@@ -6,7 +6,7 @@ target_link_libraries(shaders_cpu INTERFACE raster)
 # one file per part of the pipeline, so that ninja spreads the parts over the cores and a change to one shader
 # rebuilds its family alone:
 #   hot       prepare_draw and the hot path (halfspace, depth, perspective) for baseline x86-64;
-#   teaching  the seven other variants: the handout's scanline rasterizer, depth off, affine varyings;
+#   teaching  the handout's scanline rasterizer, and depth off or affine varyings on either (raster/switches.h);
 #   avx2      the hot path's back end again, flattened and compiled for AVX2 (a tree with RENDU_AVX2 off has none).
 # Everything that draws links the library these files go into; a shader that no list names fails to link.
 # rendu_pipelines(<target> <family> [NAMESPACE <ns>] HEADERS <header>... TYPES <type>...): the types are written
