@@ -2,6 +2,7 @@
 add_library(raster
   error.cpp
   draw.cpp
+  triangle_edges.cpp
   bresenham.cpp
   drawer.cpp
   lines_points.cpp
