@@ -86,9 +86,10 @@ S make_shader(const app::Mesh& mesh, const Resolution& r) {
 // Times raster::draw only (the clear before each frame is outside the timing): manual time, so that the two
 // rasterizer threads count in wall-clock time.
 template <class S>
-void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, raster::Rasterizer rasterizer) {
+void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, raster::Rasterizer rasterizer, raster::TextureFilter filter) {
     const app::Mesh& mesh = colored ? sphere_scene().colored : sphere_scene().plain;
-    const S shader = make_shader<S>(mesh, r);
+    S shader = make_shader<S>(mesh, r);
+    if constexpr (requires { shader.binding; }) shader.binding.sampler.filter = filter;
     raster::DrawState draw_state;
     draw_state.threads = threads;
     draw_state.rasterizer = rasterizer;
@@ -117,14 +118,14 @@ void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, r
 }
 
 template <class S>
-void register_draw(const std::string& shader_name, bool colored) {
+void register_draw(const std::string& shader_name, bool colored, raster::TextureFilter filter = raster::TextureFilter::Bilinear) {
     for (const Resolution& r : kResolutions)
         for (const raster::Rasterizer rasterizer : {raster::Rasterizer::Halfspace, raster::Rasterizer::Scanline})
             for (const int threads : {1, 2}) {
                 const std::string name = "draw/" + shader_name + "/" + std::to_string(r.width) + "x" + std::to_string(r.height) + "/" +
                                          (rasterizer == raster::Rasterizer::Halfspace ? "halfspace" : "scanline") +
                                          "/threads:" + std::to_string(threads);
-                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_draw<S>(st, colored, r, threads, rasterizer); })
+                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_draw<S>(st, colored, r, threads, rasterizer, filter); })
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
             }
@@ -246,10 +247,10 @@ int main(int argc, char** argv) {
     register_draw<PhongShader<Albedo::VertexColor, Specular::Phong>>("phong_vertex_color", true);
     register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
     using raster::TextureFilter;
-    register_draw<TexturedUnlitShader<Albedo::Texture, TextureFilter::Nearest>>("textured_unlit_nearest", false);
-    register_draw<TexturedGouraudShader<TextureFilter::Bilinear>>("textured_gouraud_bilinear", false);
-    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Bilinear>>("textured_phong_bilinear", false);
-    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>("textured_phong_trilinear", false);
+    register_draw<TexturedUnlitShader<Albedo::Texture, Sampling::Level0>>("textured_unlit_nearest", false, TextureFilter::Nearest);
+    register_draw<TexturedGouraudShader<Sampling::Level0>>("textured_gouraud_bilinear", false, TextureFilter::Bilinear);
+    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>("textured_phong_bilinear", false, TextureFilter::Bilinear);
+    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>("textured_phong_trilinear", false, TextureFilter::Trilinear);
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
     // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.

@@ -10,7 +10,7 @@ target_link_libraries(shaders_cpu INTERFACE raster)
 #   avx2      the hot path's back end again, flattened and compiled for AVX2 (a tree with RENDU_AVX2 off has none).
 # Everything that draws links the library these files go into; a shader that no list names fails to link.
 # rendu_pipelines(<target> <family> [NAMESPACE <ns>] HEADERS <header>... TYPES <type>...): the types are written
-# as C++ inside `using namespace <ns>;` (shaders by default) and `using raster::TextureFilter;`.
+# as C++ inside `using namespace <ns>;` (shaders by default).
 function(rendu_pipelines target family)
   cmake_parse_arguments(P "" "NAMESPACE" "HEADERS;TYPES" ${ARGN})
   if(NOT P_NAMESPACE)
@@ -30,9 +30,6 @@ function(rendu_pipelines target family)
       string(APPEND text "#include \"${header}\"\n")
     endforeach()
     string(APPEND text "\nusing namespace ${P_NAMESPACE};\n")
-    if(P_TYPES MATCHES "TextureFilter::")
-      string(APPEND text "using raster::TextureFilter;\n")
-    endif()
     string(APPEND text "\n")
     foreach(type IN LISTS P_TYPES)
       string(APPEND text "${macro_${part}}(${type})\n")
@@ -58,10 +55,10 @@ rendu_pipelines(shader_pipelines phong HEADERS shaders_cpu/phong.h
 rendu_pipelines(shader_pipelines debug_views HEADERS shaders_cpu/debug_views.h
                 TYPES NormalsShader DepthShader OverdrawShader)
 
-# The textured shaders, a family per filter.
-foreach(filter Nearest Bilinear Trilinear)
-  string(TOLOWER ${filter} name)
-  set(f TextureFilter::${filter})
+# The textured shaders, a family per Sampling: level 0 (nearest or bilinear) and mipmapped (trilinear).
+foreach(sampling Level0 Mipmapped)
+  string(TOLOWER ${sampling} name)
+  set(f Sampling::${sampling})
   rendu_pipelines(shader_pipelines textured_lit_${name} HEADERS shaders_cpu/textured.h
                   TYPES "TexturedGouraudShader<${f}>" "TexturedFlatShader<${f}>"
                         "TexturedUnlitShader<Albedo::Texture, ${f}>" "TexturedUnlitShader<Albedo::TextureVertexColor, ${f}>")

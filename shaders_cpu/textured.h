@@ -3,7 +3,6 @@
 // the uv derivatives the pipeline hands over. albedo = texel * base colour [* vertex colour]; texel alpha is ignored.
 #pragma once
 
-#include "shaders_cpu/phong.h"
 #include "shaders_cpu/shader_base.h"
 #include "raster/texture.h"
 
@@ -20,19 +19,34 @@ using raster::Vec2;
 template <Albedo A>
 inline constexpr bool kVertexColored = A == Albedo::VertexColor || A == Albedo::TextureVertexColor;
 
+// What a textured shader's type fixes of its sampler. Nearest and bilinear read level 0 at the uv alone: one shader
+// serves both and takes the filter from the sampler, a branch once per 8 fragments, taken the same way all draw long
+// (it measured as fast as a type per filter: docs/build.md). Trilinear picks levels from the uv derivatives, which
+// the pipeline computes only for a shader that asks for them: a type of its own.
+enum class Sampling { Level0, Mipmapped };
+
 // A texture bound to a draw. The uv transform is affine, so applying it per vertex commutes with interpolation and
 // with the derivatives. A null texture samples as white.
 struct TextureBinding {
     const raster::Texture2D* texture = nullptr;
-    raster::Sampler sampler;  // its filter picks the shader's F (app/render/render_textured.cpp)
+    raster::Sampler sampler;  // its filter picks the shader's Sampling (app/render/render_textured.cpp)
     glm::mat2 uv_matrix{1.0f};
     glm::vec2 uv_offset{0.0f};
 
     glm::vec2 transform(glm::vec2 uv) const { return uv_offset + uv_matrix * uv; }
-    // One fragment (L = float) or 8 (L = Float8), the same bits per lane.
-    template <raster::TextureFilter F, class L>
+    // One fragment (L = float) or 8 (L = Float8), the same bits per lane. Level0 samples bilinear unless the sampler
+    // says nearest.
+    template <Sampling P, class L>
     Vec3<L> sample(const Vec2<L>& uv, const Vec2<L>& duv_dx, const Vec2<L>& duv_dy) const {
         if (texture == nullptr) return Vec3<L>(1.0f);
+        if constexpr (P == Sampling::Mipmapped) return with_filter<raster::TextureFilter::Trilinear, L>(uv, duv_dx, duv_dy);
+        else if (sampler.filter == raster::TextureFilter::Nearest) return with_filter<raster::TextureFilter::Nearest, L>(uv, duv_dx, duv_dy);
+        else return with_filter<raster::TextureFilter::Bilinear, L>(uv, duv_dx, duv_dy);
+    }
+
+private:
+    template <raster::TextureFilter F, class L>
+    Vec3<L> with_filter(const Vec2<L>& uv, const Vec2<L>& duv_dx, const Vec2<L>& duv_dy) const {
         if constexpr (std::is_same_v<L, float>) return glm::vec3(texture->sample_as<F>(uv, duv_dx, duv_dy, sampler));
         else return texture->sample_as<F>(uv, duv_dx, duv_dy, sampler);
     }
@@ -44,17 +58,17 @@ struct TexturedShaderBase : MeshShaderBase {
     glm::vec2 uv(std::uint32_t i) const { return binding.transform(mesh.uvs[i]); }
 };
 
-// Each textured shader takes the filter F as a type parameter: only trilinear asks the pipeline for derivatives (a
-// shader that samples nearest or bilinear pays for none), and no fragment branches on the filter. Without
-// derivatives the pipeline calls shade() without its last argument: the shaders below default it to zero. Each is
-// written once over a lane type L, as the untextured shaders are; the texture is sampled 8 lanes at a time too.
-template <raster::TextureFilter F>
-inline constexpr bool kFilterNeedsDerivatives = F == raster::TextureFilter::Trilinear;
+// Each textured shader takes its Sampling P as a type parameter: only a mipmapped one asks the pipeline for
+// derivatives (a shader that samples nearest or bilinear pays for none). Without derivatives the pipeline calls
+// shade() without its last argument: the shaders below default it to zero. Each is written once over a lane type L,
+// as the untextured shaders are; the texture is sampled 8 lanes at a time too.
+template <Sampling P>
+inline constexpr bool kNeedsDerivativesFor = P == Sampling::Mipmapped;
 
 // Unlit: texel * albedo. 2 floats per pixel, 5 with vertex colours.
-template <Albedo A, raster::TextureFilter F>
+template <Albedo A, Sampling P>
 struct TexturedUnlitShader : TexturedShaderBase {
-    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
+    static constexpr bool kNeedsDerivatives = kNeedsDerivativesFor<P>;
     template <class L> struct Plain { Vec2<L> uv; };
     template <class L> struct Colored { Vec2<L> uv; Vec3<L> color; };
     template <class L> using VaryingsOf = std::conditional_t<kVertexColored<A>, Colored<L>, Plain<L>>;
@@ -66,7 +80,7 @@ struct TexturedUnlitShader : TexturedShaderBase {
     }
     template <class L>
     Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
-        const Vec3<L> t = binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv);
+        const Vec3<L> t = binding.sample<P, L>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) return t * in.color;
         else return t * Vec3<L>(base_color);
     }
@@ -78,9 +92,9 @@ struct TexturedUnlitShader : TexturedShaderBase {
 // Gouraud as the handout writes it, c = (Ka + Kd <n, uL>) texel + Ks <s, t>^es white: the lighting is evaluated per
 // vertex and carried as two colours, the factor of the albedo (vertex albedo folded in) and the specular, plus the uv:
 // 8 floats per pixel. Vertex colours cost nothing more here, so one type serves both (vertex_colors picks).
-template <raster::TextureFilter F>
+template <Sampling P>
 struct TexturedGouraudShader : TexturedShaderBase {
-    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
+    static constexpr bool kNeedsDerivatives = kNeedsDerivativesFor<P>;
     template <class L> struct VaryingsOf { Vec3<L> albedo_scale, specular; Vec2<L> uv; };
     using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
@@ -94,7 +108,7 @@ struct TexturedGouraudShader : TexturedShaderBase {
     }
     template <class L>
     Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
-        return in.albedo_scale * binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
+        return in.albedo_scale * binding.sample<P, L>(in.uv, d.ddx.uv, d.ddy.uv) + in.specular;
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
         return shade<float>(in, {f.depth, f.front_facing}, d);
@@ -102,9 +116,9 @@ struct TexturedGouraudShader : TexturedShaderBase {
 };
 
 // Flat: the face's lighting (face normal at the centroid, as FlatShader) times the texel at each fragment.
-template <raster::TextureFilter F>
+template <Sampling P>
 struct TexturedFlatShader : TexturedShaderBase {
-    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
+    static constexpr bool kNeedsDerivatives = kNeedsDerivativesFor<P>;
     template <class L> struct VaryingsOf { Vec2<L> uv; };
     using Varyings = VaryingsOf<float>;
     struct Face { glm::vec3 albedo_scale, specular; };
@@ -124,7 +138,7 @@ struct TexturedFlatShader : TexturedShaderBase {
     template <class L>
     Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>&, const Face& face,
                   const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
-        return Vec3<L>(face.albedo_scale) * binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv) + Vec3<L>(face.specular);
+        return Vec3<L>(face.albedo_scale) * binding.sample<P, L>(in.uv, d.ddx.uv, d.ddy.uv) + Vec3<L>(face.specular);
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const Face& face, const raster::Derivatives<Varyings>& d = {}) const {
         return shade<float>(in, {f.depth, f.front_facing}, face, d);
@@ -132,9 +146,9 @@ struct TexturedFlatShader : TexturedShaderBase {
 };
 
 // Phong / Blinn-Phong per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
-template <Albedo A, Specular M, raster::TextureFilter F>
+template <Albedo A, Specular M, Sampling P>
 struct TexturedPhongShader : TexturedShaderBase {
-    static constexpr bool kNeedsDerivatives = kFilterNeedsDerivatives<F>;
+    static constexpr bool kNeedsDerivatives = kNeedsDerivativesFor<P>;
     template <class L> struct Plain { Vec3<L> normal_view, pos_view; Vec2<L> uv; };
     template <class L> struct Colored { Vec3<L> normal_view, pos_view; Vec2<L> uv; Vec3<L> color; };
     template <class L> using VaryingsOf = std::conditional_t<kVertexColored<A>, Colored<L>, Plain<L>>;
@@ -149,7 +163,7 @@ struct TexturedPhongShader : TexturedShaderBase {
     template <class L>
     Vec3<L> shade(const VaryingsOf<L>& in, const raster::FragmentOf<L>& f, const raster::Derivatives<VaryingsOf<L>>& d = {}) const {
         const Vec3<L> n = facing(safe_normalize(in.normal_view), f.front_facing);
-        Vec3<L> color = binding.sample<F, L>(in.uv, d.ddx.uv, d.ddy.uv);
+        Vec3<L> color = binding.sample<P, L>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color = color * in.color;
         else color = color * Vec3<L>(base_color);
         return lit<M, L>(n, in.pos_view, color, lighting);

@@ -21,37 +21,34 @@ void add(const S& shader, const TexturedDraw& d, const raster::DrawState& state,
     batch.add(shader, static_cast<std::uint32_t>(d.mesh.positions.size()), d.mesh.triangles, state);
 }
 
-template <shaders::Albedo A, raster::TextureFilter F>
+template <shaders::Albedo A, shaders::Sampling P>
 void add_with(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
     using namespace shaders;
     switch (shading) {
-        case Shading::Unlit: return add(make_textured<TexturedUnlitShader<A, F>>(d), d, state, batch);
-        case Shading::Blinn: return add(make_textured<TexturedPhongShader<A, Specular::Blinn, F>>(d), d, state, batch);
-        case Shading::Phong: return add(make_textured<TexturedPhongShader<A, Specular::Phong, F>>(d), d, state, batch);
+        case Shading::Unlit: return add(make_textured<TexturedUnlitShader<A, P>>(d), d, state, batch);
+        case Shading::Blinn: return add(make_textured<TexturedPhongShader<A, Specular::Blinn, P>>(d), d, state, batch);
+        case Shading::Phong: return add(make_textured<TexturedPhongShader<A, Specular::Phong, P>>(d), d, state, batch);
         // Gouraud and flat fold vertex colours into their per-vertex or per-face lighting: one type serves both.
-        case Shading::Gouraud: return add(make_textured<TexturedGouraudShader<F>>(d), d, state, batch);
-        case Shading::Flat: return add(make_textured<TexturedFlatShader<F>>(d), d, state, batch);
+        case Shading::Gouraud: return add(make_textured<TexturedGouraudShader<P>>(d), d, state, batch);
+        case Shading::Flat: return add(make_textured<TexturedFlatShader<P>>(d), d, state, batch);
     }
 }
 
-template <raster::TextureFilter F>
-void add_filtered(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
+template <shaders::Sampling P>
+void add_sampled(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
     const bool colored = d.mesh.colors.size() == d.mesh.positions.size();
     if (colored && shading != Shading::Gouraud && shading != Shading::Flat)
-        return add_with<shaders::Albedo::TextureVertexColor, F>(d, shading, state, batch);
-    return add_with<shaders::Albedo::Texture, F>(d, shading, state, batch);
+        return add_with<shaders::Albedo::TextureVertexColor, P>(d, shading, state, batch);
+    return add_with<shaders::Albedo::Texture, P>(d, shading, state, batch);
 }
 
 }  // namespace
 
-// The sampler's filter becomes a type here, once per draw.
+// Trilinear filtering, which needs the uv derivatives, becomes a type here, once per draw; the shader reads nearest or
+// bilinear from the sampler.
 void add_textured(const TexturedDraw& d, Shading shading, const raster::DrawState& state, raster::DrawBatch& batch) {
-    switch (d.binding.sampler.filter) {
-        case raster::TextureFilter::Nearest: return add_filtered<raster::TextureFilter::Nearest>(d, shading, state, batch);
-        case raster::TextureFilter::Bilinear: return add_filtered<raster::TextureFilter::Bilinear>(d, shading, state, batch);
-        case raster::TextureFilter::Trilinear: break;
-    }
-    return add_filtered<raster::TextureFilter::Trilinear>(d, shading, state, batch);
+    if (d.binding.sampler.filter == raster::TextureFilter::Trilinear) return add_sampled<shaders::Sampling::Mipmapped>(d, shading, state, batch);
+    return add_sampled<shaders::Sampling::Level0>(d, shading, state, batch);
 }
 
 }  // namespace app

@@ -263,14 +263,14 @@ TEST(Lanes, TextureSamplingAsScalar) {
     EXPECT_EQ(lanes_checked, 4 * 9 * 3 * 300 * kLanes);
 }
 
-template <raster::TextureFilter F>
-using PhongVertexColor = shaders::TexturedPhongShader<shaders::Albedo::TextureVertexColor, shaders::Specular::Phong, F>;
-template <raster::TextureFilter F>
-using BlinnTexture = shaders::TexturedPhongShader<shaders::Albedo::Texture, shaders::Specular::Blinn, F>;
-template <raster::TextureFilter F>
-using UnlitVertexColor = shaders::TexturedUnlitShader<shaders::Albedo::TextureVertexColor, F>;
-template <raster::TextureFilter F>
-using UnlitTexture = shaders::TexturedUnlitShader<shaders::Albedo::Texture, F>;
+template <shaders::Sampling P>
+using PhongVertexColor = shaders::TexturedPhongShader<shaders::Albedo::TextureVertexColor, shaders::Specular::Phong, P>;
+template <shaders::Sampling P>
+using BlinnTexture = shaders::TexturedPhongShader<shaders::Albedo::Texture, shaders::Specular::Blinn, P>;
+template <shaders::Sampling P>
+using UnlitVertexColor = shaders::TexturedUnlitShader<shaders::Albedo::TextureVertexColor, P>;
+template <shaders::Sampling P>
+using UnlitTexture = shaders::TexturedUnlitShader<shaders::Albedo::Texture, P>;
 
 TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
     using namespace shaders;
@@ -290,39 +290,41 @@ TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
         if constexpr (requires { shader.lighting; }) shader.lighting = lighting;
     };
     const auto uv = [](std::mt19937& rng) { return glm::vec2(random_coordinate(rng), random_coordinate(rng)); };
-    const auto for_each_filter = [&]<template <TextureFilter> class Shader>(auto&& make_lane, auto&&... face) {
-        const auto one = [&]<TextureFilter F>() {
-            Shader<F> shader;
+    // Each filter, on the shader type that samples with it: level 0 for nearest and bilinear, mipmapped for trilinear.
+    const auto for_each_filter = [&]<template <Sampling> class Shader>(auto&& make_lane, auto&&... face) {
+        const auto one = [&]<Sampling P>(TextureFilter filter) {
+            Shader<P> shader;
             bind(shader);
+            shader.binding.sampler.filter = filter;
             shader.two_sided = true;
-            expect_lanes_match_scalar(shader, make_lane, std::bit_cast<typename raster::FaceOf<Shader<F>>::type>(face)...);
+            expect_lanes_match_scalar(shader, make_lane, std::bit_cast<typename raster::FaceOf<Shader<P>>::type>(face)...);
         };
-        one.template operator()<TextureFilter::Nearest>();
-        one.template operator()<TextureFilter::Bilinear>();
-        one.template operator()<TextureFilter::Trilinear>();
+        one.template operator()<Sampling::Level0>(TextureFilter::Nearest);
+        one.template operator()<Sampling::Level0>(TextureFilter::Bilinear);
+        one.template operator()<Sampling::Mipmapped>(TextureFilter::Trilinear);
     };
-    static_assert(raster::LaneShader<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>);
-    static_assert(raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Trilinear>>);
-    static_assert(!raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Bilinear>>);
+    static_assert(raster::LaneShader<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>);
+    static_assert(raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>);
+    static_assert(!raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>);
 
     for_each_filter.operator()<TexturedGouraudShader>([&](std::mt19937& rng) {
-        return typename TexturedGouraudShader<TextureFilter::Nearest>::Varyings{random_vec3(rng, 0.0f, 1.2f), random_vec3(rng, 0.0f, 0.5f), uv(rng)};
+        return typename TexturedGouraudShader<Sampling::Level0>::Varyings{random_vec3(rng, 0.0f, 1.2f), random_vec3(rng, 0.0f, 0.5f), uv(rng)};
     });
-    for_each_filter.operator()<TexturedFlatShader>([&](std::mt19937& rng) { return TexturedFlatShader<TextureFilter::Nearest>::Varyings{uv(rng)}; },
-                                                   TexturedFlatShader<TextureFilter::Nearest>::Face{{0.7f, 0.6f, 0.5f}, {0.1f, 0.1f, 0.1f}});
+    for_each_filter.operator()<TexturedFlatShader>([&](std::mt19937& rng) { return TexturedFlatShader<Sampling::Level0>::Varyings{uv(rng)}; },
+                                                   TexturedFlatShader<Sampling::Level0>::Face{{0.7f, 0.6f, 0.5f}, {0.1f, 0.1f, 0.1f}});
     auto phong_lane = [&](std::mt19937& rng) {
-        return typename TexturedPhongShader<Albedo::TextureVertexColor, Specular::Phong, TextureFilter::Nearest>::Varyings{
+        return typename TexturedPhongShader<Albedo::TextureVertexColor, Specular::Phong, Sampling::Level0>::Varyings{
             random_vec3(rng, -1.0f, 1.0f), random_vec3(rng, -2.0f, 2.0f) - glm::vec3(0.0f, 0.0f, 3.0f), uv(rng), random_vec3(rng, 0.0f, 1.0f)};
     };
     for_each_filter.operator()<PhongVertexColor>(phong_lane);
     for_each_filter.operator()<BlinnTexture>([&](std::mt19937& rng) {
         const auto p = phong_lane(rng);
-        return typename BlinnTexture<TextureFilter::Nearest>::Varyings{p.normal_view, p.pos_view, p.uv};
+        return typename BlinnTexture<Sampling::Level0>::Varyings{p.normal_view, p.pos_view, p.uv};
     });
     for_each_filter.operator()<UnlitVertexColor>([&](std::mt19937& rng) {
-        return typename UnlitVertexColor<TextureFilter::Nearest>::Varyings{uv(rng), random_vec3(rng, 0.0f, 1.0f)};
+        return typename UnlitVertexColor<Sampling::Level0>::Varyings{uv(rng), random_vec3(rng, 0.0f, 1.0f)};
     });
-    for_each_filter.operator()<UnlitTexture>([&](std::mt19937& rng) { return typename UnlitTexture<TextureFilter::Nearest>::Varyings{uv(rng)}; });
+    for_each_filter.operator()<UnlitTexture>([&](std::mt19937& rng) { return typename UnlitTexture<Sampling::Level0>::Varyings{uv(rng)}; });
 }
 
 }  // namespace

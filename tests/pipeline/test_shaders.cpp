@@ -140,22 +140,23 @@ TEST(Shaders, EachShadingsStagesGiveTheFormula) {
     texels(0, 0) = raster::Rgba8{51, 102, 153, 255};
     const raster::Texture2D texture(texels);
     const std::vector<glm::vec2> uvs = {{0, 0}, {1, 0}, {0, 1}};
-    shaders::TexturedUnlitShader<shaders::Albedo::Texture, raster::TextureFilter::Nearest> textured;
+    shaders::TexturedUnlitShader<shaders::Albedo::Texture, shaders::Sampling::Level0> textured;
     setup(textured);
     textured.mesh.uvs = uvs;
     textured.binding.texture = &texture;
+    textured.binding.sampler.filter = raster::TextureFilter::Nearest;
     const auto tv = textured.vertex(1).varyings;
-    const raster::Derivatives<shaders::TexturedUnlitShader<shaders::Albedo::Texture, raster::TextureFilter::Nearest>::Varyings> d{};
+    const raster::Derivatives<shaders::TexturedUnlitShader<shaders::Albedo::Texture, shaders::Sampling::Level0>::Varyings> d{};
     const glm::vec3 texel(0.2f, 0.4f, 0.6f);
     EXPECT_NEAR(glm::length(textured.fragment(tv, front, d) - texel * textured.base_color), 0.0f, 1e-6f);
-    shaders::TexturedGouraudShader<raster::TextureFilter::Bilinear> gouraud;
+    shaders::TexturedGouraudShader<shaders::Sampling::Level0> gouraud;
     setup(gouraud);
     gouraud.mesh.uvs = uvs;
     gouraud.binding.texture = &texture;
     const auto gv = gouraud.vertex(2).varyings;
     const shaders::SplitLighting split = shaders::phong_split(normal[2], pos[2], u);
     const glm::vec3 gouraud_want = split.albedo_scale * gouraud.base_color * texel + split.specular;
-    EXPECT_NEAR(glm::length(gouraud.fragment(gv, front, raster::Derivatives<shaders::TexturedGouraudShader<raster::TextureFilter::Bilinear>::Varyings>{}) - gouraud_want), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(gouraud.fragment(gv, front, raster::Derivatives<shaders::TexturedGouraudShader<shaders::Sampling::Level0>::Varyings>{}) - gouraud_want), 0.0f, 1e-6f);
 }
 
 TEST(Shaders, NormalsUseTheInverseTransposeOfModelview) {
@@ -177,12 +178,12 @@ TEST(Shaders, VaryingCountsArePaidOnlyForWhatIsUsed) {
     EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings>), 6);
     EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Blinn>::Varyings>), 9);
     // Textures: 2 floats of uv, and derivatives only for the filter that uses them.
-    using shaders::Albedo, shaders::Specular, raster::TextureFilter;
-    EXPECT_EQ((raster::kFloatCount<shaders::TexturedUnlitShader<Albedo::Texture, TextureFilter::Bilinear>::Varyings>), 2);
-    EXPECT_EQ((raster::kFloatCount<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Nearest>::Varyings>), 8);
-    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, TextureFilter::Bilinear>>));
-    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedGouraudShader<TextureFilter::Nearest>>));
-    EXPECT_TRUE((raster::WantsDerivatives<shaders::TexturedGouraudShader<TextureFilter::Trilinear>>));
+    using shaders::Albedo, shaders::Specular, shaders::Sampling;
+    EXPECT_EQ((raster::kFloatCount<shaders::TexturedUnlitShader<Albedo::Texture, Sampling::Level0>::Varyings>), 2);
+    EXPECT_EQ((raster::kFloatCount<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>::Varyings>), 8);
+    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>));
+    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedGouraudShader<Sampling::Level0>>));
+    EXPECT_TRUE((raster::WantsDerivatives<shaders::TexturedGouraudShader<Sampling::Mipmapped>>));
 }
 
 TEST(Culling, CounterClockwiseInOpenGLIsTheFrontFace) {
