@@ -17,6 +17,17 @@ option(RENDU_SANITIZE_THREAD "Build with ThreadSanitizer; the pipeline's threads
 option(RENDU_WERROR "Treat warnings as errors" OFF)
 option(RENDU_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; build the target 'fuzzers')" OFF)
 
+# A compiler cache for developers' rebuilds, where one is installed; docs/build.md's figures are without it
+# (-DRENDU_CCACHE=OFF), and nothing installs it.
+option(RENDU_CCACHE "Compile through ccache when it is installed" ON)
+if(RENDU_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(RENDU_CCACHE_PROGRAM ccache)
+  if(RENDU_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${RENDU_CCACHE_PROGRAM}")
+    message(STATUS "Compiling through ${RENDU_CCACHE_PROGRAM} (-DRENDU_CCACHE=OFF to time the build)")
+  endif()
+endif()
+
 add_library(rendu_warnings INTERFACE)
 # -Wno-psabi: the 8-lane vector types of raster/lanes.h pass through inline functions only, never across an ABI.
 target_compile_options(rendu_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Wno-psabi
