@@ -83,13 +83,20 @@ S make_shader(const app::Mesh& mesh, const Resolution& r) {
     return s;  // lighting: the defaults, a white headlight
 }
 
+// What a draw-wide value picks in a shader that has it: the texture filter, the specular model.
+struct DrawModes {
+    raster::TextureFilter filter = raster::TextureFilter::Bilinear;
+    shaders::Specular specular = shaders::Specular::Phong;
+};
+
 // Times raster::draw only (the clear before each frame is outside the timing): manual time, so that the two
 // rasterizer threads count in wall-clock time.
 template <class S>
-void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, raster::Rasterizer rasterizer, raster::TextureFilter filter) {
+void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, raster::Rasterizer rasterizer, const DrawModes& modes) {
     const app::Mesh& mesh = colored ? sphere_scene().colored : sphere_scene().plain;
     S shader = make_shader<S>(mesh, r);
-    if constexpr (requires { shader.binding; }) shader.binding.sampler.filter = filter;
+    if constexpr (requires { shader.binding; }) shader.binding.sampler.filter = modes.filter;
+    if constexpr (requires { shader.specular; }) shader.specular = modes.specular;
     raster::DrawState draw_state;
     draw_state.threads = threads;
     draw_state.rasterizer = rasterizer;
@@ -118,14 +125,14 @@ void bm_draw(benchmark::State& state, bool colored, Resolution r, int threads, r
 }
 
 template <class S>
-void register_draw(const std::string& shader_name, bool colored, raster::TextureFilter filter = raster::TextureFilter::Bilinear) {
+void register_draw(const std::string& shader_name, bool colored, DrawModes modes = {}) {
     for (const Resolution& r : kResolutions)
         for (const raster::Rasterizer rasterizer : {raster::Rasterizer::Halfspace, raster::Rasterizer::Scanline})
             for (const int threads : {1, 2}) {
                 const std::string name = "draw/" + shader_name + "/" + std::to_string(r.width) + "x" + std::to_string(r.height) + "/" +
                                          (rasterizer == raster::Rasterizer::Halfspace ? "halfspace" : "scanline") +
                                          "/threads:" + std::to_string(threads);
-                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_draw<S>(st, colored, r, threads, rasterizer, filter); })
+                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_draw<S>(st, colored, r, threads, rasterizer, modes); })
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
             }
@@ -162,7 +169,7 @@ void bm_render_frame(benchmark::State& state, int width, int height, int threads
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
-using FramePhong = shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Phong>;
+using FramePhong = shaders::PhongShader<shaders::Albedo::VertexColor>;
 
 // The built-in scene's meshes as Phong draws, without the rest of render_frame.
 std::vector<FramePhong> default_scene_draws(const app::Scene& scene, int width, int height) {
@@ -243,14 +250,14 @@ int main(int argc, char** argv) {
     register_draw<UnlitShader<Albedo::VertexColor>>("unlit_vertex_color", true);
     register_draw<FlatShader<Albedo::Uniform>>("flat", false);
     register_draw<GouraudShader<Albedo::Uniform>>("gouraud", false);
-    register_draw<PhongShader<Albedo::Uniform, Specular::Phong>>("phong", false);
-    register_draw<PhongShader<Albedo::VertexColor, Specular::Phong>>("phong_vertex_color", true);
-    register_draw<PhongShader<Albedo::Uniform, Specular::Blinn>>("blinn", false);
+    register_draw<PhongShader<Albedo::Uniform>>("phong", false);
+    register_draw<PhongShader<Albedo::VertexColor>>("phong_vertex_color", true);
+    register_draw<PhongShader<Albedo::Uniform>>("blinn", false, {.specular = Specular::Blinn});
     using raster::TextureFilter;
-    register_draw<TexturedUnlitShader<Albedo::Texture, Sampling::Level0>>("textured_unlit_nearest", false, TextureFilter::Nearest);
-    register_draw<TexturedGouraudShader<Sampling::Level0>>("textured_gouraud_bilinear", false, TextureFilter::Bilinear);
-    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>("textured_phong_bilinear", false, TextureFilter::Bilinear);
-    register_draw<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>("textured_phong_trilinear", false, TextureFilter::Trilinear);
+    register_draw<TexturedUnlitShader<Albedo::Texture, Sampling::Level0>>("textured_unlit_nearest", false, {.filter = TextureFilter::Nearest});
+    register_draw<TexturedGouraudShader<Sampling::Level0>>("textured_gouraud_bilinear", false, {.filter = TextureFilter::Bilinear});
+    register_draw<TexturedPhongShader<Albedo::Texture, Sampling::Level0>>("textured_phong_bilinear", false, {.filter = TextureFilter::Bilinear});
+    register_draw<TexturedPhongShader<Albedo::Texture, Sampling::Mipmapped>>("textured_phong_trilinear", false, {.filter = TextureFilter::Trilinear});
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
     // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.

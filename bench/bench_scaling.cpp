@@ -19,7 +19,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Phong = shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>;
+using Phong = shaders::PhongShader<shaders::Albedo::Uniform>;
 
 double seconds_between(Clock::time_point t0, Clock::time_point t1) { return std::chrono::duration<double>(t1 - t0).count(); }
 

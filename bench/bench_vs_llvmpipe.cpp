@@ -283,7 +283,7 @@ void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r
 }
 
 template <shaders::Albedo A>
-using PhongOnly = shaders::PhongShader<A, shaders::Specular::Phong>;
+using PhongOnly = shaders::PhongShader<A>;
 
 void register_case(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name) {
     if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, threads, name);

@@ -42,6 +42,9 @@ endfunction()
 
 add_library(shader_pipelines STATIC)
 target_link_libraries(shader_pipelines PUBLIC shaders_cpu PRIVATE rendu_warnings)
+# Every file of it parses the same headers: once, in a precompiled header.
+target_precompile_headers(shader_pipelines PRIVATE "${PROJECT_SOURCE_DIR}/raster/draw_job.h" "${PROJECT_SOURCE_DIR}/shaders_cpu/textured.h"
+                          "${PROJECT_SOURCE_DIR}/shaders_cpu/phong.h")
 
 rendu_pipelines(shader_pipelines unlit HEADERS shaders_cpu/unlit.h
                 TYPES "UnlitShader<Albedo::Uniform>" "UnlitShader<Albedo::VertexColor>")
@@ -50,8 +53,7 @@ rendu_pipelines(shader_pipelines flat HEADERS shaders_cpu/flat.h
 rendu_pipelines(shader_pipelines gouraud HEADERS shaders_cpu/gouraud.h
                 TYPES "GouraudShader<Albedo::Uniform>" "GouraudShader<Albedo::VertexColor>")
 rendu_pipelines(shader_pipelines phong HEADERS shaders_cpu/phong.h
-                TYPES "PhongShader<Albedo::Uniform, Specular::Phong>" "PhongShader<Albedo::VertexColor, Specular::Phong>"
-                      "PhongShader<Albedo::Uniform, Specular::Blinn>" "PhongShader<Albedo::VertexColor, Specular::Blinn>")
+                TYPES "PhongShader<Albedo::Uniform>" "PhongShader<Albedo::VertexColor>")
 rendu_pipelines(shader_pipelines debug_views HEADERS shaders_cpu/debug_views.h
                 TYPES NormalsShader DepthShader OverdrawShader)
 
@@ -63,8 +65,5 @@ foreach(sampling Level0 Mipmapped)
                   TYPES "TexturedGouraudShader<${f}>" "TexturedFlatShader<${f}>"
                         "TexturedUnlitShader<Albedo::Texture, ${f}>" "TexturedUnlitShader<Albedo::TextureVertexColor, ${f}>")
   rendu_pipelines(shader_pipelines textured_phong_${name} HEADERS shaders_cpu/textured.h
-                  TYPES "TexturedPhongShader<Albedo::Texture, Specular::Phong, ${f}>"
-                        "TexturedPhongShader<Albedo::TextureVertexColor, Specular::Phong, ${f}>"
-                        "TexturedPhongShader<Albedo::Texture, Specular::Blinn, ${f}>"
-                        "TexturedPhongShader<Albedo::TextureVertexColor, Specular::Blinn, ${f}>")
+                  TYPES "TexturedPhongShader<Albedo::Texture, ${f}>" "TexturedPhongShader<Albedo::TextureVertexColor, ${f}>")
 endforeach()

@@ -77,13 +77,15 @@ struct WeightedTerms {
     F ambient, diffuse, specular;
 };
 
-// n must be unit length (or zero); pos_view is the shaded point in view space.
-template <Specular M, class F = float>
-WeightedTerms<F> lighting_terms(const Vec3<F>& n, const Vec3<F>& pos_view, const LightingUniforms& u) {
+// n must be unit length (or zero); pos_view is the shaded point in view space. The model is uniform over a draw: the
+// branch is taken once per 8 fragments, the same way all draw long, where a shader type per model built every Phong
+// pipeline twice (docs/build.md).
+template <class F = float>
+WeightedTerms<F> lighting_terms(const Vec3<F>& n, const Vec3<F>& pos_view, const LightingUniforms& u, Specular model) {
     const Vec3<F> to_light = raster::normalize(Vec3<F>(u.light.position_view) - pos_view);
     const Vec3<F> to_eye = raster::normalize(-pos_view);
     F specular_base;
-    if constexpr (M == Specular::Blinn) {
+    if (model == Specular::Blinn) {
         specular_base = clamped_dot<F>(n, raster::normalize(to_light + to_eye));
     } else {
         const Vec3<F> mirrored = 2.0f * raster::dot(n, to_light) * n - to_light;
@@ -94,18 +96,18 @@ WeightedTerms<F> lighting_terms(const Vec3<F>& n, const Vec3<F>& pos_view, const
 }
 
 // c = Ka c + Kd <n, uL> light c + Ks <s, t>^es light.
-template <Specular M = Specular::Phong, class F = float>
-Vec3<F> lit(const Vec3<F>& n, const Vec3<F>& pos_view, const Vec3<F>& albedo, const LightingUniforms& u) {
-    const WeightedTerms<F> t = lighting_terms<M, F>(n, pos_view, u);
+template <class F = float>
+Vec3<F> lit(const Vec3<F>& n, const Vec3<F>& pos_view, const Vec3<F>& albedo, const LightingUniforms& u, Specular model = Specular::Phong) {
+    const WeightedTerms<F> t = lighting_terms<F>(n, pos_view, u, model);
     const Vec3<F> light(u.light.color);
     return t.ambient * albedo + t.diffuse * light * albedo + t.specular * light;
 }
 
 inline glm::vec3 phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
-    return lit<Specular::Phong>(n, pos_view, albedo, u);
+    return lit(n, pos_view, albedo, u, Specular::Phong);
 }
 inline glm::vec3 blinn_phong(const glm::vec3& n, const glm::vec3& pos_view, const glm::vec3& albedo, const LightingUniforms& u) {
-    return lit<Specular::Blinn>(n, pos_view, albedo, u);
+    return lit(n, pos_view, albedo, u, Specular::Blinn);
 }
 
 // The same model split for a texture that is fetched later (textured Gouraud and flat shading): the colour is
@@ -116,7 +118,7 @@ struct SplitLighting {
 };
 
 inline SplitLighting phong_split(const glm::vec3& n, const glm::vec3& pos_view, const LightingUniforms& u) {
-    const WeightedTerms t = lighting_terms<Specular::Phong>(n, pos_view, u);
+    const WeightedTerms t = lighting_terms(n, pos_view, u, Specular::Phong);
     return {t.ambient + t.diffuse * u.light.color, t.specular * u.light.color};
 }
 

@@ -145,8 +145,8 @@ struct TexturedFlatShader : TexturedShaderBase {
     }
 };
 
-// Phong / Blinn-Phong per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
-template <Albedo A, Specular M, Sampling P>
+// Phong / Blinn-Phong (as `specular` says) per fragment with the texel as albedo: 8 floats per pixel, 11 with vertex colours.
+template <Albedo A, Sampling P>
 struct TexturedPhongShader : TexturedShaderBase {
     static constexpr bool kNeedsDerivatives = kNeedsDerivativesFor<P>;
     template <class L> struct Plain { Vec3<L> normal_view, pos_view; Vec2<L> uv; };
@@ -154,6 +154,7 @@ struct TexturedPhongShader : TexturedShaderBase {
     template <class L> using VaryingsOf = std::conditional_t<kVertexColored<A>, Colored<L>, Plain<L>>;
     using Varyings = VaryingsOf<float>;
     LightingUniforms lighting;
+    Specular specular = Specular::Phong;
 
     raster::VertexOut<Varyings> vertex(std::uint32_t i) const {
         const glm::vec3 p = pos_view(i);
@@ -166,7 +167,7 @@ struct TexturedPhongShader : TexturedShaderBase {
         Vec3<L> color = binding.sample<P, L>(in.uv, d.ddx.uv, d.ddy.uv);
         if constexpr (kVertexColored<A>) color = color * in.color;
         else color = color * Vec3<L>(base_color);
-        return lit<M, L>(n, in.pos_view, color, lighting);
+        return lit<L>(n, in.pos_view, color, lighting, specular);
     }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f, const raster::Derivatives<Varyings>& d = {}) const {
         return shade<float>(in, {f.depth, f.front_facing}, d);

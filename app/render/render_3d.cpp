@@ -58,10 +58,14 @@ void add_shaded(const MeshContext& m, const RenderSettings& settings, const rast
         case Shading::Unlit: return add_mesh(make_shader<UnlitShader<A>>(m), m.mesh, state, batch);
         case Shading::Flat: return add_mesh(make_shader<FlatShader<A>>(m), m.mesh, state, batch);
         case Shading::Gouraud: return add_mesh(make_shader<GouraudShader<A>>(m), m.mesh, state, batch);
-        case Shading::Blinn: return add_mesh(make_shader<PhongShader<A, Specular::Blinn>>(m), m.mesh, state, batch);
+        case Shading::Blinn: {
+            auto blinn = make_shader<PhongShader<A>>(m);
+            blinn.specular = Specular::Blinn;
+            return add_mesh(blinn, m.mesh, state, batch);
+        }
         case Shading::Phong: break;
     }
-    return add_mesh(make_shader<PhongShader<A, Specular::Phong>>(m), m.mesh, state, batch);
+    return add_mesh(make_shader<PhongShader<A>>(m), m.mesh, state, batch);
 }
 
 // `keep` holds the cached texture for the draw, so that the cache may drop it meanwhile.

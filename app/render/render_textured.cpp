@@ -26,8 +26,12 @@ void add_with(const TexturedDraw& d, Shading shading, const raster::DrawState& s
     using namespace shaders;
     switch (shading) {
         case Shading::Unlit: return add(make_textured<TexturedUnlitShader<A, P>>(d), d, state, batch);
-        case Shading::Blinn: return add(make_textured<TexturedPhongShader<A, Specular::Blinn, P>>(d), d, state, batch);
-        case Shading::Phong: return add(make_textured<TexturedPhongShader<A, Specular::Phong, P>>(d), d, state, batch);
+        case Shading::Blinn: {
+            auto blinn = make_textured<TexturedPhongShader<A, P>>(d);
+            blinn.specular = Specular::Blinn;
+            return add(blinn, d, state, batch);
+        }
+        case Shading::Phong: return add(make_textured<TexturedPhongShader<A, P>>(d), d, state, batch);
         // Gouraud and flat fold vertex colours into their per-vertex or per-face lighting: one type serves both.
         case Shading::Gouraud: return add(make_textured<TexturedGouraudShader<P>>(d), d, state, batch);
         case Shading::Flat: return add(make_textured<TexturedFlatShader<P>>(d), d, state, batch);

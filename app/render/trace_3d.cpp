@@ -48,12 +48,12 @@ LightingStage light_at(const glm::vec3& n, const glm::vec3& pos_view, const glm:
         l.mirrored = 2.0f * glm::dot(n, l.to_light) * n - l.to_light;
         l.s_dot_t = std::clamp(glm::dot(l.mirrored, l.to_eye), 0.0f, 1.0f);
     }
-    const shaders::WeightedTerms<float> t = blinn ? shaders::lighting_terms<shaders::Specular::Blinn>(n, pos_view, u)
-                                                  : shaders::lighting_terms<shaders::Specular::Phong>(n, pos_view, u);
+    const shaders::Specular model = blinn ? shaders::Specular::Blinn : shaders::Specular::Phong;
+    const shaders::WeightedTerms<float> t = shaders::lighting_terms(n, pos_view, u, model);
     l.ambient = t.ambient;
     l.diffuse = t.diffuse;
     l.specular = t.specular;
-    l.color = blinn ? shaders::lit<shaders::Specular::Blinn>(n, pos_view, albedo, u) : shaders::lit<shaders::Specular::Phong>(n, pos_view, albedo, u);
+    l.color = shaders::lit(n, pos_view, albedo, u, model);
     return l;
 }
 

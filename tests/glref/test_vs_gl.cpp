@@ -343,8 +343,12 @@ void draw_rendu_with_albedo(const Case& c, const std::vector<glm::uvec3>& triang
         case Shading::Unlit: return draw_rendu(shaders::UnlitShader<A>{}, c, triangles, fb);
         case Shading::Flat: return draw_rendu(shaders::FlatShader<A>{}, c, triangles, fb);
         case Shading::Gouraud: return draw_rendu(shaders::GouraudShader<A>{}, c, triangles, fb);
-        case Shading::Phong: return draw_rendu(shaders::PhongShader<A, Specular::Phong>{}, c, triangles, fb);
-        case Shading::Blinn: return draw_rendu(shaders::PhongShader<A, Specular::Blinn>{}, c, triangles, fb);
+        case Shading::Phong: return draw_rendu(shaders::PhongShader<A>{}, c, triangles, fb);
+        case Shading::Blinn: {
+            shaders::PhongShader<A> blinn;
+            blinn.specular = Specular::Blinn;
+            return draw_rendu(blinn, c, triangles, fb);
+        }
         case Shading::Normals: return draw_rendu(shaders::NormalsShader{}, c, triangles, fb);
         case Shading::Depth: {
             shaders::DepthShader depth;  // the handout's mapping: gray = (NDC z + 1) / 2, i.e. window depth

@@ -14,7 +14,7 @@
 
 namespace {
 
-using Phong = shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>;
+using Phong = shaders::PhongShader<shaders::Albedo::Uniform>;
 
 struct Frame {
     raster::Framebuffer fb;

@@ -142,7 +142,7 @@ glm::vec3 random_vec3(std::mt19937& rng, float lo, float hi) {
 
 TEST(Lanes, EveryLaneShaderGivesTheScalarBits) {
     using namespace shaders;
-    static_assert(raster::LaneShader<PhongShader<Albedo::Uniform, Specular::Phong>>);
+    static_assert(raster::LaneShader<PhongShader<Albedo::Uniform>>);
     static_assert(raster::LaneShader<UnlitShader<Albedo::Uniform>>);
     static_assert(raster::LaneShader<FlatShader<Albedo::Uniform>>);
     static_assert(!raster::LaneShader<OverdrawShader>);  // it counts, per fragment
@@ -151,28 +151,29 @@ TEST(Lanes, EveryLaneShaderGivesTheScalarBits) {
     lighting.light.position_view = {1.0f, 2.0f, 0.5f};
     lighting.material.shininess = 16.0f;  // a wide highlight: many lanes take the scalar power
     auto phong_lane = [](std::mt19937& rng) {
-        PhongShader<Albedo::VertexColor, Specular::Phong>::Varyings v;
+        PhongShader<Albedo::VertexColor>::Varyings v;
         v.normal_view = random_vec3(rng, -1.0f, 1.0f);
         v.pos_view = random_vec3(rng, -2.0f, 2.0f) - glm::vec3(0.0f, 0.0f, 3.0f);
         v.color = random_vec3(rng, 0.0f, 1.0f);
         return v;
     };
-    PhongShader<Albedo::VertexColor, Specular::Phong> phong;
+    PhongShader<Albedo::VertexColor> phong;
     phong.lighting = lighting;
     phong.two_sided = true;
     expect_lanes_match_scalar(phong, phong_lane);
-    PhongShader<Albedo::VertexColor, Specular::Blinn> blinn;
+    PhongShader<Albedo::VertexColor> blinn;
+    blinn.specular = Specular::Blinn;
     blinn.lighting = lighting;
     expect_lanes_match_scalar(blinn, [&](std::mt19937& rng) {
         const auto p = phong_lane(rng);
-        return PhongShader<Albedo::VertexColor, Specular::Blinn>::Varyings{p.normal_view, p.pos_view, p.color};
+        return PhongShader<Albedo::VertexColor>::Varyings{p.normal_view, p.pos_view, p.color};
     });
-    PhongShader<Albedo::Uniform, Specular::Phong> plain;
+    PhongShader<Albedo::Uniform> plain;
     plain.base_color = {0.3f, 0.6f, 0.9f};
     plain.lighting = lighting;
     expect_lanes_match_scalar(plain, [&](std::mt19937& rng) {
         const auto p = phong_lane(rng);
-        return PhongShader<Albedo::Uniform, Specular::Phong>::Varyings{p.normal_view, p.pos_view};
+        return PhongShader<Albedo::Uniform>::Varyings{p.normal_view, p.pos_view};
     });
     expect_lanes_match_scalar(GouraudShader<Albedo::Uniform>{},
                               [](std::mt19937& rng) { return GouraudShader<Albedo::Uniform>::Varyings{random_vec3(rng, -0.2f, 1.5f)}; });
@@ -264,9 +265,9 @@ TEST(Lanes, TextureSamplingAsScalar) {
 }
 
 template <shaders::Sampling P>
-using PhongVertexColor = shaders::TexturedPhongShader<shaders::Albedo::TextureVertexColor, shaders::Specular::Phong, P>;
+using PhongVertexColor = shaders::TexturedPhongShader<shaders::Albedo::TextureVertexColor, P>;
 template <shaders::Sampling P>
-using BlinnTexture = shaders::TexturedPhongShader<shaders::Albedo::Texture, shaders::Specular::Blinn, P>;
+using PhongTexture = shaders::TexturedPhongShader<shaders::Albedo::Texture, P>;
 template <shaders::Sampling P>
 using UnlitVertexColor = shaders::TexturedUnlitShader<shaders::Albedo::TextureVertexColor, P>;
 template <shaders::Sampling P>
@@ -290,12 +291,15 @@ TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
         if constexpr (requires { shader.lighting; }) shader.lighting = lighting;
     };
     const auto uv = [](std::mt19937& rng) { return glm::vec2(random_coordinate(rng), random_coordinate(rng)); };
-    // Each filter, on the shader type that samples with it: level 0 for nearest and bilinear, mipmapped for trilinear.
+    // Each filter, on the shader type that samples with it (level 0 for nearest and bilinear, mipmapped for
+    // trilinear), with the specular model below where the shader has one.
+    Specular specular = Specular::Phong;
     const auto for_each_filter = [&]<template <Sampling> class Shader>(auto&& make_lane, auto&&... face) {
         const auto one = [&]<Sampling P>(TextureFilter filter) {
             Shader<P> shader;
             bind(shader);
             shader.binding.sampler.filter = filter;
+            if constexpr (requires { shader.specular; }) shader.specular = specular;
             shader.two_sided = true;
             expect_lanes_match_scalar(shader, make_lane, std::bit_cast<typename raster::FaceOf<Shader<P>>::type>(face)...);
         };
@@ -303,9 +307,9 @@ TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
         one.template operator()<Sampling::Level0>(TextureFilter::Bilinear);
         one.template operator()<Sampling::Mipmapped>(TextureFilter::Trilinear);
     };
-    static_assert(raster::LaneShader<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>);
-    static_assert(raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Mipmapped>>);
-    static_assert(!raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>);
+    static_assert(raster::LaneShader<TexturedPhongShader<Albedo::Texture, Sampling::Mipmapped>>);
+    static_assert(raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Sampling::Mipmapped>>);
+    static_assert(!raster::WantsDerivatives<TexturedPhongShader<Albedo::Texture, Sampling::Level0>>);
 
     for_each_filter.operator()<TexturedGouraudShader>([&](std::mt19937& rng) {
         return typename TexturedGouraudShader<Sampling::Level0>::Varyings{random_vec3(rng, 0.0f, 1.2f), random_vec3(rng, 0.0f, 0.5f), uv(rng)};
@@ -313,14 +317,16 @@ TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
     for_each_filter.operator()<TexturedFlatShader>([&](std::mt19937& rng) { return TexturedFlatShader<Sampling::Level0>::Varyings{uv(rng)}; },
                                                    TexturedFlatShader<Sampling::Level0>::Face{{0.7f, 0.6f, 0.5f}, {0.1f, 0.1f, 0.1f}});
     auto phong_lane = [&](std::mt19937& rng) {
-        return typename TexturedPhongShader<Albedo::TextureVertexColor, Specular::Phong, Sampling::Level0>::Varyings{
+        return typename TexturedPhongShader<Albedo::TextureVertexColor, Sampling::Level0>::Varyings{
             random_vec3(rng, -1.0f, 1.0f), random_vec3(rng, -2.0f, 2.0f) - glm::vec3(0.0f, 0.0f, 3.0f), uv(rng), random_vec3(rng, 0.0f, 1.0f)};
     };
     for_each_filter.operator()<PhongVertexColor>(phong_lane);
-    for_each_filter.operator()<BlinnTexture>([&](std::mt19937& rng) {
+    specular = Specular::Blinn;
+    for_each_filter.operator()<PhongTexture>([&](std::mt19937& rng) {
         const auto p = phong_lane(rng);
-        return typename BlinnTexture<Sampling::Level0>::Varyings{p.normal_view, p.pos_view, p.uv};
+        return typename PhongTexture<Sampling::Level0>::Varyings{p.normal_view, p.pos_view, p.uv};
     });
+    specular = Specular::Phong;
     for_each_filter.operator()<UnlitVertexColor>([&](std::mt19937& rng) {
         return typename UnlitVertexColor<Sampling::Level0>::Varyings{uv(rng), random_vec3(rng, 0.0f, 1.0f)};
     });

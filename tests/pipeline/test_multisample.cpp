@@ -231,7 +231,7 @@ TEST(ReversedZ, ResolvesQuadsStandardDepthCannot) {
 // Reversed-Z stores minus the depth, far at 0: a Phong sphere draws the same colours as with standard depth.
 TEST(ReversedZ, DrawsTheSameImageAsStandardDepth) {
     const fixtures::TestMesh sphere = fixtures::uv_sphere(16, 32);
-    using Phong = shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>;
+    using Phong = shaders::PhongShader<shaders::Albedo::Uniform>;
     auto render = [&](raster::DepthMode mode) {
         const double n = 0.5, f = 20.0;
         glm::mat4 projection = glm::perspective(glm::radians(60.0f), float(kW) / kH, float(n), float(f));

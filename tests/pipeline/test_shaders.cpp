@@ -114,9 +114,9 @@ TEST(Shaders, EachShadingsStagesGiveTheFormula) {
     const glm::vec3 flat_got = flat.fragment({}, front, flat.face(0, 1, 2));
     EXPECT_NEAR(glm::length(flat_got - flat_want), 0.0f, 1e-6f);
 
-    shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong> phong;
+    shaders::PhongShader<shaders::Albedo::Uniform> phong;
     setup(phong);
-    const shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings v{{0.0f, 0.6f, 0.8f * 3.0f}, {0.2f, 0.1f, -2.5f}};
+    const shaders::PhongShader<shaders::Albedo::Uniform>::Varyings v{{0.0f, 0.6f, 0.8f * 3.0f}, {0.2f, 0.1f, -2.5f}};
     const glm::vec3 phong_want = shaders::phong(glm::normalize(v.normal_view), v.pos_view, phong.base_color, u);
     EXPECT_NEAR(glm::length(phong.fragment(v, front) - phong_want), 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(phong.fragment(v, back) - phong_want), 0.0f, 1e-6f);  // one-sided: the normal as given
@@ -127,7 +127,7 @@ TEST(Shaders, EachShadingsStagesGiveTheFormula) {
 
     // A zero normal (degenerate input) stays zero, not NaN: no diffuse, and the mirror of the light is -uL, which the
     // headlight puts opposite the eye: the ambient term alone.
-    const shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings zero{{0, 0, 0}, {0.2f, 0.1f, -2.5f}};
+    const shaders::PhongShader<shaders::Albedo::Uniform>::Varyings zero{{0, 0, 0}, {0.2f, 0.1f, -2.5f}};
     EXPECT_EQ(phong.fragment(zero, front), 0.2f * phong.base_color);
     shaders::GouraudShader<shaders::Albedo::Uniform> gouraud_zero;
     setup(gouraud_zero);
@@ -175,13 +175,13 @@ TEST(Shaders, VaryingCountsArePaidOnlyForWhatIsUsed) {
     EXPECT_EQ(raster::kFloatCount<shaders::DepthShader::Varyings>, 0);
     EXPECT_EQ(raster::kFloatCount<shaders::OverdrawShader::Varyings>, 0);
     EXPECT_EQ(raster::kFloatCount<shaders::GouraudShader<shaders::Albedo::Uniform>::Varyings>, 3);
-    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong>::Varyings>), 6);
-    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Blinn>::Varyings>), 9);
+    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::Uniform>::Varyings>), 6);
+    EXPECT_EQ((raster::kFloatCount<shaders::PhongShader<shaders::Albedo::VertexColor>::Varyings>), 9);
     // Textures: 2 floats of uv, and derivatives only for the filter that uses them.
     using shaders::Albedo, shaders::Specular, shaders::Sampling;
     EXPECT_EQ((raster::kFloatCount<shaders::TexturedUnlitShader<Albedo::Texture, Sampling::Level0>::Varyings>), 2);
-    EXPECT_EQ((raster::kFloatCount<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>::Varyings>), 8);
-    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedPhongShader<Albedo::Texture, Specular::Phong, Sampling::Level0>>));
+    EXPECT_EQ((raster::kFloatCount<shaders::TexturedPhongShader<Albedo::Texture, Sampling::Level0>::Varyings>), 8);
+    EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedPhongShader<Albedo::Texture, Sampling::Level0>>));
     EXPECT_FALSE((raster::WantsDerivatives<shaders::TexturedGouraudShader<Sampling::Level0>>));
     EXPECT_TRUE((raster::WantsDerivatives<shaders::TexturedGouraudShader<Sampling::Mipmapped>>));
 }

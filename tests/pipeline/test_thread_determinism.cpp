@@ -286,7 +286,7 @@ Case big_sphere_case(std::string name, BigSphereOptions o, double min_depth = 0.
             const glm::mat4 model = glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), glm::vec3(1.0f, 0.3f, 0.2f));
             const glm::mat4 view = glm::lookAt(glm::vec3(0.25f, 0.15f, 1.9f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
             app::CameraSettings camera;
-            shaders::PhongShader<shaders::Albedo::Uniform, shaders::Specular::Phong> shader;
+            shaders::PhongShader<shaders::Albedo::Uniform> shader;
             shader.mesh = {mesh->positions, mesh->normals, mesh->colors, mesh->uvs, mesh->triangles};
             shader.transforms = shaders::Transforms::make(view * model, app::clip_from_view(camera, static_cast<float>(kW) / kH));
             shader.base_color = {0.8f, 0.5f, 0.3f};

@@ -12,7 +12,7 @@
 
 namespace {
 
-using Phong = shaders::PhongShader<shaders::Albedo::VertexColor, shaders::Specular::Phong>;
+using Phong = shaders::PhongShader<shaders::Albedo::VertexColor>;
 
 struct Scene {
     std::vector<glm::vec3> positions, normals, colors;
