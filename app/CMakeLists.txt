@@ -9,6 +9,10 @@
 #   gl/       app_gl        the GLSL of every shading mode, compile, link and error checks; OpenGL alone, none of app/
 #   viewer/   app_viewer    the window, panels and GL views; viewer/models/ (viewer_models) its GL-free models
 # app_cli needs scene and io only, not render: the fuzz tree (tests/fuzz) builds it without the pipeline's shaders.
+# Each library of app/ compiles as one translation unit (a unity build): its files parse the same headers (GLM, the
+# standard library, CLI11, nlohmann-json), once instead of once a file (docs/build.md).
+set(CMAKE_UNITY_BUILD ON)
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(render)

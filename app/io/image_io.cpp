@@ -1,5 +1,6 @@
 #include "app/io/image_io.h"
 
+#include "app/io/file_extension.h"
 #include "app/scene/error.h"
 
 #include <spng.h>
@@ -55,12 +56,6 @@ raster::ColorImage to_color_image(const Rgb8Image& image) {
         out.data()[i] = {raster::from_byte(image.rgb[3 * i]), raster::from_byte(image.rgb[3 * i + 1]),
                          raster::from_byte(image.rgb[3 * i + 2])};
     return out;
-}
-
-static std::string lower_extension(const fs::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    return ext;
 }
 
 bool is_supported_output(const fs::path& path) {

@@ -1,5 +1,6 @@
 #include "app/io/model_loader.h"
 
+#include "app/io/file_extension.h"
 #include "app/io/gltf_loader.h"
 #include "app/io/obj_loader.h"
 #include "app/scene/error.h"
@@ -8,12 +9,6 @@
 #include <algorithm>
 
 namespace app {
-
-static std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
 
 bool is_model_file(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);

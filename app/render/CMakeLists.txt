@@ -10,3 +10,6 @@ add_library(app_render STATIC
   trace_3d.cpp
 )
 target_link_libraries(app_render PUBLIC app_scene shader_pipelines PRIVATE rendu_warnings)
+# trace.cpp prints vectors the handout's way, (r,g,b), and trace_3d.cpp as (x, y, z): each its own operator<<, so
+# each its own translation unit.
+set_source_files_properties(trace.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

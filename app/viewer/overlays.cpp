@@ -2,6 +2,7 @@
 
 #include "app/render/trace_3d.h"
 #include "app/scene/camera.h"
+#include "app/viewer/imgui_glm.h"
 #include "app/viewer/models/camera_control.h"
 #include "app/viewer/models/scanline_steps.h"
 #include "raster/triangle_scanline.h"
@@ -19,7 +20,6 @@
 namespace app::viewer {
 namespace {
 
-ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
 
 }  // namespace
 

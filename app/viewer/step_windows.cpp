@@ -1,6 +1,7 @@
 // [SECTION] player, grid drawing, Bresenham window, scanline window
 #include "app/viewer/step_windows.h"
 
+#include "app/viewer/imgui_glm.h"
 #include "app/viewer/models/step_window_places.h"
 
 #include <glm/common.hpp>
@@ -16,7 +17,6 @@
 namespace app::viewer {
 namespace {
 
-ImVec2 im(const glm::vec2& v) { return {v.x, v.y}; }
 ImU32 to_u32(const raster::Color& c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha)); }
 double d(float v) { return static_cast<double>(v); }
 

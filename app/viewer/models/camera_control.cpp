@@ -12,12 +12,6 @@
 
 namespace app::viewer {
 
-glm::vec3 eye_position(const CameraSettings& camera) {
-    if (camera.look_at_eye) return *camera.look_at_eye;
-    const float az = glm::radians(camera.azimuth_deg), el = glm::radians(camera.elevation_deg);
-    return camera.target + camera.distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-}
-
 void to_orbit(CameraSettings& camera) {
     if (!camera.look_at_eye) return;
     const glm::vec3 offset = *camera.look_at_eye - camera.target;

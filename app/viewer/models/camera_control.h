@@ -4,6 +4,7 @@
 // no GL: unit-tested.
 #pragma once
 
+#include "app/scene/camera.h"  // eye_position
 #include "app/scene/render_settings.h"
 #include "app/scene/scene.h"
 
@@ -16,8 +17,6 @@ inline constexpr float kMaxElevationDeg = 89.9f;
 inline constexpr float kOrbitDegPerPixel = 0.4f;
 inline constexpr float kZoomPerWheelStep = 0.9f;  // distance factor per wheel notch towards the target
 inline constexpr float kMinDistance = 1e-3f, kMaxDistance = 1e6f;
-
-glm::vec3 eye_position(const CameraSettings& camera);
 
 // A look-at camera (look_at_eye set) becomes the equivalent orbit, so that the mouse can move it.
 void to_orbit(CameraSettings& camera);
