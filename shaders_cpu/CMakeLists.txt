@@ -42,9 +42,9 @@ endfunction()
 
 add_library(shader_pipelines STATIC)
 target_link_libraries(shader_pipelines PUBLIC shaders_cpu PRIVATE rendu_warnings)
-# Every file of it parses the same headers: once, in a precompiled header.
-target_precompile_headers(shader_pipelines PRIVATE "${PROJECT_SOURCE_DIR}/raster/draw_job.h" "${PROJECT_SOURCE_DIR}/shaders_cpu/textured.h"
-                          "${PROJECT_SOURCE_DIR}/shaders_cpu/phong.h")
+# Every file of it parses the pipeline's headers: once, in a precompiled header. The shaders' headers stay out of it,
+# so that a change to one shader rebuilds its family alone.
+target_precompile_headers(shader_pipelines PRIVATE "${PROJECT_SOURCE_DIR}/raster/draw_job.h")
 
 rendu_pipelines(shader_pipelines unlit HEADERS shaders_cpu/unlit.h
                 TYPES "UnlitShader<Albedo::Uniform>" "UnlitShader<Albedo::VertexColor>")
