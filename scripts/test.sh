@@ -13,10 +13,11 @@ step() { echo "== rendu tests: $* (at $((SECONDS - started)) s)" >&2; }
 
 if wants release; then
   step "Release build"
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_WERROR=ON >/dev/null
+  # Every option named: build/ is also scripts/run.sh's folder, whose cache holds RENDU_TESTS=OFF.
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DRENDU_WERROR=ON -DRENDU_TESTS=ON -DRENDU_BENCH=ON -DRENDU_VIEWER=ON >/dev/null
   cmake --build build
   step "Release suite"
-  ctest --test-dir build --output-on-failure -j2
+  ctest --test-dir build --output-on-failure -j2 --no-tests=error
 fi
 
 # The robustness trees: -O1 with line tables and without the flattened back end (raster/isa.h), no benchmarks, no
@@ -32,7 +33,7 @@ if wants asan; then
   ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
-    ctest --test-dir build-asan --output-on-failure -j2
+    ctest --test-dir build-asan --output-on-failure -j2 --no-tests=error
 fi
 
 if wants tsan; then
