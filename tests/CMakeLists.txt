@@ -25,7 +25,8 @@ if(NOT RENDU_SANITIZE AND NOT RENDU_SANITIZE_THREAD)   # the package is the Rele
   set_tests_properties(package PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME isa_agreement
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes")
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes"
+                 $<$<NOT:$<BOOL:${RENDU_AVX2}>>:--one-isa>)
 set_tests_properties(isa_agreement PROPERTIES TIMEOUT 120)
 add_test(NAME limits
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/limits.sh" "$<TARGET_FILE:rendu>" $<$<BOOL:${RENDU_SANITIZE}>:--no-soak>)

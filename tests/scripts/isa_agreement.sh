@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # The AVX2 and the baseline x86-64 back ends draw the same bytes: every shading, view and rasterizer of the built-in
 # scene, a textured scene and an odd size, rendered once with each (RENDU_ISA=baseline forces the portable path).
-# On a processor without AVX2 both runs take the baseline path, and the test says so.
+# On a processor without AVX2, or from a build with the baseline back end alone (--one-isa: RENDU_AVX2=OFF, the
+# robustness trees), both runs take the baseline path, and the test says so.
 set -euo pipefail
 rendu=$1
 scenes=$2
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-if ! grep -q avx2 /proc/cpuinfo 2>/dev/null; then echo "note: no AVX2 here, both runs take the baseline path"; fi
+if [[ ${3:-} == --one-isa ]]; then
+  echo "note: this build has the baseline back end alone (RENDU_AVX2=OFF), both runs take it; the Release tree compares the two"
+elif ! grep -q avx2 /proc/cpuinfo 2>/dev/null; then
+  echo "note: no AVX2 here, both runs take the baseline path"
+fi
 cases=()
 for s in unlit flat gouraud phong blinn; do cases+=("--shading $s" "--shading $s --raster scanline" "--shading $s --cull none"); done
 for v in wireframe shaded+wireframe depth normals overdraw; do cases+=("--view $v"); done
