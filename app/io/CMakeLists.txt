@@ -14,3 +14,5 @@ add_library(app_io STATIC
 )
 target_link_libraries(app_io PUBLIC app_scene nlohmann_json::nlohmann_json rendu::stb
                       PRIVATE rendu::tinygltf rendu::spng rendu_warnings)
+# Two unity files, not one: as one, it took 53 s to compile in the ASan tree, near the 60 s a file may take.
+set_target_properties(app_io PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
