@@ -141,13 +141,16 @@ void register_draw(const std::string& shader_name, bool colored, DrawModes modes
 // [SECTION] app::render_frame on the built-in scene.
 
 // The whole frame as the viewer asks for it: clear, shader choice per mesh, four meshes (about 15k triangles).
-void bm_render_frame(benchmark::State& state, int width, int height, int threads) {
+// msaa > 1: that many samples per pixel, shaded once per pixel, or at every sample with sample_shading.
+void bm_render_frame(benchmark::State& state, int width, int height, int threads, int msaa, bool sample_shading) {
     app::Scene scene = app::default_scene();
     scene.width = width;
     scene.height = height;
     app::RenderSettings settings = scene.settings;
     settings.shading = app::Shading::Phong;
     settings.threads = threads;
+    settings.msaa = msaa;
+    settings.sample_shading = sample_shading;
     raster::Framebuffer frame;
     double seconds = 0.0;
     unsigned long long fragments = 0, triangles = 0;
@@ -261,13 +264,22 @@ int main(int argc, char** argv) {
     register_draw<DepthShader>("depth", false);
     register_draw<NormalsShader>("normals", false);
     // 1920x1080 is the viewer's full-HD window: a frame there must leave room for 60 fps.
-    for (const glm::ivec2 size : {glm::ivec2(1280, 720), glm::ivec2(1920, 1080)})
+    // Multisampling at full HD: 4 and 8 samples shaded once per pixel, and 4 shaded per sample, against msaa:1.
+    struct FrameCase {
+        glm::ivec2 size;
+        int msaa;
+        bool sample_shading;
+    };
+    const FrameCase frame_cases[] = {{{1280, 720}, 1, false}, {{1920, 1080}, 1, false}, {{1920, 1080}, 4, false},
+                                     {{1920, 1080}, 8, false}, {{1920, 1080}, 4, true}};
+    for (const FrameCase& c : frame_cases)
         for (const int threads : {1, 2}) {
-            const std::string name = "render_frame/default_scene/" + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                                     "/phong/threads:" + std::to_string(threads);
-            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { bm_render_frame(st, size.x, size.y, threads); })
-                ->UseManualTime()
-                ->Unit(benchmark::kMillisecond);
+            const std::string msaa = c.msaa == 1 ? "" : "/msaa:" + std::to_string(c.msaa) + (c.sample_shading ? "/sample_shading" : "");
+            const std::string name = "render_frame/default_scene/" + std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "/phong" +
+                                     msaa + "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+                bm_render_frame(st, c.size.x, c.size.y, threads, c.msaa, c.sample_shading);
+            })->UseManualTime()->Unit(benchmark::kMillisecond);
         }
     // The scenes and meshes live to the end of main, while the benchmarks run.
     const app::Scene built_in = app::default_scene();

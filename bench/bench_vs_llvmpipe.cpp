@@ -10,6 +10,7 @@
 #include "app/scene/procedural_meshes.h"
 #include "raster/draw.h"
 #include "raster/isa.h"
+#include "raster/multisample.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
 #include "tests/glref/gl_reference.h"
@@ -20,6 +21,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -117,19 +119,15 @@ std::optional<BenchScene> bunny_scene() {
     return s;
 }
 
-// Eight quads, each covering the whole view, at alternating depths: far, near, then farther than the nearest so far
-// (hidden: depth test fails everywhere), then nearer (overwrites everywhere), ... Built in view space (the view
+// Eight quads, each covering the whole view, at the given distances, in that order. Built in view space (the view
 // matrix is the identity: eye at the origin looking down -Z), 90 degree field of view, normals facing the eye.
-BenchScene fill_scene() {
+BenchScene layers_scene(const std::string& name, const std::array<float, 8>& distances) {
     BenchScene s;
-    s.name = "fill";
+    s.name = name;
     s.camera.look_at_eye = glm::vec3(0.0f);
     s.camera.target = glm::vec3(0.0f, 0.0f, -1.0f);
     s.camera.fov_deg = 90.0f;
-    // Drawn in this order: 5 pass the depth test on every pixel (the first, on empty depth, and the 4 nearer ones), 3
-    // fail on every pixel.
-    constexpr float kDistances[] = {10.0f, 2.0f, 8.0f, 1.8f, 6.0f, 1.6f, 4.0f, 1.4f};
-    for (const float d : kDistances) {
+    for (const float d : distances) {
         // At distance d a 90 degree square view spans [-d, d]^2; 2% more so that no pixel centre is on an edge.
         const float h = 1.02f * d;
         const auto base = static_cast<std::uint32_t>(s.mesh.positions.size());
@@ -143,18 +141,28 @@ BenchScene fill_scene() {
     return s;
 }
 
-// The 1024x1024 cases, each with rendu on 1 and on 2 threads: a scanned mesh (bunny), pure fill and overdraw (fill)
-// and far more triangles than pixels (sphere1310k: make_uv_sphere gives 2 * slices * (stacks - 1) triangles).
+// Alternating depths: far, near, then farther than the nearest so far (hidden: the depth test fails everywhere), then
+// nearer (overwrites everywhere), ...: 5 layers pass the test on every pixel, 3 fail on every pixel.
+BenchScene fill_scene() { return layers_scene("fill", {10.0f, 2.0f, 8.0f, 1.8f, 6.0f, 1.6f, 4.0f, 1.4f}); }
+
+// Front to back: the first layer is shaded on every pixel, the seven behind it fail the depth test everywhere.
+BenchScene front_layer_scene() { return layers_scene("front_layer", {1.4f, 1.6f, 1.8f, 2.0f, 4.0f, 6.0f, 8.0f, 10.0f}); }
+
+// The 1024x1024 cases, each with rendu on 1 and on 2 threads: a scanned mesh (bunny, also at 4 samples against
+// llvmpipe at 4), pure fill and overdraw (fill), one layer shaded over hidden ones (front_layer) and far more
+// triangles than pixels (sphere1310k: make_uv_sphere gives 2 * slices * (stacks - 1) triangles).
 struct SquareCase {
     BenchScene scene;
     std::vector<Mode> modes;
+    std::vector<int> samples = {1};
 };
 
 const std::vector<SquareCase>& square_cases() {
     static const std::vector<SquareCase> all = [] {
         std::vector<SquareCase> v;
-        if (std::optional<BenchScene> bunny = bunny_scene()) v.push_back({std::move(*bunny), {Mode::Phong, Mode::Gouraud}});
+        if (std::optional<BenchScene> bunny = bunny_scene()) v.push_back({std::move(*bunny), {Mode::Phong, Mode::Gouraud}, {1, 4}});
         v.push_back({fill_scene(), {Mode::Phong}});
+        v.push_back({front_layer_scene(), {Mode::Phong}});
         v.push_back({sphere_scene("sphere1310k", 641, 1024), {Mode::Phong}});  // 2 * 1024 * 640 = 1,310,720
         return v;
     }();
@@ -174,11 +182,12 @@ Frame frame_of(const BenchScene& s, const Resolution& r) {
     return f;
 }
 
-glref::GlScene gl_scene_of(const BenchScene& s, const Resolution& r, Mode mode) {
+glref::GlScene gl_scene_of(const BenchScene& s, const Resolution& r, Mode mode, int samples) {
     const Frame f = frame_of(s, r);
     glref::GlScene g;
     g.width = r.width;
     g.height = r.height;
+    g.samples = samples;
     g.positions = s.mesh.positions;
     g.normals = s.mesh.normals;
     g.colors = s.mesh.colors;
@@ -216,36 +225,52 @@ std::size_t coverage_differences(const float* a, const float* b, std::size_t cou
 
 // [SECTION] The benchmark.
 
-// Manual time is rendu's frame (clear + draw, as glref's last_draw_ms is glClear + glDrawElements + glFinish);
-// llvmpipe's comes from last_draw_ms. GlReference::render also uploads the mesh and reads the image back on every
-// call, outside its timing, so wall time per iteration is well above the two frames.
+// Manual time is rendu's frame (clear + draw, as glref's last_draw_ms is glClear + glDrawElements + glFinish, and with
+// multisampling the samples' load and their resolve, as glref's then holds glBlitFramebuffer); llvmpipe's comes from
+// last_draw_ms. GlReference::render also uploads the mesh and reads the image back on every call, outside its
+// timing, so wall time per iteration is well above the two frames.
 template <class S>
-void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads) {
+void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, int samples) {
     const S shader = rendu_shader_of<S>(scene, r);
     raster::DrawState draw_state;
     draw_state.threads = threads;
     draw_state.rasterizer = raster::Rasterizer::Halfspace;
     draw_state.cull = raster::Cull::Back;
     raster::Framebuffer fb(r.width, r.height);
-    const glref::GlScene gl_scene = gl_scene_of(scene, r, mode);
+    raster::MultisampleFramebuffer multisampled;
+    const glref::GlScene gl_scene = gl_scene_of(scene, r, mode, samples);
     const auto vertex_count = static_cast<std::uint32_t>(scene.mesh.positions.size());
+    auto rendu_frame = [&] {
+        fb.clear(raster::Color(0.0f), threads);
+        if (samples == 1) return raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+        multisampled.resize(r.width, r.height, samples);
+        multisampled.load(fb, threads);
+        const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, multisampled.target(false));
+        multisampled.resolve(fb, threads);
+        return stats;
+    };
 
-    // Once, untimed: both draw the same pixels (tests/glref checks it exactly; here it guards the set-up).
-    fb.clear(raster::Color(0.0f));
-    const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+    // Once, untimed: both draw the same pixels (tests/glref checks it exactly; here it guards the set-up). The depth of
+    // a multisampled frame is not read back: its coverage is checked in tests/glref.
+    const raster::DrawStats stats = rendu_frame();
     gl.render(gl_scene);
-    const std::vector<float> gl_depth = gl.read_depth().depth;
-    const std::size_t px_rendu = covered_pixels(fb.depth.data(), fb.depth.size());
-    const std::size_t px_gl = covered_pixels(gl_depth.data(), gl_depth.size());
-    const std::size_t px_differ = gl_depth.size() == fb.depth.size()
-                                      ? coverage_differences(fb.depth.data(), gl_depth.data(), gl_depth.size())
-                                      : gl_depth.size() + fb.depth.size();
+    if (samples == 1) {
+        const std::vector<float> gl_depth = gl.read_depth().depth;
+        const std::size_t px_rendu = covered_pixels(fb.depth.data(), fb.depth.size());
+        const std::size_t px_gl = covered_pixels(gl_depth.data(), gl_depth.size());
+        const std::size_t px_differ = gl_depth.size() == fb.depth.size()
+                                          ? coverage_differences(fb.depth.data(), gl_depth.data(), gl_depth.size())
+                                          : gl_depth.size() + fb.depth.size();
+        state.counters["px_rendu"] = static_cast<double>(px_rendu);
+        state.counters["px_llvmpipe"] = static_cast<double>(px_gl);
+        state.counters["px_differ"] = static_cast<double>(px_differ);  // covered by one only: equal counts can hide some
+        if (px_rendu != px_gl || px_differ != 0) state.SetLabel("coverage differs");
+    }
 
     double rendu_s = 0.0, gl_s = 0.0;
     for (auto _ : state) {
         const auto t0 = Clock::now();
-        fb.clear(raster::Color(0.0f));
-        raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+        rendu_frame();
         const auto t1 = Clock::now();
         benchmark::DoNotOptimize(fb.color.data());
         gl.render(gl_scene);
@@ -262,22 +287,19 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
     state.counters["triangles_drawn"] = static_cast<double>(stats.triangles_drawn);  // rendu's, after culling
     state.counters["fragments"] = static_cast<double>(stats.fragments_shaded);       // rendu's, per frame
     state.counters["rendu_threads"] = threads;
-    state.counters["px_rendu"] = static_cast<double>(px_rendu);
-    state.counters["px_llvmpipe"] = static_cast<double>(px_gl);
-    state.counters["px_differ"] = static_cast<double>(px_differ);  // covered by one only: equal counts can hide some
-    if (px_rendu != px_gl || px_differ != 0) state.SetLabel("coverage differs");
+    state.counters["samples"] = samples;
 }
 
 // The uniform-albedo or vertex-colour shader, whichever the mesh needs: the one render_3d would pick.
 template <template <shaders::Albedo> class Shader>
-void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name) {
+void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, int samples, const std::string& name) {
     const bool colored = scene.mesh.colors.size() == scene.mesh.positions.size();
     auto* b = colored ? benchmark::RegisterBenchmark(name.c_str(),
-                                                     [&gl, &scene, r, mode, threads](benchmark::State& st) {
-                                                         bm_vs<Shader<shaders::Albedo::VertexColor>>(st, gl, scene, r, mode, threads);
+                                                     [&gl, &scene, r, mode, threads, samples](benchmark::State& st) {
+                                                         bm_vs<Shader<shaders::Albedo::VertexColor>>(st, gl, scene, r, mode, threads, samples);
                                                      })
-                      : benchmark::RegisterBenchmark(name.c_str(), [&gl, &scene, r, mode, threads](benchmark::State& st) {
-                            bm_vs<Shader<shaders::Albedo::Uniform>>(st, gl, scene, r, mode, threads);
+                      : benchmark::RegisterBenchmark(name.c_str(), [&gl, &scene, r, mode, threads, samples](benchmark::State& st) {
+                            bm_vs<Shader<shaders::Albedo::Uniform>>(st, gl, scene, r, mode, threads, samples);
                         });
     b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
@@ -285,9 +307,10 @@ void register_mode(glref::GlReference& gl, const BenchScene& scene, Resolution r
 template <shaders::Albedo A>
 using PhongOnly = shaders::PhongShader<A>;
 
-void register_case(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name) {
-    if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, threads, name);
-    else register_mode<shaders::GouraudShader>(gl, scene, r, mode, threads, name);
+void register_case(glref::GlReference& gl, const BenchScene& scene, Resolution r, Mode mode, int threads, const std::string& name,
+                   int samples = 1) {
+    if (mode == Mode::Phong) register_mode<PhongOnly>(gl, scene, r, mode, threads, samples, name);
+    else register_mode<shaders::GouraudShader>(gl, scene, r, mode, threads, samples, name);
 }
 
 std::string case_name(const BenchScene& scene, Resolution r, Mode mode) {
@@ -317,11 +340,14 @@ int main(int argc, char** argv) {
         for (const Resolution r : {Resolution{1280, 720}, Resolution{640, 480}})
             for (const Mode mode : {Mode::Gouraud, Mode::Phong}) register_case(gl, scene, r, mode, kRenduThreads, case_name(scene, r, mode));
     for (const SquareCase& c : square_cases())
-        for (const Mode mode : c.modes)
-            for (const int threads : {1, 2}) {
-                const Resolution r{1024, 1024};
-                register_case(gl, c.scene, r, mode, threads, case_name(c.scene, r, mode) + "/rendu_threads:" + std::to_string(threads));
-            }
+        for (const int samples : c.samples)
+            for (const Mode mode : c.modes)
+                for (const int threads : {1, 2}) {
+                    const Resolution r{1024, 1024};
+                    const std::string msaa = samples > 1 ? "/msaa:" + std::to_string(samples) : "";
+                    register_case(gl, c.scene, r, mode, threads, case_name(c.scene, r, mode) + msaa + "/rendu_threads:" + std::to_string(threads),
+                                  samples);
+                }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -6,6 +6,7 @@
 #include "raster/framebuffer.h"
 #include "raster/front_end.h"
 #include "raster/multisample.h"
+#include "raster/multisample_raster.h"
 #include "raster/scanline_raster.h"
 #include "raster/triangle_edges.h"
 
@@ -13,6 +14,8 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <span>
 
 namespace raster::detail {
 
@@ -48,6 +51,100 @@ bool shade_and_write(const S& shader, Sw sw, Framebuffer& fb, int x, int y, floa
     if (sw.depth) stored = z;
     return true;
 }
+
+// The fragment stage on 8 fragments (px, py) of one triangle at once: their colours as RGBA8 words.
+template <class S, class Sw, class Item>
+Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Float8 z) {
+    constexpr int N = kFloatCount<typename S::Varyings>;
+    const auto& s = item.tri;
+    const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
+    std::array<Float8, N> f;
+    Float8 w = Float8{} + 1.0f;
+    if (sw.perspective && N > 0) {
+        w = 1.0f / s.inv_w.at(ox, oy);
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
+    } else {
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
+    }
+    LaneVaryings<S> v;
+    if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
+    const FragmentOf<Float8> fragment{z, s.front_facing};
+    if constexpr (WantsDerivatives<S>) {
+        // varying_derivatives, lane by lane.
+        std::array<Float8, N> dx, dy;
+        for (int k = 0; k < N; ++k) {
+            dx[k] = sw.perspective ? (s.v[k].dx - f[k] * s.inv_w.dx) * w : Float8{} + s.v[k].dx;
+            dy[k] = sw.perspective ? (s.v[k].dy - f[k] * s.inv_w.dy) * w : Float8{} + s.v[k].dy;
+        }
+        Derivatives<LaneVaryings<S>> d;
+        std::memcpy(&d.ddx, dx.data(), sizeof d.ddx);
+        std::memcpy(&d.ddy, dy.data(), sizeof d.ddy);
+        return to_rgba8_words(shade_lanes(shader, v, fragment, item.face, &d));
+    } else {
+        return to_rgba8_words(shade_lanes(shader, v, fragment, item.face));
+    }
+}
+
+// The fragment stage on one fragment, for shaders without lanes.
+template <class S, class Sw, class Item>
+glm::vec3 shade_pixel(const S& shader, Sw sw, const Item& item, int x, int y, float z) {
+    using V = typename S::Varyings;
+    constexpr int N = kFloatCount<V>;
+    const auto& s = item.tri;
+    const float ox = static_cast<float>(x - s.bounds.x0), oy = static_cast<float>(y - s.bounds.y0);
+    FloatArray<V> f;
+    float w = 1.0f;
+    if (sw.perspective && N > 0) {
+        w = 1.0f / s.inv_w.at(ox, oy);
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
+    } else {
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
+    }
+    const FragmentInput in{x, y, z, s.front_facing};
+    if constexpr (WantsDerivatives<S>) {
+        const Derivatives<V> d = varying_derivatives<V, N>(s.v, s.inv_w, f, w, sw.perspective);
+        return shade_fragment(shader, from_floats<V>(f), in, item.face, &d);
+    } else {
+        return shade_fragment(shader, from_floats<V>(f), in, item.face, nullptr);
+    }
+}
+
+// Fragments that passed the depth test and wait for the fragment stage: it runs on full batches of 8, however a
+// triangle's pixels fall in rows and blocks (a small triangle fills few lanes of any one row). With multisampling,
+// each fragment carries the samples it won.
+struct PendingFragments {
+    alignas(32) std::int32_t x[kLanes], y[kLanes];
+    alignas(32) float z[kLanes];
+    std::uint16_t samples[kLanes];
+    int count = 0;
+
+    bool push(int px, int py, float pz, std::uint16_t won = 0) {
+        x[count] = px;
+        y[count] = py;
+        z[count] = pz;
+        samples[count] = won;
+        return ++count == kLanes;
+    }
+    // Idle lanes repeat the first fragment, so that they compute nothing unusual; they are not written.
+    void fill_idle_lanes() {
+        for (int i = count; i < kLanes; ++i) {
+            x[i] = x[0];
+            y[i] = y[0];
+            z[i] = z[0];
+        }
+    }
+    Int8 lanes_x() const { return load_lanes<Int8>(x); }
+    Int8 lanes_y() const { return load_lanes<Int8>(y); }
+    Float8 lanes_z() const { return load_lanes<Float8>(z); }
+
+private:
+    template <class L, class T>
+    static L load_lanes(const T* p) {
+        L v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+};
 
 // The farthest depth stored in each 8x8 block of a tile, or kUnknown until a triangle asks. Depth only ever
 // decreases under the less-than test, so a value once read stays an upper bound for the rest of the draw: a triangle
@@ -94,12 +191,16 @@ struct CoarseDepthWalk {
     // false when the triangle's nearest point over block b is behind everything stored there.
     template <int N>
     bool enter_block(const TriangleSetup<N>& s, const PixelRect& b, bool covered) {
+        return enter_block(s.z, s.bounds, b, covered);
+    }
+    // z: the triangle's depth plane (moved to a sample, with multisampling), anchored at bounds' first pixel.
+    bool enter_block(const DepthPlane& z, const PixelRect& bounds, const PixelRect& b, bool covered) {
         const float zmax = block_zmax(b);
         // The plane's nearest corner over the block, less a margin for the float rounding of each pixel's value.
-        const float ox0 = static_cast<float>(b.x0 - s.bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - s.bounds.x0);
-        const float oy0 = static_cast<float>(b.y0 - s.bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - s.bounds.y0);
-        const float zmin = s.z.f0 + std::min(s.z.dx * ox0, s.z.dx * ox1) + std::min(s.z.dy * oy0, s.z.dy * oy1);
-        const float magnitude = std::abs(s.z.f0) + std::abs(s.z.dx) * std::max(ox0, ox1) + std::abs(s.z.dy) * std::max(oy0, oy1);
+        const float ox0 = static_cast<float>(b.x0 - bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - bounds.x0);
+        const float oy0 = static_cast<float>(b.y0 - bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - bounds.y0);
+        const float zmin = z.f0 + std::min(z.dx * ox0, z.dx * ox1) + std::min(z.dy * oy0, z.dy * oy1);
+        const float magnitude = std::abs(z.f0) + std::abs(z.dx) * std::max(ox0, ox1) + std::abs(z.dy) * std::max(oy0, oy1);
         if (zmin - 1e-6f * magnitude >= zmax) return false;
         const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
         whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
@@ -170,57 +271,6 @@ struct DepthPass : CoarseDepthWalk {
     }
 };
 
-// Multisampling: which samples of each pixel of a tile the triangle being drawn has won. Zero between triangles.
-struct SampleMasks {
-    alignas(32) std::array<std::uint16_t, kTileSize * kTileSize> bits{};
-    std::uint16_t* row(const PixelRect& tile, int y) { return bits.data() + (y - tile.y0) * kTileSize; }
-    // Bit i: pixel (x + i, y) has a sample won (x within the tile, 8 pixels from it inside the tile's row).
-    unsigned pixels_won(const PixelRect& tile, int x, int y) const {
-        const std::uint16_t* m = bits.data() + (y - tile.y0) * kTileSize + (x - tile.x0);
-        unsigned lanes = 0;
-        for (int i = 0; i < kLanes; ++i) lanes |= (m[i] != 0 ? 1u : 0u) << i;
-        return lanes;
-    }
-};
-
-// Multisampling, a triangle's first pass at one sample: coverage and depth test there (the setup moved to the sample,
-// setup_at_sample), the depth written, and the sample marked won in the masks.
-template <int N, class Sw>
-struct SampleCoverage : CoarseDepthWalk {
-    SampleCoverage(Sw s, Framebuffer& f, const PixelRect& t, CoarseDepth& c, const TriangleSetup<N>& setup, SampleMasks& m, int sample)
-        : CoarseDepthWalk(f, t, c), sw(s), tri(setup), masks(m), bit(static_cast<std::uint16_t>(1u << sample)) {}
-    [[no_unique_address]] Sw sw;
-    const TriangleSetup<N>& tri;
-    SampleMasks& masks;
-    std::uint16_t bit;
-    bool won_any = false;
-
-    bool enter(const PixelRect& b, bool covered) {
-        if (sw.depth) return enter_block(tri, b, covered);
-        return true;
-    }
-    void leave() {
-        if (sw.depth) leave_block();
-    }
-    void row(int x, int y, unsigned mask) {
-        unsigned pass = mask;
-        if (sw.depth) {
-            const Float8 ox = to_float8(Int8{} + (x - tri.bounds.x0) + kLaneIndex);
-            const Float8 z = tri.z.at(ox, static_cast<float>(y - tri.bounds.y0));
-            float* depth = fb.depth.row(y).data() + x;
-            const int lanes = fb.width() - x;
-            const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
-            pass &= sign_bits(z < stored);
-            if (!pass) return;
-            note_written(pass, z);
-            for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = z[std::countr_zero(m)];
-        }
-        won_any = true;
-        std::uint16_t* won = masks.row(tile, y) + (x - tile.x0);
-        for (unsigned m = pass; m; m &= m - 1) won[std::countr_zero(m)] |= bit;
-    }
-};
-
 // Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
 // varyings and the fragment stage for the pixels that passed. kWinnersOnly: the second pass of deferred shading,
 // which shades only the pixels this triangle won in the first (depth is final by then: no test, no write).
@@ -235,6 +285,7 @@ struct TileFill : CoarseDepthWalk {
     unsigned long long shaded = 0;
     const TileWinners* winners = nullptr;  // kWinnersOnly
     std::uint32_t id = 0;
+    PendingFragments pending;
 
     bool enter(const PixelRect& b, bool covered) {
         if (sw.depth) return enter_block(item->tri, b, covered);
@@ -243,14 +294,6 @@ struct TileFill : CoarseDepthWalk {
     void leave() {
         if (sw.depth) leave_block();
     }
-
-    // Pixels that passed the depth test and wait for the fragment stage: shading runs on full batches of 8, however
-    // the triangle's pixels fall in rows and blocks (a small triangle fills few lanes of any one row).
-    struct Pending {
-        alignas(32) std::int32_t x[kLanes], y[kLanes];
-        alignas(32) float z[kLanes];
-        int count = 0;
-    } pending;
 
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
@@ -275,18 +318,19 @@ struct TileFill : CoarseDepthWalk {
         shaded += static_cast<unsigned>(std::popcount(pass));
         if constexpr (LaneShader<S>) {
             if (pass == 0xffu && pending.count == 0) {
-                shade_lanes8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
+                shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
                 return;
             }
             for (unsigned m = pass; m; m &= m - 1) {
                 const int i = std::countr_zero(m);
-                pending.x[pending.count] = x + i;
-                pending.y[pending.count] = y;
-                pending.z[pending.count] = z[i];
-                if (++pending.count == kLanes) flush();
+                if (pending.push(x + i, y, z[i])) flush();
             }
         } else {
-            for (unsigned m = pass; m; m &= m - 1) shade_one(x + std::countr_zero(m), y, z[std::countr_zero(m)]);
+            for (unsigned m = pass; m; m &= m - 1) {
+                const int i = std::countr_zero(m);
+                write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x + i)], shade_pixel(shader, sw, *item, x + i, y, z[i]));
+                if (sw.depth) fb.depth.row(y)[static_cast<std::size_t>(x + i)] = z[i];
+            }
         }
     }
 
@@ -294,53 +338,15 @@ struct TileFill : CoarseDepthWalk {
     void flush() {
         if constexpr (LaneShader<S>) {
             if (pending.count == 0) return;
-            // Idle lanes repeat the first pixel, so that they compute nothing unusual; they are not written.
-            for (int i = pending.count; i < kLanes; ++i) {
-                pending.x[i] = pending.x[0];
-                pending.y[i] = pending.y[0];
-                pending.z[i] = pending.z[0];
-            }
-            Int8 px, py;
-            Float8 pz;
-            std::memcpy(&px, pending.x, sizeof px);
-            std::memcpy(&py, pending.y, sizeof py);
-            std::memcpy(&pz, pending.z, sizeof pz);
-            shade_lanes8(px, py, pz, pending.count);
+            pending.fill_idle_lanes();
+            shade_and_store8(pending.lanes_x(), pending.lanes_y(), pending.lanes_z(), pending.count);
             pending.count = 0;
         }
     }
 
     // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written.
-    void shade_lanes8(Int8 px, Int8 py, Float8 z, int count) {
-        const auto& s = item->tri;
-        const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
-        std::array<Float8, N> f;
-        Float8 w = Float8{} + 1.0f;
-        if (sw.perspective && N > 0) {
-            w = 1.0f / s.inv_w.at(ox, oy);
-            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
-        } else {
-            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
-        }
-        LaneVaryings<S> v;
-        if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
-        const FragmentOf<Float8> fragment{z, s.front_facing};
-        WideVec3<Float8> c;
-        if constexpr (WantsDerivatives<S>) {
-            // varying_derivatives, lane by lane.
-            std::array<Float8, N> dx, dy;
-            for (int k = 0; k < N; ++k) {
-                dx[k] = sw.perspective ? (s.v[k].dx - f[k] * s.inv_w.dx) * w : Float8{} + s.v[k].dx;
-                dy[k] = sw.perspective ? (s.v[k].dy - f[k] * s.inv_w.dy) * w : Float8{} + s.v[k].dy;
-            }
-            Derivatives<LaneVaryings<S>> d;
-            std::memcpy(&d.ddx, dx.data(), sizeof d.ddx);
-            std::memcpy(&d.ddy, dy.data(), sizeof d.ddy);
-            c = shade_lanes(shader, v, fragment, item->face, &d);
-        } else {
-            c = shade_lanes(shader, v, fragment, item->face);
-        }
-        const Int8 words = to_rgba8_words(c);
+    void shade_and_store8(Int8 px, Int8 py, Float8 z, int count) {
+        const Int8 words = shade_lanes8(shader, sw, *item, px, py, z);
         const bool one_row = count == kLanes && sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu;
         if (one_row) {  // 8 pixels side by side: two wide stores
             std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
@@ -352,29 +358,122 @@ struct TileFill : CoarseDepthWalk {
             if (sw.depth) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
         }
     }
+};
 
-    // The fragment stage on one pixel, for shaders without lanes (overdraw).
-    void shade_one(int x, int y, float z) {
+// Multisampling in the tile back end, one triangle at a time: one walk gives each sample's coverage
+// (multisample_raster.h); depth is tested and written per sample, in that sample's plane; each pixel with a sample
+// passed is shaded once, at its centre (OpenGL without centroid sampling), and its colour goes to those samples.
+template <class S, class Sw, class Item>
+struct MultisampleFill {
+    MultisampleFill(const S& s, Sw switches, const RenderTarget& t, const PixelRect& r, std::span<CoarseDepth> coarse)
+        : shader(s), sw(switches), target(t), tile(r), samples(t.samples()) {
+        for (int k = 0; k < samples; ++k) walks[k].emplace(target.planes[k], tile, coarse[k]);
+    }
+    const S& shader;
+    [[no_unique_address]] Sw sw;
+    const RenderTarget& target;
+    const PixelRect& tile;
+    int samples;
+    std::array<std::optional<CoarseDepthWalk>, kMaxSamples> walks;
+    const Item* item = nullptr;
+    std::array<DepthPlane, kMaxSamples> z;  // the triangle's depth moved to each sample (setup_at_sample's)
+    unsigned live = 0;                      // the samples the block's coarse depth lets through
+    unsigned long long shaded = 0;
+    PendingFragments pending;
+
+    void begin(const Item& i) {
+        item = &i;
+        for (int k = 0; k < samples; ++k)
+            z[k] = plane_at_offset(i.tri.z, glm::vec2(subpixel_offset(*target.pattern, k)) / static_cast<float>(kSubpixelScale));
+    }
+    bool enter(const PixelRect& b, bool covered) {
+        if (!sw.depth) return true;
+        live = 0;
+        for (int k = 0; k < samples; ++k) live |= (walks[k]->enter_block(z[k], item->tri.bounds, b, covered) ? 1u : 0u) << k;
+        return live != 0;
+    }
+    void leave() {
+        if (sw.depth)
+            for (unsigned m = live; m; m &= m - 1) walks[std::countr_zero(m)]->leave_block();
+    }
+
+    void row(int x, int y, const SampleRowMasks& covered) {
         const auto& s = item->tri;
-        const float ox = static_cast<float>(x - s.bounds.x0), oy = static_cast<float>(y - s.bounds.y0);
-        FloatArray<V> f;
-        float w = 1.0f;
-        if (sw.perspective && N > 0) {
-            w = 1.0f / s.inv_w.at(ox, oy);
-            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
-        } else {
-            for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
+        const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
+        const float oy = static_cast<float>(y - s.bounds.y0);
+        const int lanes = target.first().width() - x;
+        std::array<unsigned, kMaxSamples> won;
+        unsigned pixels = 0;
+        for (int k = 0; k < samples; ++k) {
+            unsigned pass = covered.mask[k];
+            if (sw.depth) {
+                pass &= live >> k & 1u ? 0xffu : 0u;
+                if (pass) {
+                    const Float8 zk = z[k].at(ox, oy);
+                    float* depth = target.planes[k].depth.row(y).data() + x;
+                    const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
+                    pass &= sign_bits(zk < stored);
+                    if (pass) {
+                        walks[k]->note_written(pass, zk);
+                        for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = zk[std::countr_zero(m)];
+                    }
+                }
+            }
+            won[k] = pass;
+            pixels |= pass;
         }
-        const FragmentInput in{x, y, z, s.front_facing};
-        glm::vec3 c;
-        if constexpr (WantsDerivatives<S>) {
-            const Derivatives<V> d = varying_derivatives<V, N>(s.v, s.inv_w, f, w, sw.perspective);
-            c = shade_fragment(shader, from_floats<V>(f), in, item->face, &d);
+        if (!pixels) return;
+        shaded += static_cast<unsigned>(std::popcount(pixels));
+        const Float8 zc = s.z.at(ox, oy);
+        if constexpr (LaneShader<S>) {
+            if (pixels == 0xffu && pending.count == 0) {
+                const Int8 words = shade_lanes8(shader, sw, *item, Int8{} + x + kLaneIndex, Int8{} + y, zc);
+                for (int k = 0; k < samples; ++k) write_row(k, x, y, won[k], words);
+                return;
+            }
+            for (unsigned m = pixels; m; m &= m - 1) {
+                const int i = std::countr_zero(m);
+                if (pending.push(x + i, y, zc[i], samples_of(won, i))) flush();
+            }
         } else {
-            c = shade_fragment(shader, from_floats<V>(f), in, item->face, nullptr);
+            for (unsigned m = pixels; m; m &= m - 1) {
+                const int i = std::countr_zero(m);
+                write_samples(x + i, y, samples_of(won, i), to_rgba8(shade_pixel(shader, sw, *item, x + i, y, zc[i])));
+            }
         }
-        write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x)], c);
-        if (sw.depth) fb.depth.row(y)[static_cast<std::size_t>(x)] = z;
+    }
+
+    // Called when the batch is full and after each triangle, before the next one writes the same samples.
+    void flush() {
+        if constexpr (LaneShader<S>) {
+            if (pending.count == 0) return;
+            pending.fill_idle_lanes();
+            const Int8 words = shade_lanes8(shader, sw, *item, pending.lanes_x(), pending.lanes_y(), pending.lanes_z());
+            for (int i = 0; i < pending.count; ++i) {
+                Rgba8 c;
+                std::memcpy(&c, reinterpret_cast<const char*>(&words) + 4 * i, 4);
+                write_samples(pending.x[i], pending.y[i], pending.samples[i], c);
+            }
+            pending.count = 0;
+        }
+    }
+
+private:
+    std::uint16_t samples_of(const std::array<unsigned, kMaxSamples>& won, int lane) const {
+        unsigned bits = 0;
+        for (int k = 0; k < samples; ++k) bits |= (won[k] >> lane & 1u) << k;
+        return static_cast<std::uint16_t>(bits);
+    }
+    void write_samples(int x, int y, unsigned bits, Rgba8 c) const {
+        for (; bits; bits &= bits - 1) target.planes[std::countr_zero(bits)].color.row(y)[static_cast<std::size_t>(x)] = c;
+    }
+    void write_row(int k, int x, int y, unsigned pass, Int8 words) const {
+        Rgba8* color = target.planes[k].color.row(y).data() + x;
+        if (pass == 0xffu) {
+            std::memcpy(static_cast<void*>(color), &words, sizeof words);
+            return;
+        }
+        for (unsigned m = pass; m; m &= m - 1) std::memcpy(static_cast<void*>(color + std::countr_zero(m)), reinterpret_cast<const char*>(&words) + 4 * std::countr_zero(m), 4);
     }
 };
 

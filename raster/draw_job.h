@@ -84,6 +84,8 @@ struct TileJob {
     // With the switches read at run time, the depth test is checked once per tile.
     static constexpr bool kCanDefer = R == Rasterizer::Halfspace && Sw::kMayTestDepth && color_write_of<S>() == ColorWrite::Replace;
 
+    // kMultisample: the target has several samples (the halfspace back ends differ then; the scanline one does not).
+    template <bool kMultisample>
     void run(int t) const {
         tile_fragments[t] = 0;
         // A tile that none of the draw's triangles reach costs the draw nothing: in a batch of many small meshes, most
@@ -95,7 +97,7 @@ struct TileJob {
         unsigned long long shaded = 0;
         if (fill) {
             if constexpr (R == Rasterizer::Halfspace) {
-                if (target.samples() > 1) shaded = run_multisample(t, tile);
+                if constexpr (kMultisample) shaded = run_multisample(t, tile);
                 else if constexpr (kCanDefer) shaded = sw.depth && overdraw_expected(t, tile) ? run_deferred(t, tile) : run_immediate(t, tile);
                 else shaded = run_immediate(t, tile);
             } else {
@@ -128,60 +130,35 @@ struct TileJob {
         }
     }
 
-    // Multisampling (multisample.h), triangle by triangle: coverage and depth at each sample by the ordinary rasterizer on
-    // the setup moved there, then one shading per pixel with a sample won, at the pixel centre, into the shading plane,
-    // whose colour then goes to the samples won. Sample shading (and counting overdraw, which must count per sample)
-    // instead runs the one-sample fill at each sample with every plane moved there. Out of line: the flattened copies
-    // of the hot path stay as they were.
-    [[gnu::noinline]] unsigned long long run_multisample(int t, const PixelRect& tile) const {
-        const SamplePattern& pattern = *target.pattern;
+    // Multisampling (multisample.h), triangle by triangle: one walk tests coverage and depth at every sample, then the
+    // pixels with a sample won are shaded once (MultisampleFill). Part of the hot path, so flattened with it.
+    unsigned long long run_multisample(int t, const PixelRect& tile) const {
+        if (target.sample_shading || color_write_of<S>() != ColorWrite::Replace) return run_sample_shading(t, tile);
+        std::array<CoarseDepth, kMaxSamples> coarse;
+        MultisampleFill<S, Sw, Item> visit(shader, sw, target, tile, coarse);
+        for_each_item(t, [&](const Item& item) {
+            visit.begin(item);
+            rasterize_sample_blocks(item.tri, sample_edge_offsets(item.tri, *target.pattern), tile, visit);
+            visit.flush();
+        });
+        return visit.shaded;
+    }
+
+    // Sample shading (and counting overdraw, which must count per sample): the one-sample fill at each sample, with
+    // every plane moved there. Out of line: it is rare, and the flattened copies of the hot path need not hold it.
+    [[gnu::noinline]] unsigned long long run_sample_shading(int t, const PixelRect& tile) const {
         const int samples = target.samples();
         std::array<CoarseDepth, kMaxSamples> coarse;
         unsigned long long shaded = 0;
-        if (target.sample_shading || target.shading == nullptr || color_write_of<S>() != ColorWrite::Replace) {
-            for_each_item(t, [&](const Item& item) {
-                for (int s = 0; s < samples; ++s) {
-                    Item at = item;
-                    at.tri = setup_at_sample(item.tri, pattern, s, true);
-                    TileFill<S, Sw, Item> visit(shader, sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
-                    visit.item = &at;
-                    rasterize_blocks(at.tri, tile, visit);
-                    visit.flush();
-                    shaded += visit.shaded;
-                }
-            });
-            return shaded;
-        }
-        thread_local SampleMasks masks;
-        CoarseDepth unused;
-        Framebuffer& shading = *target.shading;
         for_each_item(t, [&](const Item& item) {
-            const PixelRect reach{std::max(item.tri.bounds.x0, tile.x0), std::max(item.tri.bounds.y0, tile.y0), std::min(item.tri.bounds.x1, tile.x1),
-                                  std::min(item.tri.bounds.y1, tile.y1)};
-            if (reach.empty()) return;
-            bool won = false;
             for (int s = 0; s < samples; ++s) {
-                const TriangleSetup<N> at = setup_at_sample(item.tri, pattern, s, false);
-                SampleCoverage<N, Sw> cover(sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)], at, masks, s);
-                rasterize_blocks(at, tile, cover);
-                won = won || cover.won_any;
-            }
-            if (!won) return;
-            TileFill<S, decltype(sw.without_depth()), Item> shade(shader, sw.without_depth(), shading, tile, unused);
-            shade.item = &item;
-            for (int y = reach.y0; y < reach.y1; ++y)
-                for (int x = block_floor(reach.x0); x < reach.x1; x += kLanes)
-                    if (const unsigned pixels = masks.pixels_won(tile, x, y)) shade.row(x, y, pixels);
-            shade.flush();
-            shaded += shade.shaded;
-            for (int y = reach.y0; y < reach.y1; ++y) {
-                const Rgba8* color = shading.color.row(y).data();
-                std::uint16_t* m = masks.row(tile, y) - tile.x0;
-                for (int x = reach.x0; x < reach.x1; ++x) {
-                    for (unsigned bits = m[x]; bits; bits &= bits - 1)
-                        target.planes[static_cast<std::size_t>(std::countr_zero(bits))].color.row(y)[static_cast<std::size_t>(x)] = color[x];
-                    m[x] = 0;
-                }
+                Item at = item;
+                at.tri = setup_at_sample(item.tri, *target.pattern, s);
+                TileFill<S, Sw, Item> visit(shader, sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
+                visit.item = &at;
+                rasterize_blocks(at.tri, tile, visit);
+                visit.flush();
+                shaded += visit.shaded;
             }
         });
         return shaded;
@@ -247,20 +224,18 @@ struct TileJob {
 // copy (8 lanes in two SSE registers), the fallback for processors without AVX2, is left to the compiler's own
 // inlining, as are the other variants (the scanline rasterizer, depth off, affine varyings: the handout's teaching
 // paths). Inlined library code takes the caller's target; out-of-line copies stay baseline, so nothing leaks to old CPUs.
-template <class Job>
-RENDU_FLATTEN_BASELINE void run_tile_baseline(const Job& job, int t) {
-    job.run(t);
+// One sample and several are separate copies: the one-sample code, where most frames spend their time, is compiled
+// as if multisampling did not exist (holding both in one function made it 6 to 13% slower).
+template <class Job, bool kMultisample>
+RENDU_FLATTEN_BASELINE void run_tile(const Job& job, int t) {
+    job.template run<kMultisample>(t);
 }
 #if !defined(RENDU_NO_AVX2)
-template <class Job>
+template <class Job, bool kMultisample>
 RENDU_FLATTEN __attribute__((target("avx2,fma"))) void run_tile_avx2(const Job& job, int t) {
-    job.run(t);
+    job.template run<kMultisample>(t);
 }
 #endif
-template <class Job>
-void run_tile_plain(const Job& job, int t) {
-    job.run(t);
-}
 
 template <class S, Rasterizer R>
 using ItemOf = Prepared<kFloatCount<typename S::Varyings>, typename FaceOf<S>::type, R, WantsDerivatives<S>>;
@@ -273,7 +248,7 @@ using HotTiles = TileJob<S, Rasterizer::Halfspace, FixedSwitches<true, true>, It
 template <class S>
 struct Avx2Pipeline {
     using Runner = void (*)(const HotTiles<S>&, int);
-    static Runner runner();
+    static Runner runner(bool multisample);
 };
 
 template <class S, Rasterizer R, class Sw>
@@ -309,7 +284,7 @@ public:
 #if !defined(RENDU_NO_AVX2)
         if constexpr (kHotPath) {
             if (active_isa() == Isa::Avx2)
-                if (const auto avx2 = Avx2Pipeline<S>::runner()) run_tile_ = avx2;
+                if (const auto avx2 = Avx2Pipeline<S>::runner(multisample_tiles())) run_tile_ = avx2;
         }
 #endif
     }
@@ -381,11 +356,14 @@ private:
     TileBins* bins_ = nullptr;
     unsigned long long* tile_fragments_ = nullptr;
     static constexpr bool kHotPath = R == Rasterizer::Halfspace && std::is_same_v<Sw, FixedSwitches<true, true>>;
-    static constexpr auto default_run_tile() {
-        if constexpr (kHotPath) return &run_tile_baseline<Tiles>;
-        else return &run_tile_plain<Tiles>;
+    bool multisample_tiles() const { return R == Rasterizer::Halfspace && target_.samples() > 1; }
+    using TileRunner = void (*)(const Tiles&, int);
+    TileRunner default_run_tile() const {
+        if constexpr (R == Rasterizer::Halfspace)
+            if (multisample_tiles()) return &run_tile<Tiles, true>;
+        return &run_tile<Tiles, false>;
     }
-    void (*run_tile_)(const Tiles&, int) = default_run_tile();
+    TileRunner run_tile_ = default_run_tile();
 };
 
 // Returns a scratch to the pool when the draw that held it ends, exception or not.
@@ -454,9 +432,9 @@ std::unique_ptr<PreparedDraw> TeachingPipeline<S>::prepare(const S& shader, std:
 }
 
 template <class S>
-typename Avx2Pipeline<S>::Runner Avx2Pipeline<S>::runner() {
+typename Avx2Pipeline<S>::Runner Avx2Pipeline<S>::runner([[maybe_unused]] bool multisample) {
 #if !defined(RENDU_NO_AVX2)
-    if constexpr (LaneShader<S>) return &run_tile_avx2<HotTiles<S>>;
+    if constexpr (LaneShader<S>) return multisample ? &run_tile_avx2<HotTiles<S>, true> : &run_tile_avx2<HotTiles<S>, false>;
 #endif
     return nullptr;
 }

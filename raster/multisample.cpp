@@ -3,6 +3,8 @@
 #include "raster/parallel.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstring>
 
 namespace raster {
@@ -39,9 +41,11 @@ const SamplePattern& standard_pattern(int count) {
 }
 
 void MultisampleFramebuffer::resize(int width, int height, int count) {
-    planes_.resize(static_cast<std::size_t>(std::max(1, count)));
+    // Kept as they are when nothing changed: the frames that reuse them load every sample anyway.
+    const std::size_t n = static_cast<std::size_t>(std::max(1, count));
+    if (planes_.size() == n && planes_[0].width() == width && planes_[0].height() == height) return;
+    planes_.resize(n);
     for (Framebuffer& p : planes_) p.resize(width, height);
-    shading_.resize(width, height);
 }
 
 void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
@@ -57,24 +61,28 @@ void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
 }
 
 void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) const {
-    const int h = single.height(), w = single.width();
-    const unsigned n = static_cast<unsigned>(planes_.size()), half = n / 2;
+    const int h = single.height();
+    const std::size_t w = static_cast<std::size_t>(single.width());
+    // The mean of n samples, rounded, channel by channel: (sum + n / 2) / n, a shift as n is a power of two. Sums of
+    // at most 16 bytes fit 16 bits; a run of bytes at a time, so that the loops are plain lane arithmetic.
+    const unsigned n = static_cast<unsigned>(planes_.size());
+    const int shift = std::countr_zero(n);
+    constexpr std::size_t kRun = 256;
     parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
         for (int y = band * kBandRows; y < std::min(h, (band + 1) * kBandRows); ++y) {
-            Rgba8* out = single.color.row(y).data();
-            for (int x = 0; x < w; ++x) {
-                unsigned r = half, g = half, b = half, a = half;
+            auto* out = reinterpret_cast<std::uint8_t*>(single.color.row(y).data());
+            const std::size_t bytes = w * sizeof(Rgba8);
+            for (std::size_t begin = 0; begin < bytes; begin += kRun) {
+                const std::size_t count = std::min(kRun, bytes - begin);
+                std::uint16_t sum[kRun];
+                std::fill(sum, sum + count, static_cast<std::uint16_t>(n / 2));
                 for (const Framebuffer& p : planes_) {
-                    const Rgba8 c = p.color.row(y)[static_cast<std::size_t>(x)];
-                    r += c.r;
-                    g += c.g;
-                    b += c.b;
-                    a += c.a;
+                    const auto* in = reinterpret_cast<const std::uint8_t*>(p.color.row(y).data()) + begin;
+                    for (std::size_t i = 0; i < count; ++i) sum[i] = static_cast<std::uint16_t>(sum[i] + in[i]);
                 }
-                out[x] = {static_cast<std::uint8_t>(r / n), static_cast<std::uint8_t>(g / n), static_cast<std::uint8_t>(b / n),
-                          static_cast<std::uint8_t>(a / n)};
+                for (std::size_t i = 0; i < count; ++i) out[begin + i] = static_cast<std::uint8_t>(sum[i] >> shift);
             }
-            std::memcpy(single.depth.row(y).data(), planes_[0].depth.row(y).data(), static_cast<std::size_t>(w) * sizeof(float));
+            std::memcpy(single.depth.row(y).data(), planes_[0].depth.row(y).data(), w * sizeof(float));
         }
     });
 }

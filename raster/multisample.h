@@ -35,12 +35,10 @@ bool is_valid_sample_count(int count);
 struct RenderTarget {
     std::span<Framebuffer> planes;
     const SamplePattern* pattern = &standard_pattern(1);
-    Framebuffer* shading = nullptr;  // multisampling without sample shading: where a pixel's one colour is shaded first
     bool sample_shading = false;
 
     RenderTarget(Framebuffer& fb) : planes(&fb, 1) {}  // NOLINT: a framebuffer is the common target
-    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, Framebuffer* s, bool per_sample)
-        : planes(p), pattern(&sp), shading(s), sample_shading(per_sample) {}
+    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample) : planes(p), pattern(&sp), sample_shading(per_sample) {}
     int samples() const { return static_cast<int>(planes.size()); }
     Framebuffer& first() const { return planes[0]; }
 };
@@ -56,13 +54,12 @@ public:
     // The box filter: each pixel's colour is the mean of its samples (rounded); its depth is sample 0's.
     void resolve(Framebuffer& single, int threads) const;
     RenderTarget target(bool sample_shading) {
-        return {planes_, standard_pattern(samples()), sample_shading ? nullptr : &shading_, sample_shading};
+        return {planes_, standard_pattern(samples()), sample_shading};
     }
     const Framebuffer& plane(int s) const { return planes_[static_cast<std::size_t>(s)]; }
 
 private:
     std::vector<Framebuffer> planes_;
-    Framebuffer shading_;
 };
 
 // A sample's offset from the pixel centre in sub-pixel steps.
@@ -79,20 +76,18 @@ inline DepthPlane plane_at_offset(const DepthPlane& p, glm::vec2 d) {
     return {plane_at_offset(static_cast<const Plane&>(p), d), p.lo, p.hi};
 }
 
-// A triangle's setup whose edge functions and depth, at each pixel centre, are those at sample s: coverage and depth
-// test of that sample by the ordinary rasterizer. `all_planes`: the varyings and 1/w move too (sample shading).
+// A triangle's setup whose edge functions and planes, at each pixel centre, are those at sample s: the ordinary
+// rasterizer and fragment stage then draw that sample (sample shading).
 template <int N>
-TriangleSetup<N> setup_at_sample(const TriangleSetup<N>& s, const SamplePattern& pattern, int sample, bool all_planes) {
+TriangleSetup<N> setup_at_sample(const TriangleSetup<N>& s, const SamplePattern& pattern, int sample) {
     TriangleSetup<N> r = s;
     const glm::ivec2 d = subpixel_offset(pattern, sample);
     // E(P + d) = a (Px + dx) + b (Py + dy) + c: exact in the integers.
     for (int e = 0; e < 3; ++e) r.edge_c[e] += std::int64_t{s.edge_a[e]} * d.x + std::int64_t{s.edge_b[e]} * d.y;
     const glm::vec2 df = glm::vec2(d) / static_cast<float>(kSubpixelScale);
     r.z = plane_at_offset(s.z, df);
-    if (all_planes) {
-        r.inv_w = plane_at_offset(s.inv_w, df);
-        for (int k = 0; k < N; ++k) r.v[k] = plane_at_offset(s.v[k], df);
-    }
+    r.inv_w = plane_at_offset(s.inv_w, df);
+    for (int k = 0; k < N; ++k) r.v[k] = plane_at_offset(s.v[k], df);
     return r;
 }
 

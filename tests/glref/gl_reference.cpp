@@ -393,19 +393,19 @@ Image GlReference::render(const GlScene& scene) {
         glFinish();
     }
     glFinish();
+    // The timed frame: clear, draw and, when multisampled, the resolve (OpenGL's box filter of the samples).
     const auto t0 = std::chrono::steady_clock::now();
     clear_and_draw();
-    glFinish();
-    const auto t1 = std::chrono::steady_clock::now();
-    last_draw_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    check_gl("drawing");
-    if (multisample) {  // the resolve: OpenGL's box filter of the samples
+    if (multisample) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, s.ms_framebuffer);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.framebuffer);
         glBlitFramebuffer(0, 0, scene.width, scene.height, 0, 0, scene.width, scene.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
-        check_gl("resolving the samples");
     }
+    glFinish();
+    const auto t1 = std::chrono::steady_clock::now();
+    last_draw_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    check_gl("drawing and resolving");
+    if (multisample) glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
 
     Image image{scene.width, scene.height, std::vector<std::uint8_t>(std::size_t(scene.width) * scene.height * 4)};
     std::vector<std::uint8_t> bottom_up(image.rgba.size());

@@ -113,7 +113,7 @@ public:
     // y up (OpenGL's window space).
     std::vector<glm::vec2> sample_positions(int samples);
 
-    // glFinish(); t0; clear + draw; glFinish(); t1 of the last render, in milliseconds. A scene's first draw in a
+    // glFinish(); t0; clear + draw (+ the resolve, multisampled); glFinish(); t1 of the last render, in milliseconds. A scene's first draw in a
     // new state is run once untimed before, because llvmpipe JIT-compiles its shader variants there.
     double last_draw_ms() const { return last_draw_ms_; }
     // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".

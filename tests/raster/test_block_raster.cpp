@@ -1,7 +1,9 @@
 // The block rasterizer (8x8 blocks, whole-block accept and reject, 32-bit lanes) against the plain pixel walk: the
-// very same pixel centres for every tile, on random triangles from sub-pixel to far larger than the screen.
+// very same pixel centres for every tile, on random triangles from sub-pixel to far larger than the screen. The
+// multisample one against the block rasterizer run once per sample: the very same samples.
 #include "raster/block_raster.h"
 #include "raster/halfspace.h"
+#include "raster/multisample_raster.h"
 #include "raster/tiles.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,7 @@
 #include <set>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 namespace {
@@ -77,6 +80,71 @@ TEST(BlockRaster, SamePixelsAsThePixelWalkOnRandomTriangles) {
     }
     EXPECT_GT(drawn, 300);
     EXPECT_GT(wide, 20);  // the 64-bit path ran
+    EXPECT_TRUE(any_covered_block);
+}
+
+// (x, y, sample) triples.
+using Samples = std::set<std::tuple<int, int, int>>;
+
+struct CollectSamples {
+    int count = 0;
+    Samples samples;
+    int blocks_covered = 0;
+    bool enter(const raster::PixelRect&, bool covered) {
+        blocks_covered += covered;
+        return true;
+    }
+    void row(int x, int y, const raster::SampleRowMasks& m) {
+        EXPECT_EQ(x % raster::kBlockSize, 0);
+        for (int k = 0; k < count; ++k)
+            for (int i = 0; i < raster::kLanes; ++i)
+                if (m.mask[static_cast<std::size_t>(k)] & (1u << i)) {
+                    EXPECT_TRUE(samples.insert({x + i, y, k}).second) << "sample visited twice";
+                }
+    }
+    void leave() {}
+};
+
+TEST(SampleBlockRaster, SameSamplesAsTheBlockRasterizerAtEachSample) {
+    const raster::PixelRect viewport{0, 0, 301, 203};
+    const raster::TileGrid grid(viewport.x1, viewport.y1);
+    std::mt19937 rng(11);
+    int drawn = 0, wide = 0;
+    bool any_covered_block = false;
+    for (int n = 0; n < 300; ++n) {
+        const int count = 2 << (n % 4);  // 2, 4, 8, 16
+        const raster::SamplePattern& pattern = raster::standard_pattern(count);
+        const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-0.5, 4.1)(rng));
+        std::uniform_real_distribution<double> centre(-20.0, 320.0), offset(-scale, scale);
+        const double cx = centre(rng), cy = centre(rng);
+        std::array<raster::WindowVertex, 3> w;
+        for (auto& v : w) v = {cx + offset(rng), cy + offset(rng), 0.5f, 1.0f};
+        if (n % 5 == 0) w[1].y = w[0].y;
+        std::array<std::int64_t, 3> X, Y;
+        for (int i = 0; i < 3; ++i) { X[i] = raster::snap(w[i].x); Y[i] = raster::snap(w[i].y); }
+        if (raster::doubled_area(X, Y) < 0) std::swap(w[1], w[2]);
+        raster::TriangleSetup<0> s;
+        if (!raster::setup_triangle<0>(w, {}, viewport, s, true)) continue;
+        ++drawn;
+        wide += !s.narrow;
+        const raster::SampleEdgeOffsets offsets = raster::sample_edge_offsets(s, pattern);
+        for (int t = 0; t < grid.count(); ++t) {
+            const raster::PixelRect tile = grid.rect(t);
+            Samples want;
+            for (int k = 0; k < count; ++k) {
+                Collect one;
+                raster::rasterize_blocks(raster::setup_at_sample(s, pattern, k), tile, one);
+                for (const auto& [x, y] : one.pixels) want.insert({x, y, k});
+            }
+            CollectSamples got;
+            got.count = count;
+            raster::rasterize_sample_blocks(s, offsets, tile, got);
+            ASSERT_EQ(got.samples, want) << "triangle " << n << ", tile " << t << ", " << count << " samples";
+            any_covered_block = any_covered_block || got.blocks_covered > 0;
+        }
+    }
+    EXPECT_GT(drawn, 150);
+    EXPECT_GT(wide, 10);  // the 64-bit path ran
     EXPECT_TRUE(any_covered_block);
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The AVX2 and the baseline x86-64 back ends draw the same bytes: every shading, view and rasterizer of the built-in
-# scene, a textured scene and an odd size, rendered once with each (RENDU_ISA=baseline forces the portable path).
+# scene, a textured scene, odd sizes and multisampling, rendered once with each (RENDU_ISA=baseline forces the portable path).
 # On a processor without AVX2, or from a build with the baseline back end alone (--one-isa: RENDU_AVX2=OFF, the
 # robustness trees), both runs take the baseline path, and the test says so.
 set -euo pipefail
@@ -20,6 +20,9 @@ cases=("${cases[@]/%/ --size 480x320}")
 cases+=("--size 333x257" "--size 1000x701 --fov 120" "$scenes/textured_checker.json --filter trilinear" "$scenes/textured_checker.json --filter nearest")
 # The textured shaders each have a lane form of their own, and the texture is sampled in lanes.
 for s in unlit flat gouraud phong blinn; do cases+=("$scenes/textured_checker.json --filter bilinear --shading $s --size 400x300"); done
+# Multisampling: the one-walk back end at each count, sample shading, a textured draw, an odd size.
+cases+=("--msaa 2 --size 480x320" "--msaa 4 --size 333x257" "--msaa 8 --shading gouraud --size 480x320" "--msaa 16 --shading flat --size 301x203"
+        "--msaa 4 --sample-shading --size 320x240" "$scenes/textured_checker.json --msaa 4 --filter trilinear --size 400x300")
 n=0
 for c in "${cases[@]}"; do
   n=$((n + 1))
