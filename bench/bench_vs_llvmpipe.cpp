@@ -244,7 +244,7 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
         fb.clear(raster::Color(0.0f), threads);
         if (samples == 1) return raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
         multisampled.resize(r.width, r.height, samples);
-        multisampled.load(fb, threads);
+        multisampled.begin(fb);
         const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, multisampled.target(false));
         multisampled.resolve(fb, threads);
         return stats;

@@ -38,8 +38,12 @@ public:
         // Every draw has the same tiles, those of fb: a tile goes through the draws in order.
         const int tiles = draws_.empty() ? 0 : TileGrid(target_.first().width(), target_.first().height()).count();
         parallel_for(tiles, threads_, [&](int t) {
+            bool reached = false;
+            for (const auto& d : draws_) reached = reached || (t < d->tile_tasks() && d->reaches_tile(t));
+            if (reached) target_.begin_tile(t);
             for (const auto& d : draws_)
                 if (t < d->tile_tasks()) d->tile_task(t);
+            if (reached) target_.end_tile(t);
         });
         DrawStats stats;
         for (const auto& d : draws_) stats += d->stats();

@@ -325,6 +325,13 @@ public:
         run_tile_(job, t);
     }
 
+    bool reaches_tile(int t) const {
+        for (int c = 0; c < chunk_count_; ++c)
+            if (bins_[c].offset[t] != bins_[c].offset[t + 1]) return true;
+        return false;
+    }
+    const RenderTarget& target() const { return target_; }
+
     // After the last stage.
     DrawStats stats() const {
         DrawStats stats;
@@ -390,6 +397,8 @@ struct Queued final : PreparedDraw {
     void front_task(int i) const override { job.front_task(i); }
     int tile_tasks() const override { return job.tile_tasks(); }
     void tile_task(int i) const override { job.tile_task(i); }
+    bool reaches_tile(int t) const override { return job.reaches_tile(t); }
+    const RenderTarget& target() const override { return job.target(); }
     DrawStats stats() const override { return job.stats(); }
 };
 

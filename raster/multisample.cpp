@@ -1,11 +1,13 @@
 #include "raster/multisample.h"
 
+#include "raster/error.h"
 #include "raster/parallel.h"
 
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace raster {
 namespace {
@@ -49,6 +51,7 @@ void MultisampleFramebuffer::resize(int width, int height, int count) {
 }
 
 void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
+    single_ = nullptr;
     const int h = single.height();
     const std::size_t w = static_cast<std::size_t>(single.width());
     parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
@@ -60,31 +63,91 @@ void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
     });
 }
 
-void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) const {
-    const int h = single.height();
-    const std::size_t w = static_cast<std::size_t>(single.width());
-    // The mean of n samples, rounded, channel by channel: (sum + n / 2) / n, a shift as n is a power of two. Sums of
-    // at most 16 bytes fit 16 bits; a run of bytes at a time, so that the loops are plain lane arithmetic.
+void MultisampleFramebuffer::begin(Framebuffer& single) {
+    if (planes_.empty() || single.width() != planes_[0].width() || single.height() != planes_[0].height())
+        throw ContractError("multisampled frame of " + std::to_string(planes_.empty() ? 0 : planes_[0].width()) + " x " +
+                            std::to_string(planes_.empty() ? 0 : planes_[0].height()) + " begun on a framebuffer of " +
+                            std::to_string(single.width()) + " x " + std::to_string(single.height()));
+    single_ = &single;
+    tiles_.assign(static_cast<std::size_t>(TileGrid(single.width(), single.height()).count()), TileState::Unloaded);
+}
+
+void MultisampleFramebuffer::load_rect(const PixelRect& r) {
+    const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
+    for (int y = r.y0; y < r.y1; ++y)
+        for (Framebuffer& p : planes_) {
+            std::memcpy(static_cast<void*>(p.color.row(y).data() + r.x0), single_->color.row(y).data() + r.x0, w * sizeof(Rgba8));
+            std::memcpy(p.depth.row(y).data() + r.x0, single_->depth.row(y).data() + r.x0, w * sizeof(float));
+        }
+}
+
+void MultisampleFramebuffer::begin_tile(int tile) {
+    if (!single_) return;
+    TileState& state = tiles_[static_cast<std::size_t>(tile)];
+    if (state == TileState::Unloaded) load_rect(TileGrid(single_->width(), single_->height()).rect(tile));
+    state = TileState::Drawn;
+}
+
+void MultisampleFramebuffer::end_tile(int tile) {
+    if (!single_) return;
+    resolve_rect(TileGrid(single_->width(), single_->height()).rect(tile), *single_);
+    tiles_[static_cast<std::size_t>(tile)] = TileState::Resolved;
+}
+
+void MultisampleFramebuffer::load_all(int threads) {
+    if (!single_) return;
+    const TileGrid grid(single_->width(), single_->height());
+    parallel_for(grid.count(), threads, [&](int t) {
+        TileState& state = tiles_[static_cast<std::size_t>(t)];
+        if (state == TileState::Unloaded) load_rect(grid.rect(t));
+        state = TileState::Drawn;  // what comes next may draw anywhere
+    });
+}
+
+// The mean of n samples, rounded, channel by channel: (sum + n / 2) / n, a shift as n is a power of two. Sums of at
+// most 16 bytes fit 16 bits; 16 bytes at a time in lanes, the rest of a row one by one.
+void MultisampleFramebuffer::resolve_rect(const PixelRect& r, Framebuffer& single) const {
+    using Bytes16 = std::uint8_t __attribute__((vector_size(16)));
+    using Sums16 = std::uint16_t __attribute__((vector_size(32)));
     const unsigned n = static_cast<unsigned>(planes_.size());
     const int shift = std::countr_zero(n);
-    constexpr std::size_t kRun = 256;
-    parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
-        for (int y = band * kBandRows; y < std::min(h, (band + 1) * kBandRows); ++y) {
-            auto* out = reinterpret_cast<std::uint8_t*>(single.color.row(y).data());
-            const std::size_t bytes = w * sizeof(Rgba8);
-            for (std::size_t begin = 0; begin < bytes; begin += kRun) {
-                const std::size_t count = std::min(kRun, bytes - begin);
-                std::uint16_t sum[kRun];
-                std::fill(sum, sum + count, static_cast<std::uint16_t>(n / 2));
-                for (const Framebuffer& p : planes_) {
-                    const auto* in = reinterpret_cast<const std::uint8_t*>(p.color.row(y).data()) + begin;
-                    for (std::size_t i = 0; i < count; ++i) sum[i] = static_cast<std::uint16_t>(sum[i] + in[i]);
-                }
-                for (std::size_t i = 0; i < count; ++i) out[begin + i] = static_cast<std::uint8_t>(sum[i] >> shift);
+    const std::size_t bytes = static_cast<std::size_t>(r.x1 - r.x0) * sizeof(Rgba8);
+    for (int y = r.y0; y < r.y1; ++y) {
+        auto* out = reinterpret_cast<std::uint8_t*>(single.color.row(y).data() + r.x0);
+        std::size_t i = 0;
+        for (; i + 16 <= bytes; i += 16) {
+            Sums16 sum = Sums16{} + static_cast<std::uint16_t>(n / 2);
+            for (const Framebuffer& p : planes_) {
+                Bytes16 in;
+                std::memcpy(&in, reinterpret_cast<const std::uint8_t*>(p.color.row(y).data() + r.x0) + i, sizeof in);
+                sum += __builtin_convertvector(in, Sums16);
             }
-            std::memcpy(single.depth.row(y).data(), planes_[0].depth.row(y).data(), w * sizeof(float));
+            const Bytes16 mean = __builtin_convertvector(sum >> shift, Bytes16);
+            std::memcpy(out + i, &mean, sizeof mean);
         }
+        for (; i < bytes; ++i) {
+            unsigned sum = n / 2;
+            for (const Framebuffer& p : planes_) sum += reinterpret_cast<const std::uint8_t*>(p.color.row(y).data() + r.x0)[i];
+            out[i] = static_cast<std::uint8_t>(sum >> shift);
+        }
+        std::memcpy(single.depth.row(y).data() + r.x0, planes_[0].depth.row(y).data() + r.x0, static_cast<std::size_t>(r.x1 - r.x0) * sizeof(float));
+    }
+}
+
+void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) {
+    const TileGrid grid(single.width(), single.height());
+    if (single_ && single_ != &single) throw ContractError("a multisampled frame begun on one framebuffer is resolved into another");
+    parallel_for(grid.count(), threads, [&](int t) {
+        if (!single_ || tiles_[static_cast<std::size_t>(t)] == TileState::Drawn) resolve_rect(grid.rect(t), single);
     });
+    single_ = nullptr;
+}
+
+void RenderTarget::begin_tile(int tile) const {
+    if (multisampled) multisampled->begin_tile(tile);
+}
+void RenderTarget::end_tile(int tile) const {
+    if (multisampled) multisampled->end_tile(tile);
 }
 
 }  // namespace raster

@@ -6,11 +6,13 @@
 
 #include "raster/framebuffer.h"
 #include "raster/pipeline_state.h"
+#include "raster/tiles.h"
 #include "raster/triangle_setup.h"
 
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -31,19 +33,33 @@ struct SamplePattern {
 const SamplePattern& standard_pattern(int count);
 bool is_valid_sample_count(int count);
 
+class MultisampleFramebuffer;
+
 // Where a draw writes: one framebuffer per sample. A single framebuffer is a one-sample target.
 struct RenderTarget {
     std::span<Framebuffer> planes;
     const SamplePattern* pattern = &standard_pattern(1);
     bool sample_shading = false;
+    MultisampleFramebuffer* multisampled = nullptr;  // the planes' owner, for its tile-by-tile load and resolve
 
     RenderTarget(Framebuffer& fb) : planes(&fb, 1) {}  // NOLINT: a framebuffer is the common target
-    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample) : planes(p), pattern(&sp), sample_shading(per_sample) {}
+    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample, MultisampleFramebuffer* owner = nullptr)
+        : planes(p), pattern(&sp), sample_shading(per_sample), multisampled(owner) {}
     int samples() const { return static_cast<int>(planes.size()); }
     Framebuffer& first() const { return planes[0]; }
+
+    // A submission's back end calls these around the draws of each tile (of TileGrid) that it draws in, on the thread
+    // drawing it: the samples of a tile are then loaded and resolved while they are in cache (MultisampleFramebuffer::
+    // begin). Nothing for a single framebuffer.
+    void begin_tile(int tile) const;
+    void end_tile(int tile) const;
 };
 
-// The samples of a multisampled frame, and its resolve.
+// The samples of a multisampled frame, and its resolve. Either all at once: load(), draws, resolve(); or tile by tile:
+// begin(), draws, resolve(), where each tile is loaded when a draw first reaches it and resolved when a submission
+// is done with it, so that a frame reads and writes its samples once, in cache, and a tile no draw reaches costs
+// nothing. Between begin() and resolve(), the single framebuffer is not to be changed but by resolve, and only the
+// tiles drawn hold their samples (load_all() loads the rest).
 class MultisampleFramebuffer {
 public:
     // count: 1, 2, 4, 8 or 16 (is_valid_sample_count).
@@ -51,15 +67,29 @@ public:
     int samples() const { return static_cast<int>(planes_.size()); }
     // Every sample takes the pixel's colour and depth from `single` (what was drawn before multisampling began).
     void load(const Framebuffer& single, int threads);
-    // The box filter: each pixel's colour is the mean of its samples (rounded); its depth is sample 0's.
-    void resolve(Framebuffer& single, int threads) const;
-    RenderTarget target(bool sample_shading) {
-        return {planes_, standard_pattern(samples()), sample_shading};
-    }
+    // The same, tile by tile as draws reach the tiles, and each tile resolved into `single` when a submission is done
+    // with it (RenderTarget::begin_tile, end_tile).
+    void begin(Framebuffer& single);
+    // Loads every tile not loaded yet: before drawing what reaches the samples other than through a submission's
+    // tiles (lines and points), or reading every plane.
+    void load_all(int threads);
+    // The box filter: each pixel's colour is the mean of its samples (rounded); its depth is sample 0's. After begin(),
+    // `single` must be begin's, and only the tiles drawn since their last resolve are resolved.
+    void resolve(Framebuffer& single, int threads);
+    RenderTarget target(bool sample_shading) { return {planes_, standard_pattern(samples()), sample_shading, this}; }
     const Framebuffer& plane(int s) const { return planes_[static_cast<std::size_t>(s)]; }
 
+    void begin_tile(int tile);
+    void end_tile(int tile);
+
 private:
+    enum class TileState : std::uint8_t { Unloaded, Drawn, Resolved };
+    void load_rect(const PixelRect& r);
+    void resolve_rect(const PixelRect& r, Framebuffer& single) const;
+
     std::vector<Framebuffer> planes_;
+    Framebuffer* single_ = nullptr;  // begin()'s, until resolve()
+    std::vector<TileState> tiles_;
 };
 
 // A sample's offset from the pixel centre in sub-pixel steps.

@@ -176,12 +176,13 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     // Every mesh's triangles go into one batch: one binning pass and three barriers for the whole frame.
     raster::DrawStats total;
     // Multisampling draws into the samples, which start from what the frame holds (the background, the 2D
-    // primitives), and resolves them into the frame at the end. The samples are kept from frame to frame.
+    // primitives), and resolves them into the frame, tile by tile as the batch finishes each. The samples are kept
+    // from frame to frame.
     thread_local raster::MultisampleFramebuffer multisampled;
     const bool multisample = settings.msaa > 1;
     if (multisample) {
         multisampled.resize(frame.width(), frame.height(), settings.msaa);
-        multisampled.load(frame, state.threads);
+        multisampled.begin(frame);
     }
     const raster::RenderTarget target = multisample ? multisampled.target(settings.sample_shading) : raster::RenderTarget(frame);
     raster::DrawBatch batch(target, state.threads);
@@ -192,6 +193,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     for (const Mesh& mesh : scene.model.meshes) {
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
             total += batch.submit();  // the lines go on top of what came before them, as in submission order
+            if (multisample) multisampled.load_all(state.threads);  // lines reach the samples outside the tiles' hooks
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, target);
         }
         if (mesh.triangles.empty()) continue;

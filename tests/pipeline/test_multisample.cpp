@@ -2,6 +2,7 @@
 // the edge functions say, one shading per pixel (or per sample with sample shading), the box resolve, and depth
 // precision where standard depth runs out of it.
 #include "pipeline_fixtures.h"
+#include "raster/draw_batch.h"
 #include "raster/multisample.h"
 #include "shaders_cpu/phong.h"
 
@@ -147,6 +148,51 @@ TEST(Multisample, ShadesOncePerPixelAtItsCentreOrAtEverySample) {
             }
         }
     EXPECT_GT(interior, 500);
+}
+
+// Loading and resolving tile by tile (begin, then each submission's tiles) gives the image that loading every sample
+// first and resolving at the end gives: for single draws and a batch, a tile reached twice, a load_all between, and
+// tiles no triangle reaches, which keep what the frame held.
+TEST(Multisample, TileByTileLoadAndResolveMatchTheWholeFrameOnes) {
+    constexpr int w = 150, h = 90;  // 3 x 2 tiles, cut
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> ux(0.0f, 100.0f), uy(0.0f, 60.0f), uz(-0.9f, 0.9f);
+    auto random_shader = [&] {
+        PositionShader s;
+        s.width = w;
+        s.height = h;
+        for (int i = 0; i < 12; ++i) s.clip.push_back(fixtures::clip_from_window(ux(rng), uy(rng), w, h, uz(rng)));
+        return s;
+    };
+    const std::vector<PositionShader> shaders = {random_shader(), random_shader(), random_shader(), random_shader()};
+    const std::vector<glm::uvec3> triangles{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}};
+    raster::DrawState state;
+    state.cull = raster::Cull::None;
+    auto frame = [&](bool tile_by_tile) {
+        raster::Framebuffer single(w, h);
+        single.clear(raster::Color(0.1f, 0.2f, 0.3f));
+        single.color(140, 80) = {9, 8, 7, 255};  // something drawn before, in a tile no triangle reaches
+        raster::MultisampleFramebuffer ms;
+        ms.resize(w, h, 4);
+        if (tile_by_tile) ms.begin(single);
+        else ms.load(single, 1);
+        raster::draw(shaders[0], 12, triangles, state, ms.target(false));
+        {
+            raster::DrawBatch batch(ms.target(false), 2);
+            batch.add(shaders[1], 12, triangles, state);
+            batch.add(shaders[2], 12, triangles, state);
+            batch.submit();
+        }
+        ms.load_all(2);
+        raster::draw(shaders[3], 12, triangles, state, ms.target(false));
+        ms.resolve(single, 2);
+        return single;
+    };
+    const raster::Framebuffer whole = frame(false), tiled = frame(true);
+    EXPECT_EQ(tiled.color, whole.color);
+    EXPECT_EQ(tiled.depth, whole.depth);
+    EXPECT_EQ(tiled.color(140, 80), (raster::Rgba8{9, 8, 7, 255}));
+    EXPECT_NE(tiled.color(30, 30), tiled.color(149, 0));  // something was drawn
 }
 
 // Depth is tested per sample: where two triangles cross in depth, each sample keeps the nearer one.
