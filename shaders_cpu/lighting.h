@@ -12,7 +12,9 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace shaders {
 
@@ -44,29 +46,77 @@ F clamped_dot(const Vec3<F>& a, const Vec3<F>& b) {
     return raster::clamp01(raster::dot(a, b));
 }
 
-// pow(s, es) for s in [0, 1], es >= 0, as exp2(es log2 s) (within 1e-5 relative for es <= 1000: a thousandth of an
-// 8-bit level), and 0 below 2^-126.
-// std::powf takes libm's underflow path there (errno included): that was a fifth of a Phong fragment's cost, for a
-// term worth nothing.
-inline float specular_power(float s, float es) {
-    if (!(s > 0.0f)) return es > 0.0f ? 0.0f : 1.0f;  // pow(0, es), pow(0, 0) = 1
-    // log2 s <= (s - 1) / ln 2: below that bound the power surely underflows, and log2 need not be called (most of a
-    // shiny surface, whose highlight is small).
-    if (es * (s - 1.0f) < -126.0f * 0.69314718f) return 0.0f;
-    const float exponent = es * std::log2(s);
-    return exponent < -126.0f ? 0.0f : std::exp2(exponent);
+// pow(s, es) for s in [0, 1], es >= 0, as exp2(es log2 s) with both in polynomials, as llvmpipe and SwiftShader
+// compute pow: plain float arithmetic, the same operations on one float and on 8 lanes, so the scalar and lane paths
+// draw the same bytes (libm's exp2f and log2f, called lane by lane, were most of a highlight's cost). Within 1e-5
+// relative of pow for es <= 1000 (a thousandth of an 8-bit level; tests/pipeline/test_shaders.cpp), and 0 below 2^-126.
+namespace power {
+
+inline std::int32_t bits_of(float v) { return std::bit_cast<std::int32_t>(v); }
+inline raster::Int8 bits_of(Float8 v) { return std::bit_cast<raster::Int8>(v); }
+inline float float_of(std::int32_t bits) { return std::bit_cast<float>(bits); }
+inline Float8 float_of(raster::Int8 bits) { return std::bit_cast<Float8>(bits); }
+inline float to_float(std::int32_t v) { return static_cast<float>(v); }
+inline Float8 to_float(raster::Int8 v) { return raster::to_float8(v); }
+inline std::int32_t to_int(float v) { return static_cast<std::int32_t>(v); }
+inline raster::Int8 to_int(Float8 v) { return raster::to_int8(v); }
+inline float floor(float v) { return std::floor(v); }
+inline Float8 floor(Float8 v) { return raster::floor(v); }
+
+// log2 x for a normal x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), then log2 m = (2 / ln 2) atanh t with
+// t = (m - 1) / (m + 1), |t| < 0.172, by its series to t^7 (the first term left out is below 5e-8).
+template <class F>
+F log2_normal(F x) {
+    const auto bits = bits_of(x);
+    const auto e = (bits - 0x3f3504f3) >> 23;  // 0x3f3504f3: sqrt(1/2)
+    const F m = float_of(bits - (e << 23));
+    const F t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+    F p = 0.41219858311113240f * t2 + 0.57707801635558536f;
+    p = p * t2 + 0.96179669392597560f;
+    p = p * t2 + 2.88539008177792681f;
+    return to_float(e) + t * p;
 }
 
-// Lane by lane the same: the lanes that the cheap bound leaves (a highlight, or s <= 0) call the scalar function, so
-// every lane gets libm's very bits; the others, most of a surface, are 0 without a call.
+// exp2 y for y in [-126, 0]: y = n + f with n the nearest integer, 2^f by its Taylor series to f^6 on [-1/2, 1/2]
+// (within 2.5e-7), times 2^n made from its exponent bits.
+template <class F>
+F exp2_nonpositive(F y) {
+    const F n = floor(y + 0.5f);
+    const F f = y - n;
+    F p = 1.5403530393381609e-4f * f + 1.3333558146428443e-3f;
+    p = p * f + 9.6181291076284772e-3f;
+    p = p * f + 5.5504108664821580e-2f;
+    p = p * f + 0.24022650695910071f;
+    p = p * f + 0.69314718055994531f;
+    p = p * f + 1.0f;
+    return p * float_of((to_int(n) + 127) << 23);
+}
+
+}  // namespace power
+
+// log2 s <= (s - 1) / ln 2: below that bound the power surely underflows (most of a shiny surface, whose highlight is
+// small), and nothing need be computed.
+inline bool power_underflows(float s, float es) { return es * (s - 1.0f) < -126.0f * 0.69314718f; }
+
+inline float specular_power(float s, float es) {
+    if (!(s > 0.0f)) return es > 0.0f ? 0.0f : 1.0f;  // pow(0, es), pow(0, 0) = 1
+    if (power_underflows(s, es)) return 0.0f;
+    const bool subnormal = s < 0x1p-126f;  // scaled up into the normals for log2
+    const float y = es * (power::log2_normal(subnormal ? s * 0x1p23f : s) - (subnormal ? 23.0f : 0.0f));
+    return y < -126.0f ? 0.0f : power::exp2_nonpositive(y);
+}
+
+// Lane by lane the same operations; a batch whose every lane underflows computes nothing.
 inline Float8 specular_power(Float8 s, float es) {
-    const unsigned slow = ~raster::sign_bits(es * (s - 1.0f) < -126.0f * 0.69314718f) & 0xffu;
-    Float8 p{};
-    for (unsigned m = slow; m; m &= m - 1) {
-        const int i = __builtin_ctz(m);
-        p[i] = specular_power(s[i], es);
-    }
-    return p;
+    using raster::select;
+    const raster::Int8 underflows = es * (s - 1.0f) < -126.0f * 0.69314718f;
+    if (raster::sign_bits(underflows) == 0xffu) return Float8{};
+    const raster::Int8 positive = s > 0.0f, subnormal = s < 0x1p-126f;
+    const Float8 x = select(positive, select(subnormal, s * 0x1p23f, s), Float8{} + 1.0f);  // 1: a value log2 takes
+    const Float8 y = es * (power::log2_normal(x) - select(subnormal, Float8{} + 23.0f, Float8{}));
+    const raster::Int8 tiny = y < -126.0f;
+    const Float8 p = select(tiny | underflows, Float8{}, power::exp2_nonpositive(select(tiny, Float8{}, y)));
+    return select(positive, p, Float8{} + (es > 0.0f ? 0.0f : 1.0f));
 }
 
 enum class Specular { Phong, Blinn };
