@@ -43,7 +43,7 @@ public:
     virtual void front_task(int) const = 0;
     virtual int tile_tasks() const = 0;
     virtual void tile_task(int) const = 0;
-    // Whether any of the draw's triangles reach tile t (after the front end): the target's tile hooks run only there.
+    // Whether any of the draw's triangles reach tile t (after the front end): the target's TileHooks run only there.
     virtual bool reaches_tile(int t) const = 0;
     virtual const RenderTarget& target() const = 0;
     // After the last stage.

@@ -143,11 +143,4 @@ void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) {
     single_ = nullptr;
 }
 
-void RenderTarget::begin_tile(int tile) const {
-    if (multisampled) multisampled->begin_tile(tile);
-}
-void RenderTarget::end_tile(int tile) const {
-    if (multisampled) multisampled->end_tile(tile);
-}
-
 }  // namespace raster

@@ -6,6 +6,7 @@
 
 #include "raster/framebuffer.h"
 #include "raster/pipeline_state.h"
+#include "raster/tile_hooks.h"
 #include "raster/tiles.h"
 #include "raster/triangle_setup.h"
 
@@ -33,26 +34,24 @@ struct SamplePattern {
 const SamplePattern& standard_pattern(int count);
 bool is_valid_sample_count(int count);
 
-class MultisampleFramebuffer;
-
 // Where a draw writes: one framebuffer per sample. A single framebuffer is a one-sample target.
 struct RenderTarget {
     std::span<Framebuffer> planes;
     const SamplePattern* pattern = &standard_pattern(1);
     bool sample_shading = false;
-    MultisampleFramebuffer* multisampled = nullptr;  // the planes' owner, for its tile-by-tile load and resolve
+    TileHooks* hooks = nullptr;  // what the back end does around each tile it draws in (tile_hooks.h), if anything
 
-    RenderTarget(Framebuffer& fb) : planes(&fb, 1) {}  // NOLINT: a framebuffer is the common target
-    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample, MultisampleFramebuffer* owner = nullptr)
-        : planes(p), pattern(&sp), sample_shading(per_sample), multisampled(owner) {}
+    RenderTarget(Framebuffer& fb, TileHooks* tile_hooks = nullptr) : planes(&fb, 1), hooks(tile_hooks) {}  // NOLINT: a framebuffer is the common target
+    RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample, TileHooks* tile_hooks = nullptr)
+        : planes(p), pattern(&sp), sample_shading(per_sample), hooks(tile_hooks) {}
     int samples() const { return static_cast<int>(planes.size()); }
     Framebuffer& first() const { return planes[0]; }
-
-    // A submission's back end calls these around the draws of each tile (of TileGrid) that it draws in, on the thread
-    // drawing it: the samples of a tile are then loaded and resolved while they are in cache (MultisampleFramebuffer::
-    // begin). Nothing for a single framebuffer.
-    void begin_tile(int tile) const;
-    void end_tile(int tile) const;
+    void begin_tile(int tile) const {
+        if (hooks) hooks->begin_tile(tile);
+    }
+    void end_tile(int tile) const {
+        if (hooks) hooks->end_tile(tile);
+    }
 };
 
 // The samples of a multisampled frame, and its resolve. Either all at once: load(), draws, resolve(); or tile by tile:
@@ -60,7 +59,7 @@ struct RenderTarget {
 // is done with it, so that a frame reads and writes its samples once, in cache, and a tile no draw reaches costs
 // nothing. Between begin() and resolve(), the single framebuffer is not to be changed but by resolve, and only the
 // tiles drawn hold their samples (load_all() loads the rest).
-class MultisampleFramebuffer {
+class MultisampleFramebuffer final : public TileHooks {
 public:
     // count: 1, 2, 4, 8 or 16 (is_valid_sample_count).
     void resize(int width, int height, int count);
@@ -68,7 +67,7 @@ public:
     // Every sample takes the pixel's colour and depth from `single` (what was drawn before multisampling began).
     void load(const Framebuffer& single, int threads);
     // The same, tile by tile as draws reach the tiles, and each tile resolved into `single` when a submission is done
-    // with it (RenderTarget::begin_tile, end_tile).
+    // with it (its TileHooks).
     void begin(Framebuffer& single);
     // Loads every tile not loaded yet: before drawing what reaches the samples other than through a submission's
     // tiles (lines and points), or reading every plane.
@@ -79,8 +78,8 @@ public:
     RenderTarget target(bool sample_shading) { return {planes_, standard_pattern(samples()), sample_shading, this}; }
     const Framebuffer& plane(int s) const { return planes_[static_cast<std::size_t>(s)]; }
 
-    void begin_tile(int tile);
-    void end_tile(int tile);
+    void begin_tile(int tile) override;
+    void end_tile(int tile) override;
 
 private:
     enum class TileState : std::uint8_t { Unloaded, Drawn, Resolved };
