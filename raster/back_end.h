@@ -166,7 +166,7 @@ struct CoarseDepthWalk {
     int slot = 0;
     bool whole = false;
     int written = 0;
-    float written_max = 0.0f;
+    Float8 written_max{};  // lane by lane, across the block's rows
 
     float& block_zmax(const PixelRect& b) {
         slot = ((b.y0 - tile.y0) / kBlockSize) * CoarseDepth::kBlocks + (b.x0 - tile.x0) / kBlockSize;
@@ -206,18 +206,23 @@ struct CoarseDepthWalk {
         whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
                 b.y1 == std::min(y0 + kBlockSize, fb.height());
         written = 0;
-        written_max = -std::numeric_limits<float>::infinity();
+        written_max = Float8{} - std::numeric_limits<float>::infinity();
         return true;
     }
 
     void note_written(unsigned pass, Float8 z) {
         written += std::popcount(pass);
-        for (unsigned m = pass; m; m &= m - 1) written_max = std::max(written_max, z[std::countr_zero(m)]);
+        const Float8 z_written = select(lanes_of(pass), z, Float8{} - std::numeric_limits<float>::infinity());
+        written_max = select(written_max < z_written, z_written, written_max);  // a NaN is never taken, as std::max
     }
 
     void leave_block() {
         // Covered whole and every pixel written: the block's depth is now exactly what this triangle wrote.
-        if (whole && written == area_of_slot()) coarse.zmax[static_cast<std::size_t>(slot)] = written_max;
+        if (whole && written == area_of_slot()) {
+            float m = written_max[0];
+            for (int i = 1; i < kLanes; ++i) m = std::max(m, written_max[i]);
+            coarse.zmax[static_cast<std::size_t>(slot)] = m;
+        }
     }
 
     int area_of_slot() const {
@@ -261,6 +266,11 @@ struct DepthPass : CoarseDepthWalk {
             std::memcpy(depth, &z, sizeof z);
             const Int8 ids = Int8{} + static_cast<std::int32_t>(id);
             std::memcpy(won, &ids, sizeof ids);
+            return;
+        }
+        if (lanes >= kLanes) {
+            store_selected(depth, z, pass);
+            store_selected(won, Int8{} + static_cast<std::int32_t>(id), pass);
             return;
         }
         for (unsigned m = pass; m; m &= m - 1) {
@@ -415,7 +425,9 @@ struct MultisampleFill {
                     pass &= sign_bits(zk < stored);
                     if (pass) {
                         walks[k]->note_written(pass, zk);
-                        for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = zk[std::countr_zero(m)];
+                        if (lanes >= kLanes) store_selected(depth, zk, pass);
+                        else
+                            for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = zk[std::countr_zero(m)];
                     }
                 }
             }
@@ -467,13 +479,11 @@ private:
     void write_samples(int x, int y, unsigned bits, Rgba8 c) const {
         for (; bits; bits &= bits - 1) target.planes[std::countr_zero(bits)].color.row(y)[static_cast<std::size_t>(x)] = c;
     }
+    // A full row of 8 (the pixels the row's walk covered): every one of them is in the tile.
     void write_row(int k, int x, int y, unsigned pass, Int8 words) const {
-        Rgba8* color = target.planes[k].color.row(y).data() + x;
-        if (pass == 0xffu) {
-            std::memcpy(static_cast<void*>(color), &words, sizeof words);
-            return;
-        }
-        for (unsigned m = pass; m; m &= m - 1) std::memcpy(static_cast<void*>(color + std::countr_zero(m)), reinterpret_cast<const char*>(&words) + 4 * std::countr_zero(m), 4);
+        auto* color = reinterpret_cast<std::uint32_t*>(target.planes[k].color.row(y).data() + x);
+        if (pass == 0xffu) std::memcpy(color, &words, sizeof words);
+        else if (pass) store_selected(color, words, pass);
     }
 };
 

@@ -68,6 +68,23 @@ inline Float8 load_partial8(const float* p, int count, float fill) {
 // Lanes [0, count) of an 8-bit mask.
 inline unsigned first_lanes(int count) { return count >= kLanes ? 0xffu : (1u << count) - 1u; }
 
+// An 8-bit mask as lanes: all ones where bit i is set, as a comparison gives.
+inline Int8 lanes_of(unsigned mask) {
+    constexpr Int8 kBit = {1, 2, 4, 8, 16, 32, 64, 128};
+    return ((Int8{} + static_cast<std::int32_t>(mask)) & kBit) != 0;
+}
+
+// Stores the lanes of v that mask selects to p[0..7], keeping the others: a load, a blend and a store instead of a
+// store per lane. All 8 of p's places are read and written back, so they must be the caller's own (inside its tile).
+template <class T, class L>
+void store_selected(T* p, L v, unsigned mask) {
+    static_assert(sizeof(L) == kLanes * sizeof(T));
+    L old;
+    std::memcpy(&old, p, sizeof old);
+    const L merged = select(lanes_of(mask), v, old);
+    std::memcpy(p, &merged, sizeof merged);
+}
+
 
 // IEEE square root, correctly rounded, as std::sqrt is.
 inline Float8 sqrt(Float8 v) {
