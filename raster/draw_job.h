@@ -145,8 +145,9 @@ struct TileJob {
     }
 
     // Sample shading (and counting overdraw, which must count per sample): the one-sample fill at each sample, with
-    // every plane moved there. Out of line: it is rare, and the flattened copies of the hot path need not hold it.
-    [[gnu::noinline]] unsigned long long run_sample_shading(int t, const PixelRect& tile) const {
+    // every plane moved there. Flattened into the multisample copy with the rest (out of line it ran as baseline code,
+    // 2.8 times slower, for 3 s more on the slowest pipeline file).
+    unsigned long long run_sample_shading(int t, const PixelRect& tile) const {
         const int samples = target.samples();
         std::array<CoarseDepth, kMaxSamples> coarse;
         unsigned long long shaded = 0;
