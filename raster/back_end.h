@@ -413,6 +413,7 @@ struct MultisampleFill {
         const float oy = static_cast<float>(y - s.bounds.y0);
         const int lanes = target.first().width() - x;
         std::array<unsigned, kMaxSamples> won;
+        Int8 lane_samples{};  // bit k of lane i: sample k of pixel x + i passed
         unsigned pixels = 0;
         for (int k = 0; k < samples; ++k) {
             unsigned pass = covered.mask[k];
@@ -433,6 +434,7 @@ struct MultisampleFill {
             }
             won[k] = pass;
             pixels |= pass;
+            lane_samples |= lanes_of(pass) & static_cast<std::int32_t>(1u << k);
         }
         if (!pixels) return;
         shaded += static_cast<unsigned>(std::popcount(pixels));
@@ -445,12 +447,12 @@ struct MultisampleFill {
             }
             for (unsigned m = pixels; m; m &= m - 1) {
                 const int i = std::countr_zero(m);
-                if (pending.push(x + i, y, zc[i], samples_of(won, i))) flush();
+                if (pending.push(x + i, y, zc[i], static_cast<std::uint16_t>(lane_samples[i]))) flush();
             }
         } else {
             for (unsigned m = pixels; m; m &= m - 1) {
                 const int i = std::countr_zero(m);
-                write_samples(x + i, y, samples_of(won, i), to_rgba8(shade_pixel(shader, sw, *item, x + i, y, zc[i])));
+                write_samples(x + i, y, static_cast<unsigned>(lane_samples[i]), to_rgba8(shade_pixel(shader, sw, *item, x + i, y, zc[i])));
             }
         }
     }
@@ -471,11 +473,6 @@ struct MultisampleFill {
     }
 
 private:
-    std::uint16_t samples_of(const std::array<unsigned, kMaxSamples>& won, int lane) const {
-        unsigned bits = 0;
-        for (int k = 0; k < samples; ++k) bits |= (won[k] >> lane & 1u) << k;
-        return static_cast<std::uint16_t>(bits);
-    }
     void write_samples(int x, int y, unsigned bits, Rgba8 c) const {
         for (; bits; bits &= bits - 1) target.planes[std::countr_zero(bits)].color.row(y)[static_cast<std::size_t>(x)] = c;
     }
