@@ -7,6 +7,7 @@
 #include "raster/triangle_setup.h"
 
 #include <algorithm>
+#include <array>
 
 namespace raster {
 
@@ -19,17 +20,17 @@ inline std::int64_t edge_at(std::int32_t a, std::int32_t b, std::int64_t c, int 
     return a * (std::int64_t{px} * kSubpixelScale + half) + b * (std::int64_t{py} * kSubpixelScale + half) + c;
 }
 
-// Walks the blocks of rect (a tile, clipped here to the triangle's bounds) that the triangle may cover. For each:
-//   visit.enter(block, covered)  block: its pixels inside rect and bounds; covered: no edge crosses it. false skips it.
-//   visit.row(x, y, mask)        bit i of mask: pixel (x + i, y) is covered; x is the block's left column (a multiple
-//                                of 8), called only for rows with a covered pixel.
-//   visit.leave()                after the block's rows.
-template <int N, class Visit>
-void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& visit) {
+// The 8x8 blocks of rect (a tile) that the triangle's bounds meet and that no edge excludes whole:
+//   f(bx, block, crossing)  bx: the block's left column (a multiple of 8); block: its pixels inside rect and bounds;
+//                           crossing: bit e when edge e crosses it (0: the triangle covers it whole).
+// Each edge's value may be moved by an amount in [low[e], high[e]] (multisample_raster.h: the samples' offsets; 0 for
+// pixel centres): a block is excluded when the edge fails there for every amount, crossed when it fails for some.
+template <int N, class F>
+void for_each_block(const TriangleSetup<N>& s, const PixelRect& rect, const std::array<std::int64_t, 3>& low,
+                    const std::array<std::int64_t, 3>& high, F&& f) {
     const int x0 = std::max(s.bounds.x0, rect.x0), x1 = std::min(s.bounds.x1, rect.x1);
     const int y0 = std::max(s.bounds.y0, rect.y0), y1 = std::min(s.bounds.y1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
-    constexpr std::int32_t step = kSubpixelScale;
     for (int by = block_floor(y0); by < y1; by += kBlockSize) {
         const int cy0 = std::max(by, y0), cy1 = std::min(by + kBlockSize, y1);
         for (int bx = block_floor(x0); bx < x1; bx += kBlockSize) {
@@ -39,46 +40,58 @@ void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& v
             bool outside = false;
             for (int e = 0; e < 3; ++e) {
                 const std::int32_t a = s.edge_a[e], b = s.edge_b[e];
-                const std::int64_t high = edge_at(a, b, s.edge_c[e], a > 0 ? cx1 - 1 : cx0, b > 0 ? cy1 - 1 : cy0);
-                if (high < 0) { outside = true; break; }
-                const std::int64_t low = edge_at(a, b, s.edge_c[e], a > 0 ? cx0 : cx1 - 1, b > 0 ? cy0 : cy1 - 1);
-                if (low < 0) crossing |= 1u << e;
+                const std::int64_t highest = edge_at(a, b, s.edge_c[e], a > 0 ? cx1 - 1 : cx0, b > 0 ? cy1 - 1 : cy0) + high[e];
+                if (highest < 0) { outside = true; break; }
+                const std::int64_t lowest = edge_at(a, b, s.edge_c[e], a > 0 ? cx0 : cx1 - 1, b > 0 ? cy0 : cy1 - 1) + low[e];
+                if (lowest < 0) crossing |= 1u << e;
             }
-            if (outside) continue;
-            const PixelRect block{cx0, cy0, cx1, cy1};
-            if (!visit.enter(block, crossing == 0)) continue;
-            const unsigned columns = first_lanes(cx1 - bx) & ~first_lanes(cx0 - bx);
-            if (crossing == 0) {
-                for (int y = cy0; y < cy1; ++y) visit.row(bx, y, columns);
-            } else if (s.narrow) {
-                // The edges that cross the block stay within +-2^31 over it (TriangleSetup::narrow): 32-bit lanes.
-                auto start = [&](int k) -> Int8 {
-                    if (!(crossing & (1u << k))) return Int8{};
-                    return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx, cy0)) + kLaneIndex * (s.edge_a[k] * step);
-                };
-                auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
-                Int8 e0 = start(0), e1 = start(1), e2 = start(2);
-                const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
-                for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
-                    const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
-                    if (mask) visit.row(bx, y, mask);
-                }
-            } else {
-                for (int y = cy0; y < cy1; ++y) {
-                    unsigned mask = 0;
-                    for (int i = 0; i < kLanes; ++i) {
-                        bool inside = true;
-                        for (int k = 0; k < 3; ++k)
-                            if (crossing & (1u << k)) inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + i, y) >= 0;
-                        mask |= (inside ? 1u : 0u) << i;
-                    }
-                    mask &= columns;
-                    if (mask) visit.row(bx, y, mask);
-                }
-            }
-            visit.leave();
+            if (!outside) f(bx, PixelRect{cx0, cy0, cx1, cy1}, crossing);
         }
     }
+}
+
+// Walks the blocks of rect (a tile, clipped here to the triangle's bounds) that the triangle may cover. For each:
+//   visit.enter(block, covered)  block: its pixels inside rect and bounds; covered: no edge crosses it. false skips it.
+//   visit.row(x, y, mask)        bit i of mask: pixel (x + i, y) is covered; x is the block's left column (a multiple
+//                                of 8), called only for rows with a covered pixel.
+//   visit.leave()                after the block's rows.
+template <int N, class Visit>
+void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& visit) {
+    constexpr std::int32_t step = kSubpixelScale;
+    for_each_block(s, rect, {}, {}, [&](int bx, const PixelRect& block, unsigned crossing) {
+        const int cx0 = block.x0, cx1 = block.x1, cy0 = block.y0, cy1 = block.y1;
+        if (!visit.enter(block, crossing == 0)) return;
+        const unsigned columns = first_lanes(cx1 - bx) & ~first_lanes(cx0 - bx);
+        if (crossing == 0) {
+            for (int y = cy0; y < cy1; ++y) visit.row(bx, y, columns);
+        } else if (s.narrow) {
+            // The edges that cross the block stay within +-2^31 over it (TriangleSetup::narrow): 32-bit lanes.
+            auto start = [&](int k) -> Int8 {
+                if (!(crossing & (1u << k))) return Int8{};
+                return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx, cy0)) + kLaneIndex * (s.edge_a[k] * step);
+            };
+            auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
+            Int8 e0 = start(0), e1 = start(1), e2 = start(2);
+            const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
+            for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+                const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
+                if (mask) visit.row(bx, y, mask);
+            }
+        } else {
+            for (int y = cy0; y < cy1; ++y) {
+                unsigned mask = 0;
+                for (int i = 0; i < kLanes; ++i) {
+                    bool inside = true;
+                    for (int k = 0; k < 3; ++k)
+                        if (crossing & (1u << k)) inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + i, y) >= 0;
+                    mask |= (inside ? 1u : 0u) << i;
+                }
+                mask &= columns;
+                if (mask) visit.row(bx, y, mask);
+            }
+        }
+        visit.leave();
+    });
 }
 
 }  // namespace raster

@@ -43,9 +43,6 @@ struct SampleRowMasks {
 // is `covered` when every sample of every pixel in it is.
 template <int N, class Visit>
 void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets& samples, const PixelRect& rect, Visit& visit) {
-    const int x0 = std::max(s.bounds.x0, rect.x0), x1 = std::min(s.bounds.x1, rect.x1);
-    const int y0 = std::max(s.bounds.y0, rect.y0), y1 = std::min(s.bounds.y1, rect.y1);
-    if (x0 >= x1 || y0 >= y1) return;
     constexpr std::int32_t step = kSubpixelScale;
     const int n = samples.count;
     SampleRowMasks row;
@@ -55,67 +52,52 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
     if (s.narrow)
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < n; ++i) offset[k][i] = static_cast<std::int32_t>(samples.offset[k][i] - samples.low[k]);
-    for (int by = block_floor(y0); by < y1; by += kBlockSize) {
-        const int cy0 = std::max(by, y0), cy1 = std::min(by + kBlockSize, y1);
-        for (int bx = block_floor(x0); bx < x1; bx += kBlockSize) {
-            const int cx0 = std::max(bx, x0), cx1 = std::min(bx + kBlockSize, x1);
-            // The extremes over the block's pixels, then over the samples.
-            unsigned crossing = 0;
-            bool outside = false;
-            for (int e = 0; e < 3; ++e) {
-                const std::int32_t a = s.edge_a[e], b = s.edge_b[e];
-                const std::int64_t high = edge_at(a, b, s.edge_c[e], a > 0 ? cx1 - 1 : cx0, b > 0 ? cy1 - 1 : cy0) + samples.high[e];
-                if (high < 0) { outside = true; break; }
-                const std::int64_t low = edge_at(a, b, s.edge_c[e], a > 0 ? cx0 : cx1 - 1, b > 0 ? cy0 : cy1 - 1) + samples.low[e];
-                if (low < 0) crossing |= 1u << e;
-            }
-            if (outside) continue;
-            const PixelRect block{cx0, cy0, cx1, cy1};
-            if (!visit.enter(block, crossing == 0)) continue;
-            const unsigned columns = first_lanes(cx1 - bx) & ~first_lanes(cx0 - bx);
-            if (crossing == 0) {
-                std::fill(row.mask.begin(), row.mask.begin() + n, columns);
-                for (int y = cy0; y < cy1; ++y) visit.row(bx, y, row);
-            } else if (s.narrow) {
-                // An edge crossing the block spans less than 2^31 over its pixels and samples (TriangleSetup::narrow) and
-                // takes both signs there: 32-bit lanes hold it. Each starts at its least sample so no sum leaves that range.
-                auto start = [&](int k) -> Int8 {
-                    if (!(crossing & (1u << k))) return Int8{};
-                    const std::int64_t e = edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx, cy0) + samples.low[k];
-                    return static_cast<std::int32_t>(e) + kLaneIndex * (s.edge_a[k] * step);
-                };
-                auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
-                Int8 e0 = start(0), e1 = start(1), e2 = start(2);
-                const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
-                for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
-                    unsigned any = 0;
-                    for (int i = 0; i < n; ++i) {
-                        row.mask[i] = columns & ~sign_bits((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i]));
-                        any |= row.mask[i];
-                    }
-                    if (any) visit.row(bx, y, row);
+    for_each_block(s, rect, samples.low, samples.high, [&](int bx, const PixelRect& block, unsigned crossing) {
+        const int cx0 = block.x0, cx1 = block.x1, cy0 = block.y0, cy1 = block.y1;
+        if (!visit.enter(block, crossing == 0)) return;
+        const unsigned columns = first_lanes(cx1 - bx) & ~first_lanes(cx0 - bx);
+        if (crossing == 0) {
+            std::fill(row.mask.begin(), row.mask.begin() + n, columns);
+            for (int y = cy0; y < cy1; ++y) visit.row(bx, y, row);
+        } else if (s.narrow) {
+            // An edge crossing the block spans less than 2^31 over its pixels and samples (TriangleSetup::narrow) and
+            // takes both signs there: 32-bit lanes hold it. Each starts at its least sample so no sum leaves that range.
+            auto start = [&](int k) -> Int8 {
+                if (!(crossing & (1u << k))) return Int8{};
+                const std::int64_t e = edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx, cy0) + samples.low[k];
+                return static_cast<std::int32_t>(e) + kLaneIndex * (s.edge_a[k] * step);
+            };
+            auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
+            Int8 e0 = start(0), e1 = start(1), e2 = start(2);
+            const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
+            for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+                unsigned any = 0;
+                for (int i = 0; i < n; ++i) {
+                    row.mask[i] = columns & ~sign_bits((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i]));
+                    any |= row.mask[i];
                 }
-            } else {
-                for (int y = cy0; y < cy1; ++y) {
-                    unsigned any = 0;
-                    for (int i = 0; i < n; ++i) {
-                        unsigned mask = 0;
-                        for (int lane = 0; lane < kLanes; ++lane) {
-                            bool inside = true;
-                            for (int k = 0; k < 3; ++k)
-                                if (crossing & (1u << k))
-                                    inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + lane, y) + samples.offset[k][i] >= 0;
-                            mask |= (inside ? 1u : 0u) << lane;
-                        }
-                        row.mask[i] = mask & columns;
-                        any |= row.mask[i];
-                    }
-                    if (any) visit.row(bx, y, row);
-                }
+                if (any) visit.row(bx, y, row);
             }
-            visit.leave();
+        } else {
+            for (int y = cy0; y < cy1; ++y) {
+                unsigned any = 0;
+                for (int i = 0; i < n; ++i) {
+                    unsigned mask = 0;
+                    for (int lane = 0; lane < kLanes; ++lane) {
+                        bool inside = true;
+                        for (int k = 0; k < 3; ++k)
+                            if (crossing & (1u << k))
+                                inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + lane, y) + samples.offset[k][i] >= 0;
+                        mask |= (inside ? 1u : 0u) << lane;
+                    }
+                    row.mask[i] = mask & columns;
+                    any |= row.mask[i];
+                }
+                if (any) visit.row(bx, y, row);
+            }
         }
-    }
+        visit.leave();
+    });
 }
 
 }  // namespace raster
