@@ -86,21 +86,12 @@ void store_selected(T* p, L v, unsigned mask) {
 }
 
 
-// IEEE square root, correctly rounded, as std::sqrt is.
+// IEEE square root, correctly rounded, as std::sqrt is. Written lane by lane so that the compiler vectorises it for
+// the function it lands in: one 256-bit vsqrtps in the AVX2 copy of the back end (an SSE intrinsic there took two
+// halves and the moves between them), two 128-bit ones in the baseline copy.
 inline Float8 sqrt(Float8 v) {
-#if defined(__AVX__)
-    return reinterpret_cast<Float8>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
-#elif defined(__SSE2__)
-    __m128 half[2];
-    std::memcpy(half, &v, sizeof v);
-    half[0] = _mm_sqrt_ps(half[0]);
-    half[1] = _mm_sqrt_ps(half[1]);
-    std::memcpy(&v, half, sizeof v);
+    for (int i = 0; i < kLanes; ++i) v[i] = __builtin_sqrtf(v[i]);
     return v;
-#else
-    for (int i = 0; i < kLanes; ++i) v[i] = std::sqrt(v[i]);
-    return v;
-#endif
 }
 
 }  // namespace raster
