@@ -19,8 +19,6 @@ SamplePattern make_pattern(std::initializer_list<glm::ivec2> offsets) {
     return p;
 }
 
-constexpr int kBandRows = 16;
-
 }  // namespace
 
 bool is_valid_sample_count(int count) { return count == 1 || count == 2 || count == 4 || count == 8 || count == 16; }
@@ -52,15 +50,8 @@ void MultisampleFramebuffer::resize(int width, int height, int count) {
 
 void MultisampleFramebuffer::load(const Framebuffer& single, int threads) {
     single_ = nullptr;
-    const int h = single.height();
-    const std::size_t w = static_cast<std::size_t>(single.width());
-    parallel_for((h + kBandRows - 1) / kBandRows, threads, [&](int band) {
-        for (int y = band * kBandRows; y < std::min(h, (band + 1) * kBandRows); ++y)
-            for (Framebuffer& p : planes_) {
-                std::memcpy(static_cast<void*>(p.color.row(y).data()), single.color.row(y).data(), w * sizeof(Rgba8));
-                std::memcpy(p.depth.row(y).data(), single.depth.row(y).data(), w * sizeof(float));
-            }
-    });
+    const TileGrid grid(single.width(), single.height());
+    parallel_for(grid.count(), threads, [&](int t) { load_rect(grid.rect(t), single); });
 }
 
 void MultisampleFramebuffer::begin(Framebuffer& single) {
@@ -69,37 +60,37 @@ void MultisampleFramebuffer::begin(Framebuffer& single) {
                             std::to_string(planes_.empty() ? 0 : planes_[0].height()) + " begun on a framebuffer of " +
                             std::to_string(single.width()) + " x " + std::to_string(single.height()));
     single_ = &single;
-    tiles_.assign(static_cast<std::size_t>(TileGrid(single.width(), single.height()).count()), TileState::Unloaded);
+    grid_ = TileGrid(single.width(), single.height());
+    tiles_.assign(static_cast<std::size_t>(grid_.count()), TileState::Unloaded);
 }
 
-void MultisampleFramebuffer::load_rect(const PixelRect& r) {
+void MultisampleFramebuffer::load_rect(const PixelRect& r, const Framebuffer& from) {
     const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
     for (int y = r.y0; y < r.y1; ++y)
         for (Framebuffer& p : planes_) {
-            std::memcpy(static_cast<void*>(p.color.row(y).data() + r.x0), single_->color.row(y).data() + r.x0, w * sizeof(Rgba8));
-            std::memcpy(p.depth.row(y).data() + r.x0, single_->depth.row(y).data() + r.x0, w * sizeof(float));
+            std::memcpy(static_cast<void*>(p.color.row(y).data() + r.x0), from.color.row(y).data() + r.x0, w * sizeof(Rgba8));
+            std::memcpy(p.depth.row(y).data() + r.x0, from.depth.row(y).data() + r.x0, w * sizeof(float));
         }
 }
 
 void MultisampleFramebuffer::begin_tile(int tile) {
     if (!single_) return;
     TileState& state = tiles_[static_cast<std::size_t>(tile)];
-    if (state == TileState::Unloaded) load_rect(TileGrid(single_->width(), single_->height()).rect(tile));
+    if (state == TileState::Unloaded) load_rect(grid_.rect(tile), *single_);
     state = TileState::Drawn;
 }
 
 void MultisampleFramebuffer::end_tile(int tile) {
     if (!single_) return;
-    resolve_rect(TileGrid(single_->width(), single_->height()).rect(tile), *single_);
+    resolve_rect(grid_.rect(tile), *single_);
     tiles_[static_cast<std::size_t>(tile)] = TileState::Resolved;
 }
 
 void MultisampleFramebuffer::load_all(int threads) {
     if (!single_) return;
-    const TileGrid grid(single_->width(), single_->height());
-    parallel_for(grid.count(), threads, [&](int t) {
+    parallel_for(grid_.count(), threads, [&](int t) {
         TileState& state = tiles_[static_cast<std::size_t>(t)];
-        if (state == TileState::Unloaded) load_rect(grid.rect(t));
+        if (state == TileState::Unloaded) load_rect(grid_.rect(t), *single_);
         state = TileState::Drawn;  // what comes next may draw anywhere
     });
 }

@@ -83,11 +83,12 @@ public:
 
 private:
     enum class TileState : std::uint8_t { Unloaded, Drawn, Resolved };
-    void load_rect(const PixelRect& r);
+    void load_rect(const PixelRect& r, const Framebuffer& from);
     void resolve_rect(const PixelRect& r, Framebuffer& single) const;
 
     std::vector<Framebuffer> planes_;
     Framebuffer* single_ = nullptr;  // begin()'s, until resolve()
+    TileGrid grid_{0, 0};            // single_'s tiles
     std::vector<TileState> tiles_;
 };
 
