@@ -3,6 +3,11 @@
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE app_render app_io benchmark::benchmark rendu_warnings)
 
+# The fragment stage's arithmetic at 8 and 16 lanes, per instruction set: whether wider lanes pay before the back
+# end is widened to them.
+add_executable(bench_lane_width bench_lane_width.cpp)
+target_link_libraries(bench_lane_width PRIVATE shaders_cpu benchmark::benchmark rendu_warnings)
+
 # Frame time against triangle count and against pixel count, and a cold first frame against a warm one
 # (scripts/bench_scaling_plot.py fits and plots its JSON).
 add_executable(bench_scaling bench_scaling.cpp)

@@ -35,17 +35,20 @@ struct Rgba8 {
 
 inline Rgba8 to_rgba8(const Color& c) { return {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255}; }
 
-// to_byte on 8 lanes, to the same byte: 255 c in float, then + 0.5 and truncation in double.
-inline Int8 to_byte(Float8 c) {
-    using Double8 = double __attribute__((vector_size(64)));
-    const Int8 inside = (c > 0.0f) & (c < 1.0f);
-    const Float8 scaled = select(inside, 255.0f * c, Float8{});  // off the ends nothing is converted: no overflow
-    const Int8 rounded = __builtin_convertvector(__builtin_convertvector(scaled, Double8) + 0.5, Int8);
-    return inside ? rounded : (c >= 1.0f ? Int8{} + 255 : Int8{});
+// to_byte on lanes, to the same byte: 255 c in float, then + 0.5 and truncation in double.
+template <FloatVector F>
+IntOf<F> to_byte(F c) {
+    using I = IntOf<F>;
+    typedef double Doubles __attribute__((vector_size(8 * kWidthOf<F>)));
+    const I inside = (c > 0.0f) & (c < 1.0f);
+    const F scaled = select(inside, 255.0f * c, F{});  // off the ends nothing is converted: no overflow
+    const I rounded = __builtin_convertvector(__builtin_convertvector(scaled, Doubles) + 0.5, I);
+    return inside ? rounded : (c >= 1.0f ? I{} + 255 : I{});
 }
 
-// 8 colours as Rgba8 words (r in the low byte, alpha 255), ready to store.
-inline Int8 to_rgba8_words(const WideVec3<Float8>& c) {
+// Lanes of colours as Rgba8 words (r in the low byte, alpha 255), ready to store.
+template <FloatVector F>
+IntOf<F> to_rgba8_words(const WideVec3<F>& c) {
     return to_byte(c.x) | (to_byte(c.y) << 8) | (to_byte(c.z) << 16) | static_cast<std::int32_t>(0xff000000u);
 }
 inline Color from_rgba8(const Rgba8& p) { return {from_byte(p.r), from_byte(p.g), from_byte(p.b)}; }

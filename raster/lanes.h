@@ -1,11 +1,12 @@
-// Eight lanes of int32 or float as GCC vector types: one AVX register where the build targets AVX, two SSE registers
-// on baseline x86-64, plain code elsewhere. Lane arithmetic is IEEE, lane by lane, so a lane computes exactly what the
+// Lanes of int32 or float as GCC vector types: 8 of them are one AVX register where the build targets AVX, two SSE
+// registers on baseline x86-64, plain code elsewhere. Lane arithmetic is IEEE, lane by lane, so a lane computes exactly what the
 // same expression computes on one float (the build turns off FMA contraction, which would change the rounding).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -13,9 +14,28 @@
 
 namespace raster {
 
-inline constexpr int kLanes = 8;
-using Int8 = std::int32_t __attribute__((vector_size(32)));
-using Float8 = float __attribute__((vector_size(32)));
+inline constexpr int kLanes = 8;  // the back end's width: one row of an 8x8 block
+
+// W lanes of int32 and of float. The operations below are written once over the width, so that one shader source
+// runs on 8 lanes (one AVX register) or 16 (one AVX-512 register).
+template <int W>
+struct LaneVectors {
+    // typedef, not using: GCC drops a dependent vector_size from an alias declaration.
+    typedef std::int32_t Int __attribute__((vector_size(4 * W)));
+    typedef float Float __attribute__((vector_size(4 * W)));
+};
+template <int W> using IntLanes = typename LaneVectors<W>::Int;
+template <int W> using FloatLanes = typename LaneVectors<W>::Float;
+using Int8 = IntLanes<8>;
+using Float8 = FloatLanes<8>;
+using Int16 = IntLanes<16>;
+using Float16 = FloatLanes<16>;
+
+template <class L> inline constexpr int kWidthOf = static_cast<int>(sizeof(L) / 4);
+template <class F> concept FloatVector = std::is_same_v<F, Float8> || std::is_same_v<F, Float16>;
+template <class I> concept IntVector = std::is_same_v<I, Int8> || std::is_same_v<I, Int16>;
+template <class F> using IntOf = IntLanes<kWidthOf<F>>;    // a comparison's result on F
+template <class I> using FloatOf = FloatLanes<kWidthOf<I>>;
 
 inline constexpr Int8 kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
 
@@ -33,22 +53,35 @@ inline unsigned sign_bits(Int8 v) {
     return bits;
 #endif
 }
+inline unsigned sign_bits(Int16 v) {
+    const Int8 low = __builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7);
+    const Int8 high = __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
+    return sign_bits(low) | sign_bits(high) << 8;
+}
 
 // Lane-wise choice: where mask is all ones, a; elsewhere b. Comparisons make such masks.
-inline Float8 select(Int8 mask, Float8 a, Float8 b) { return mask ? a : b; }
-inline Int8 select(Int8 mask, Int8 a, Int8 b) { return mask ? a : b; }
+template <FloatVector F>
+F select(IntOf<F> mask, F a, F b) { return mask ? a : b; }
+template <IntVector I>
+I select(I mask, I a, I b) { return mask ? a : b; }
 
-inline Float8 to_float8(Int8 v) { return __builtin_convertvector(v, Float8); }
+template <IntVector I>
+FloatOf<I> to_float(I v) { return __builtin_convertvector(v, FloatOf<I>); }
 // Towards zero, as static_cast<int> (lanes outside the int range are undefined, as there).
-inline Int8 to_int8(Float8 v) { return __builtin_convertvector(v, Int8); }
+template <FloatVector F>
+IntOf<F> to_int(F v) { return __builtin_convertvector(v, IntOf<F>); }
+inline Float8 to_float8(Int8 v) { return to_float(v); }
+inline Int8 to_int8(Float8 v) { return to_int(v); }
 
-inline Float8 abs(Float8 v) { return reinterpret_cast<Float8>(reinterpret_cast<Int8>(v) & 0x7fffffff); }
+template <FloatVector F>
+F abs(F v) { return reinterpret_cast<F>(reinterpret_cast<IntOf<F>>(v) & 0x7fffffff); }
 
 // std::floor lane by lane, signed zeros, NaN and infinities included. Below 2^23 in magnitude a float has a fraction:
 // truncate, then step down where that went up; from 2^23 on every float is an integer.
-inline Float8 floor(Float8 v) {
-    const Float8 t = to_float8(to_int8(select(abs(v) < 8388608.0f, v, Float8{})));
-    const Float8 down = select(t > v, t - 1.0f, t);
+template <FloatVector F>
+F floor(F v) {
+    const F t = to_float(to_int(select(abs(v) < 8388608.0f, v, F{})));
+    const F down = select(t > v, t - 1.0f, t);
     return select(abs(v) < 8388608.0f, select(v == 0.0f, v, down), v);
 }
 
@@ -89,8 +122,9 @@ void store_selected(T* p, L v, unsigned mask) {
 // IEEE square root, correctly rounded, as std::sqrt is. Written lane by lane so that the compiler vectorises it for
 // the function it lands in: one 256-bit vsqrtps in the AVX2 copy of the back end (an SSE intrinsic there took two
 // halves and the moves between them), two 128-bit ones in the baseline copy.
-inline Float8 sqrt(Float8 v) {
-    for (int i = 0; i < kLanes; ++i) v[i] = __builtin_sqrtf(v[i]);
+template <FloatVector F>
+F sqrt(F v) {
+    for (int i = 0; i < kWidthOf<F>; ++i) v[i] = __builtin_sqrtf(v[i]);
     return v;
 }
 

@@ -1,5 +1,6 @@
 // A 3-vector over a lane type, so that one shader source runs on one fragment (F = float: glm::vec3 itself, every
-// operation exactly glm's) or on 8 at once (F = Float8: the same operations lane by lane, hence the same bits per lane).
+// operation exactly glm's) or on 8 or 16 at once (F = Float8, Float16: the same operations lane by lane, hence the same
+// bits per lane).
 #pragma once
 
 #include "raster/lanes.h"
@@ -51,18 +52,22 @@ using Vec2 = std::conditional_t<std::is_same_v<F, float>, glm::vec2, WideVec2<F>
 
 // glm's dot and normalize, in glm's order of operations.
 inline float dot(const glm::vec3& a, const glm::vec3& b) { return glm::dot(a, b); }
-inline Float8 dot(const WideVec3<Float8>& a, const WideVec3<Float8>& b) {
-    const WideVec3<Float8> t = a * b;
+template <FloatVector F>
+F dot(const WideVec3<F>& a, const WideVec3<F>& b) {
+    const WideVec3<F> t = a * b;
     return t.x + t.y + t.z;
 }
 inline glm::vec3 normalize(const glm::vec3& v) { return glm::normalize(v); }
-inline WideVec3<Float8> normalize(const WideVec3<Float8>& v) { return v * (1.0f / sqrt(dot(v, v))); }
+template <FloatVector F>
+WideVec3<F> normalize(const WideVec3<F>& v) { return v * (1.0f / sqrt(dot(v, v))); }
 
 inline float clamp01(float v) { return std::clamp(v, 0.0f, 1.0f); }
-inline Float8 clamp01(Float8 v) { return select(v < 0.0f, Float8{}, select(1.0f < v, Float8{} + 1.0f, v)); }
+template <FloatVector F>
+F clamp01(F v) { return select(v < 0.0f, F{}, select(1.0f < v, F{} + 1.0f, v)); }
 
 inline glm::vec3 select(bool mask, const glm::vec3& a, const glm::vec3& b) { return mask ? a : b; }
-inline WideVec3<Float8> select(Int8 mask, const WideVec3<Float8>& a, const WideVec3<Float8>& b) {
+template <FloatVector F>
+WideVec3<F> select(IntOf<F> mask, const WideVec3<F>& a, const WideVec3<F>& b) {
     return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
 }
 

@@ -2,7 +2,7 @@
 //   c = (Ka + Kd <n, uL>) c + Ks <s, t>^es white,   <a, b> = clamp(dot(a, b), 0, 1)
 // uL: unit vector to the light, s: its mirror about n, t: unit vector to the camera. Blinn-Phong replaces <s, t> by
 // <n, h>, h = normalize(uL + t). The light colour scales the diffuse and specular terms.
-// Each function is written once over a lane type F (raster/vec3.h): float for one point, Float8 for eight.
+// Each function is written once over a lane type F (raster/vec3.h): float for one point, Float8 or Float16 for lanes.
 #pragma once
 
 #include "raster/lanes.h"
@@ -53,15 +53,20 @@ F clamped_dot(const Vec3<F>& a, const Vec3<F>& b) {
 namespace power {
 
 inline std::int32_t bits_of(float v) { return std::bit_cast<std::int32_t>(v); }
-inline raster::Int8 bits_of(Float8 v) { return std::bit_cast<raster::Int8>(v); }
+template <raster::FloatVector F>
+raster::IntOf<F> bits_of(F v) { return std::bit_cast<raster::IntOf<F>>(v); }
 inline float float_of(std::int32_t bits) { return std::bit_cast<float>(bits); }
-inline Float8 float_of(raster::Int8 bits) { return std::bit_cast<Float8>(bits); }
+template <raster::IntVector I>
+raster::FloatOf<I> float_of(I bits) { return std::bit_cast<raster::FloatOf<I>>(bits); }
 inline float to_float(std::int32_t v) { return static_cast<float>(v); }
-inline Float8 to_float(raster::Int8 v) { return raster::to_float8(v); }
+template <raster::IntVector I>
+raster::FloatOf<I> to_float(I v) { return raster::to_float(v); }
 inline std::int32_t to_int(float v) { return static_cast<std::int32_t>(v); }
-inline raster::Int8 to_int(Float8 v) { return raster::to_int8(v); }
+template <raster::FloatVector F>
+raster::IntOf<F> to_int(F v) { return raster::to_int(v); }
 inline float floor(float v) { return std::floor(v); }
-inline Float8 floor(Float8 v) { return raster::floor(v); }
+template <raster::FloatVector F>
+F floor(F v) { return raster::floor(v); }
 
 // log2 x for a normal x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), then log2 m = (2 / ln 2) atanh t with
 // t = (m - 1) / (m + 1), |t| < 0.172, by its series to t^7 (the first term left out is below 5e-8).
@@ -107,16 +112,18 @@ inline float specular_power(float s, float es) {
 }
 
 // Lane by lane the same operations; a batch whose every lane underflows computes nothing.
-inline Float8 specular_power(Float8 s, float es) {
+template <raster::FloatVector F>
+F specular_power(F s, float es) {
     using raster::select;
-    const raster::Int8 underflows = es * (s - 1.0f) < -126.0f * 0.69314718f;
-    if (raster::sign_bits(underflows) == 0xffu) return Float8{};
-    const raster::Int8 positive = s > 0.0f, subnormal = s < 0x1p-126f;
-    const Float8 x = select(positive, select(subnormal, s * 0x1p23f, s), Float8{} + 1.0f);  // 1: a value log2 takes
-    const Float8 y = es * (power::log2_normal(x) - select(subnormal, Float8{} + 23.0f, Float8{}));
-    const raster::Int8 tiny = y < -126.0f;
-    const Float8 p = select(tiny | underflows, Float8{}, power::exp2_nonpositive(select(tiny, Float8{}, y)));
-    return select(positive, p, Float8{} + (es > 0.0f ? 0.0f : 1.0f));
+    using I = raster::IntOf<F>;
+    const I underflows = es * (s - 1.0f) < -126.0f * 0.69314718f;
+    if (raster::sign_bits(underflows) == (1u << raster::kWidthOf<F>) - 1u) return F{};
+    const I positive = s > 0.0f, subnormal = s < 0x1p-126f;
+    const F x = select(positive, select(subnormal, s * 0x1p23f, s), F{} + 1.0f);  // 1: a value log2 takes
+    const F y = es * (power::log2_normal(x) - select(subnormal, F{} + 23.0f, F{}));
+    const I tiny = y < -126.0f;
+    const F p = select(tiny | underflows, F{}, power::exp2_nonpositive(select(tiny, F{}, y)));
+    return select(positive, p, F{} + (es > 0.0f ? 0.0f : 1.0f));
 }
 
 enum class Specular { Phong, Blinn };
@@ -177,9 +184,10 @@ inline glm::vec3 safe_normalize(const glm::vec3& v) {
     const float len2 = glm::dot(v, v);
     return len2 > 0.0f ? v / std::sqrt(len2) : glm::vec3(0.0f);
 }
-inline raster::WideVec3<Float8> safe_normalize(const raster::WideVec3<Float8>& v) {
-    const Float8 len2 = raster::dot(v, v);
-    return raster::select(len2 > 0.0f, v / raster::sqrt(len2), raster::WideVec3<Float8>(0.0f));
+template <raster::FloatVector F>
+raster::WideVec3<F> safe_normalize(const raster::WideVec3<F>& v) {
+    const F len2 = raster::dot(v, v);
+    return raster::select(len2 > 0.0f, v / raster::sqrt(len2), raster::WideVec3<F>(0.0f));
 }
 
 }  // namespace shaders

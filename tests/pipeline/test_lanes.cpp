@@ -334,3 +334,35 @@ TEST(Lanes, EveryTexturedShaderGivesTheScalarBits) {
 }
 
 }  // namespace
+
+// The lane helpers are written over the width: 16 lanes (bench_lane_width's AVX-512 copy) give each lane the scalar
+// bits too, Phong and Blinn-Phong included, and sign_bits reads all 16.
+TEST(Lanes, SixteenLanesGiveTheScalarBits) {
+    using raster::Float16;
+    using PhongPlain = shaders::PhongShader<shaders::Albedo::Uniform>;
+    std::mt19937 rng(16);
+    PhongPlain shader;
+    shader.lighting.light.position_view = {1.0f, 2.0f, 0.5f};
+    shader.lighting.material.shininess = 16.0f;
+    for (const shaders::Specular model : {shaders::Specular::Phong, shaders::Specular::Blinn}) {
+        shader.specular = model;
+        for (int n = 0; n < 2000; ++n) {
+            PhongPlain::VaryingsOf<Float16> wide;
+            std::array<PhongPlain::Varyings, 16> one;
+            for (int l = 0; l < 16; ++l) {
+                one[l] = {random_vec3(rng, -1.0f, 1.0f), random_vec3(rng, -2.0f, 2.0f) - glm::vec3(0.0f, 0.0f, 3.0f)};
+                if (n == 0 && l == 5) one[l].normal_view = glm::vec3(0.0f);  // a degenerate normal
+                wide.normal_view.x[l] = one[l].normal_view.x, wide.normal_view.y[l] = one[l].normal_view.y, wide.normal_view.z[l] = one[l].normal_view.z;
+                wide.pos_view.x[l] = one[l].pos_view.x, wide.pos_view.y[l] = one[l].pos_view.y, wide.pos_view.z[l] = one[l].pos_view.z;
+            }
+            const raster::IntOf<Float16> words = raster::to_rgba8_words(shader.shade<Float16>(wide, raster::FragmentOf<Float16>{Float16{} + 0.5f, true}));
+            for (int l = 0; l < 16; ++l) {
+                const raster::Rgba8 c = raster::to_rgba8(shader.fragment(one[l], raster::FragmentInput{0, 0, 0.5f, true}));
+                ASSERT_EQ(static_cast<std::uint32_t>(words[l]), std::bit_cast<std::uint32_t>(c)) << "lane " << l << ", fragment " << n;
+            }
+        }
+    }
+    raster::Int16 v{};
+    for (int l = 0; l < 16; ++l) v[l] = l % 3 == 0 ? -1 : l;
+    EXPECT_EQ(raster::sign_bits(v), 0b1001001001001001u);
+}
