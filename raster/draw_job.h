@@ -31,7 +31,7 @@ struct ChunkBuffers {
     ScratchBuffer items, spans, edges, bin_offsets, bin_index;
 };
 struct DrawScratch {
-    ScratchBuffer vertices, projected, chunk_outputs, chunk_bins, tile_fragments;
+    ScratchBuffer projected, chunk_outputs, chunk_bins, tile_fragments;
     std::vector<ChunkBuffers> chunks;
 };
 
@@ -244,12 +244,28 @@ using ItemOf = Prepared<kFloatCount<typename S::Varyings>, typename FaceOf<S>::t
 template <class S>
 using HotTiles = TileJob<S, Rasterizer::Halfspace, FixedSwitches<true, true>, ItemOf<S, Rasterizer::Halfspace>>;
 
+template <class S, Rasterizer R, class Sw>
+class DrawJob;
+template <class S>
+using HotJob = DrawJob<S, Rasterizer::Halfspace, FixedSwitches<true, true>>;
+
+// The vertex stage in the AVX2 copy too (the vertex shader, the divide and the viewport), flattened as the back end
+// is. The front end is not: flattened for AVX2, clipping apart or not, it made the 1.3M-triangle sphere 5 to 8% slower.
+#if !defined(RENDU_NO_AVX2)
+template <class Job>
+RENDU_FLATTEN __attribute__((target("avx2,fma"))) void vertex_task_avx2(const Job& job, int c) {
+    job.vertex_task_here(c);
+}
+#endif
+
 // The AVX2 copy of a shader's hot back end, or null where there is none: it is compiled only where it pays for its
 // build time, for a shader with a lane form.
 template <class S>
 struct Avx2Pipeline {
     using Runner = void (*)(const HotTiles<S>&, int);
+    using Stage = void (*)(const HotJob<S>&, int);
     static Runner runner(bool multisample);
+    static Stage vertex_stage();
 };
 
 template <class S, Rasterizer R, class Sw>
@@ -276,7 +292,6 @@ public:
           empty_(fb_.width() == 0 || fb_.height() == 0 || triangles.empty()),
           chunk_count_(empty_ ? 0 : chunk_count_for(triangles.size(), threads)) {
         if (empty_) return;
-        vertices_ = scratch.vertices.reserve<VertexOut<V>>(vertex_count);
         projected_ = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
         if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count_)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count_));
         outputs_ = scratch.chunk_outputs.reserve<ChunkOutput<Item>>(static_cast<std::size_t>(chunk_count_));
@@ -284,8 +299,10 @@ public:
         tile_fragments_ = scratch.tile_fragments.reserve<unsigned long long>(static_cast<std::size_t>(grid_.count()));
 #if !defined(RENDU_NO_AVX2)
         if constexpr (kHotPath) {
-            if (active_isa() == Isa::Avx2)
+            if (active_isa() == Isa::Avx2) {
                 if (const auto avx2 = Avx2Pipeline<S>::runner(multisample_tiles())) run_tile_ = avx2;
+                vertex_stage_ = Avx2Pipeline<S>::vertex_stage();
+            }
         }
 #endif
     }
@@ -293,11 +310,14 @@ public:
     // Stage 1: the vertex shader, then divide and viewport, once per vertex and shared by every triangle using it.
     int vertex_tasks() const { return empty_ ? 0 : static_cast<int>((vertex_count_ + kVertexChunk - 1) / kVertexChunk); }
     void vertex_task(int c) const {
+        if (vertex_stage_) vertex_stage_(*this, c);
+        else vertex_task_here(c);
+    }
+    void vertex_task_here(int c) const {
         const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
         for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
-            vertices_[i] = shader_.vertex(i);
-            projected_[i] = sw_.perspective ? project<true>(vertices_[i], viewport_, state_.depth_mode)
-                                            : project<false>(vertices_[i], viewport_, state_.depth_mode);
+            const VertexOut<V> out = shader_.vertex(i);
+            projected_[i] = sw_.perspective ? project<true>(out, viewport_, state_.depth_mode) : project<false>(out, viewport_, state_.depth_mode);
         }
     }
 
@@ -313,7 +333,7 @@ public:
         // Bounds reach every sample only where triangles are filled: a wireframe alone is the same at any sample count.
         const bool multisample = R == Rasterizer::Halfspace && target_.samples() > 1 && state_.polygon_mode != PolygonMode::Line;
         const FrontEndState front{state_.cull, state_.depth_mode, lines(), multisample};
-        run_front_end<S, R>(shader_, sw_, vertices_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
+        run_front_end<S, R>(shader_, sw_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
                                           front, out);
         bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     }
@@ -358,7 +378,6 @@ private:
     TileGrid grid_;
     bool empty_;
     int chunk_count_;
-    VertexOut<V>* vertices_ = nullptr;
     ProjectedVertex<N>* projected_ = nullptr;
     ChunkOutput<Item>* outputs_ = nullptr;
     TileBins* bins_ = nullptr;
@@ -372,6 +391,8 @@ private:
         return &run_tile<Tiles, false>;
     }
     TileRunner run_tile_ = default_run_tile();
+    using Stage = void (*)(const DrawJob&, int);
+    Stage vertex_stage_ = nullptr;  // another ISA's copy of the vertex stage, if any
 };
 
 // Returns a scratch to the pool when the draw that held it ends, exception or not.
@@ -447,6 +468,14 @@ typename Avx2Pipeline<S>::Runner Avx2Pipeline<S>::runner([[maybe_unused]] bool m
     if constexpr (LaneShader<S>) return multisample ? &run_tile_avx2<HotTiles<S>, true> : &run_tile_avx2<HotTiles<S>, false>;
 #endif
     return nullptr;
+}
+template <class S>
+typename Avx2Pipeline<S>::Stage Avx2Pipeline<S>::vertex_stage() {
+#if !defined(RENDU_NO_AVX2)
+    return &vertex_task_avx2<HotJob<S>>;
+#else
+    return nullptr;
+#endif
 }
 
 }  // namespace detail

@@ -127,9 +127,11 @@ struct FrontEndState {
     bool multisample = false;  // bounds reach every pixel any of whose samples a triangle may cover
 };
 
-// Runs the front end over triangles [begin, end) into out.
+// Runs the front end over triangles [begin, end) into out. A triangle that crosses a clip plane runs the vertex shader
+// again for its corners (it is a pure function of the vertex), so that the vertex stage stores only the projected
+// vertices: the clip-space ones were 40% of its writes, and it is bound by its writes.
 template <class S, Rasterizer R, class Sw, class Item>
-void run_front_end(const S& shader, Sw sw, const VertexOut<typename S::Varyings>* vertices, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
+void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
                    std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, const FrontEndState& state,
                    ChunkOutput<Item>& out) {
     const Cull cull = state.cull;
@@ -155,7 +157,10 @@ void run_front_end(const S& shader, Sw sw, const VertexOut<typename S::Varyings>
             ++stats.triangles_clipped;
             std::array<ClipVertex<N>, kMaxClipVertices> poly;
             const std::uint32_t index[3] = {t.x, t.y, t.z};
-            for (int i = 0; i < 3; ++i) poly[i] = {vertices[index[i]].pos_clip, to_floats(vertices[index[i]].varyings)};
+            for (int i = 0; i < 3; ++i) {
+                const VertexOut<typename S::Varyings> out = shader.vertex(index[i]);
+                poly[i] = {out.pos_clip, to_floats(out.varyings)};
+            }
             count = clip_polygon(poly, count, oc0 | oc1 | oc2, guard);
             if (count < 3) continue;
             bool usable = true;

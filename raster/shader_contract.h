@@ -1,7 +1,8 @@
 // The contract between the pipeline and a shader (shaders_cpu/). A shader is a plain type:
 //   using Varyings = ...;                        interpolated per fragment (kFloatCount<Varyings> floats)
 //   using Face = ...;                            optional: computed once per triangle (flat shading), never interpolated
-//   VertexOut<Varyings> vertex(uint32_t i) const;  clip-space position + varyings of vertex i
+//   VertexOut<Varyings> vertex(uint32_t i) const;  clip-space position + varyings of vertex i; a pure function of i,
+//                                                  called again for the corners of a triangle that is clipped
 //   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face&][, const Derivatives<Varyings>&]) const;
 // The pipeline is a template over the shader: no virtual call and no mode switch per pixel.
 #pragma once
