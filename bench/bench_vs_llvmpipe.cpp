@@ -148,9 +148,21 @@ BenchScene fill_scene() { return layers_scene("fill", {10.0f, 2.0f, 8.0f, 1.8f, 
 // Front to back: the first layer is shaded on every pixel, the seven behind it fail the depth test everywhere.
 BenchScene front_layer_scene() { return layers_scene("front_layer", {1.4f, 1.6f, 1.8f, 2.0f, 4.0f, 6.0f, 8.0f, 10.0f}); }
 
+// The same mesh from another camera: a ratio must hold away from the view its case was framed for.
+BenchScene seen_from(const BenchScene& base, const std::string& name, float azimuth_deg, float elevation_deg, float distance) {
+    BenchScene s = base;
+    s.name = name;
+    s.camera.azimuth_deg = azimuth_deg;
+    s.camera.elevation_deg = elevation_deg;
+    s.camera.distance = distance;
+    return s;
+}
+
 // The 1024x1024 cases, each with rendu on 1 and on 2 threads: a scanned mesh (bunny, also at 4 samples against
 // llvmpipe at 4), pure fill and overdraw (fill), one layer shaded over hidden ones (front_layer) and far more
-// triangles than pixels (sphere1310k: make_uv_sphere gives 2 * slices * (stacks - 1) triangles).
+// triangles than pixels (sphere1310k: make_uv_sphere gives 2 * slices * (stacks - 1) triangles). The bunny seen from
+// its right side and above (bunny_side), and from close up with its ears out of the view (bunny_close), and the
+// sphere seen close enough to fill most of the view (sphere1310k_close), check that no ratio holds for one camera only.
 struct SquareCase {
     BenchScene scene;
     std::vector<Mode> modes;
@@ -160,10 +172,16 @@ struct SquareCase {
 const std::vector<SquareCase>& square_cases() {
     static const std::vector<SquareCase> all = [] {
         std::vector<SquareCase> v;
-        if (std::optional<BenchScene> bunny = bunny_scene()) v.push_back({std::move(*bunny), {Mode::Phong, Mode::Gouraud}, {1, 4}});
+        if (std::optional<BenchScene> bunny = bunny_scene()) {
+            v.push_back({seen_from(*bunny, "bunny_side", 110.0f, 35.0f, 1.65f), {Mode::Phong, Mode::Gouraud}});
+            v.push_back({seen_from(*bunny, "bunny_close", -25.0f, 0.0f, 1.1f), {Mode::Phong, Mode::Gouraud}});
+            v.insert(v.begin(), {std::move(*bunny), {Mode::Phong, Mode::Gouraud}, {1, 4}});
+        }
         v.push_back({fill_scene(), {Mode::Phong}});
         v.push_back({front_layer_scene(), {Mode::Phong}});
-        v.push_back({sphere_scene("sphere1310k", 641, 1024), {Mode::Phong}});  // 2 * 1024 * 640 = 1,310,720
+        BenchScene sphere = sphere_scene("sphere1310k", 641, 1024);  // 2 * 1024 * 640 = 1,310,720
+        v.push_back({seen_from(sphere, "sphere1310k_close", 15.0f, 20.0f, 1.6f), {Mode::Phong}});
+        v.push_back({std::move(sphere), {Mode::Phong}});
         return v;
     }();
     return all;
