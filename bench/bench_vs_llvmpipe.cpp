@@ -282,7 +282,17 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
         state.counters["px_rendu"] = static_cast<double>(px_rendu);
         state.counters["px_llvmpipe"] = static_cast<double>(px_gl);
         state.counters["px_differ"] = static_cast<double>(px_differ);  // covered by one only: equal counts can hide some
-        if (px_rendu != px_gl || px_differ != 0) state.SetLabel("coverage differs");
+        if (px_rendu != px_gl || px_differ != 0) {
+            std::string label = "coverage differs";
+            for (std::size_t i = 0; i < gl_depth.size() && gl_depth.size() == fb.depth.size(); ++i)
+                if ((fb.depth.data()[i] != 1.0f) != (gl_depth[i] != 1.0f)) {
+                    const std::size_t w = static_cast<std::size_t>(fb.width());
+                    label += ", first at (" + std::to_string(i % w) + ", " + std::to_string(i / w) + ") from the top left, covered by " +
+                             (fb.depth.data()[i] != 1.0f ? "rendu" : "llvmpipe");
+                    break;
+                }
+            state.SetLabel(label);
+        }
     }
 
     double rendu_s = 0.0, gl_s = 0.0;
