@@ -158,8 +158,8 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
             std::array<ClipVertex<N>, kMaxClipVertices> poly;
             const std::uint32_t index[3] = {t.x, t.y, t.z};
             for (int i = 0; i < 3; ++i) {
-                const VertexOut<typename S::Varyings> out = shader.vertex(index[i]);
-                poly[i] = {out.pos_clip, to_floats(out.varyings)};
+                const VertexOut<typename S::Varyings> corner_out = shader.vertex(index[i]);
+                poly[i] = {corner_out.pos_clip, to_floats(corner_out.varyings)};
             }
             count = clip_polygon(poly, count, oc0 | oc1 | oc2, guard);
             if (count < 3) continue;
