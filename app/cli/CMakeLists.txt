@@ -3,6 +3,7 @@
 add_library(app_cli STATIC
   cli.cpp
   crash_log.cpp
+  frame_output.cpp
   input.cpp
   render_overrides.cpp
 )

@@ -1,5 +1,7 @@
 #include "app/cli/cli.h"
 
+#include "app/cli/frame_output.h"
+
 #include "app/cli/cli_choices.h"
 #include "app/io/scene_json.h"
 #include "app/scene/error.h"
@@ -21,6 +23,8 @@ constexpr const char* kDescription =
     "                                         render it headless to rendu-out.png\n"
     "  rendu --frames 1 --out OUT.png SCENE   render one image without a window\n"
     "  rendu --frames N --out DIR SCENE       render N frames into DIR/frame_0000.png ...\n"
+    "  rendu --frames N --out 'DIR/f_%04d.png' SCENE\n"
+    "                                         the same, named by the pattern: DIR/f_0000.png ...\n"
     "  rendu --frames N --frame-range A:B --out DIR SCENE\n"
     "                                         render only frames A to B-1 of the N-frame orbit (for job arrays)\n"
     "  rendu --frames N --out - SCENE | ffmpeg -f image2pipe -c:v ppm -i - orbit.mp4\n"
@@ -72,8 +76,10 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
         ->check(CLI::Range(1, 100000));
     cli.add_option("--out", o.out,
-                   "Output: a .png, .jpg or .ppm file when --frames is 1, otherwise a folder (created); '-' writes every "
-                   "frame to stdout as binary PPM (P6), one after another");
+                   "Output: a .png, .jpg or .ppm file when one frame is rendered; a folder (created; an existing one, or "
+                   "a name ending in /) for frame_0000.png, frame_0001.png, ...; a frame pattern with one %d, %Nd or %0Nd "
+                   "filled with each frame's index, as ffmpeg reads them (orbit/f_%04d.png; %% for a percent sign); or '-' "
+                   "for every frame on stdout as binary PPM (P6), one after another");
     std::string frame_range;
     cli.add_option("--frame-range", frame_range,
                    "With --frames N: render only frames A to B-1 of the N-frame orbit (A:B, 0 <= A < B <= N); files keep "
@@ -152,11 +158,16 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale, --window, --view-source, --print-stats and "
                          "--continuous are for the viewer; drop --frames");
     if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png, .jpg or .ppm file");
-    if (o.frames > 0 && o.out.empty()) throw UsageError("--frames needs --out (a .png/.ppm file for 1 frame, or a folder)");
+    if (o.frames > 0 && o.out.empty())
+        throw UsageError("--frames needs --out (a .png, .jpg or .ppm file for 1 frame, a folder, or a pattern such as frames/f_%04d.png)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
     if (!frame_range.empty()) {
         if (o.frames == 0) throw UsageError("--frame-range needs --frames N, the length of the whole orbit");
         o.frame_range = parse_frame_range(frame_range, o.frames);
+    }
+    if (o.frames > 0) {
+        const auto [first, end] = o.frames_to_render();
+        (void)FrameOutput::of(o.out, end - first);  // a name that cannot hold these frames is a usage error now
     }
     if (o.out_is_stdout() && (o.trace || !o.trace_pixels.empty()))
         throw UsageError("--out - writes the frames on stdout: --trace and --trace-pixel would mix text into them");

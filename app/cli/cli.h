@@ -16,7 +16,7 @@ enum class ViewSource { Cpu, Gl, Diff };
 struct Options {
     std::string input;                  // scene (.json) or model file; empty = the built-in default scene
     int frames = 0;                     // 0 = interactive viewer
-    std::string out;                    // a .png/.ppm file when frames == 1, else a folder; "-": P6 frames on stdout
+    std::string out;                    // a file, a folder, a frame pattern or "-" (frame_output.h says which)
     std::optional<std::pair<int, int>> frame_range;  // --frame-range A:B: only frames [A, B) of the N-frame orbit
     bool trace = false;
     std::vector<std::pair<int, int>> trace_pixels;  // --trace-pixel X,Y: the fragments to trace

@@ -1,5 +1,6 @@
 #include "app/headless/headless.h"
 
+#include "app/cli/frame_output.h"
 #include "app/cli/input.h"
 #include "app/headless/frame_writer.h"
 #include "app/io/gltf_writer.h"
@@ -92,21 +93,25 @@ std::vector<std::string> run_headless(const Options& options) {
         print_fragment_traces(scene, pixels, std::cout);
     }
 
-    const bool to_stdout = options.out_is_stdout();
+    const auto [first, end] = options.frames_to_render();
+    const FrameOutput output = FrameOutput::of(options.out, end - first);
+    const bool to_stdout = output.kind() == FrameOutput::Kind::Stdout;
     if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw InputError("-: stdout is a terminal; --out - is for a pipe (ffmpeg, a file, another program)");
     // A reader that stops early (ffmpeg on an error, head) makes the next write fail with EPIPE, reported as an error
     // naming the frame, rather than killing rendu silently with SIGPIPE.
     if (to_stdout) std::signal(SIGPIPE, SIG_IGN);
-    const bool single_file = options.frames == 1 && is_supported_output(options.out);
-    if (!single_file && !to_stdout) {
+    // A folder, or a pattern's folder, exists before its first frame is written (a pattern may put frames in several).
+    const auto make_folder = [&](int index) {
+        const fs::path folder = output.folder_of(index);
+        if (folder.empty()) return;
         std::error_code ec;
-        fs::create_directories(options.out, ec);
-        if (ec || !fs::is_directory(options.out)) throw InputError(options.out + ": cannot create the output folder");
-    }
+        fs::create_directories(folder, ec);
+        if (ec || !fs::is_directory(folder)) throw InputError(folder.string() + ": cannot create the output folder");
+    };
+    if (output.kind() == FrameOutput::Kind::Folder) make_folder(first);
     for (const std::string& warning : scene.model.warnings)
         if (!options.quiet) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
-    const auto [first, end] = options.frames_to_render();
     Progress progress(end - first, !options.quiet);
     std::vector<std::string> written;
     std::vector<double> frame_ms;
@@ -125,9 +130,8 @@ std::vector<std::string> run_headless(const Options& options) {
                 throw InputError("-: cannot write frame " + std::to_string(i) + " to stdout: " + std::strerror(errno));
             written.push_back("-");
         } else {
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%04d.png", i);
-            const fs::path path = single_file ? fs::path(options.out) : fs::path(options.out) / name;
+            if (output.kind() == FrameOutput::Kind::Pattern) make_folder(i);
+            const fs::path path = output.path_of(i);
             writer.push([path, image = to_rgb8(frame.color), ppm = options.ppm, png = options.png_compression] {
                 write_image(path, image, ppm, png);
             });

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the rendu command line (run by ctest as `cli_end_to_end.sh RENDU_BINARY`): help, usage and
-# input errors with their exit codes and one-line messages, headless PNG and JPEG output (one file or numbered frames),
+# input errors with their exit codes and one-line messages, headless PNG and JPEG output (one file, numbered frames in a
+# folder, or a frame pattern), the names --out refuses,
 # --trace in 2D and 3D, --trace-pixel.
 set -u
 
@@ -173,6 +174,38 @@ for i in 0000 0001 0002; do
   [ "$(png_size "frames/frame_$i.png")" = "40 25" ] || fail "frames/frame_$i.png is missing or not a 40 x 25 PNG"
 done
 [ "$(ls frames | wc -l | tr -d ' ')" = 3 ] || fail "frames/ holds $(ls frames | tr '\n' ' ')"
+
+# Output names (app/cli/frame_output.h). A frame pattern is filled with each frame's index, its folder created, and
+# no folder is named after the pattern.
+"$rendu" -q --frames 3 --out 'orbit/f_%04d.png' scene.json 2>pattern.err || fail "--out orbit/f_%04d.png failed: $(cat pattern.err)"
+[ "$(ls orbit | tr '\n' ' ')" = "f_0000.png f_0001.png f_0002.png " ] || fail "the pattern wrote: $(ls -R orbit | tr '\n' ' ')"
+cmp -s orbit/f_0001.png frames/frame_0001.png || fail "orbit/f_0001.png differs from frames/frame_0001.png"
+"$rendu" -q --frames 2 --out 'plain_%d_%%.png' scene.json 2>/dev/null || fail "--out plain_%d_%%.png failed"
+[ -e plain_0_%.png ] && [ -e plain_1_%.png ] || fail "%d and %% gave: $(ls plain_* 2>&1 | tr '\n' ' ')"
+"$rendu" -q --frames 1 --out 'single_%03d.jpg' scene.json 2>/dev/null || fail "one frame through a pattern failed"
+[ -e single_000.jpg ] || fail "one frame through a pattern gave: $(ls single_* 2>&1)"
+# An existing folder is a folder, whatever its name; a name ending in / is one too.
+mkdir dotted.png
+"$rendu" -q --frames 1 --out dotted.png scene.json 2>/dev/null || fail "--out into an existing folder dotted.png failed"
+[ -e dotted.png/frame_0000.png ] || fail "the existing folder dotted.png did not get frame_0000.png"
+"$rendu" -q --frames 1 --out run.1/ scene.json 2>/dev/null || fail "--out run.1/ failed"
+[ -e run.1/frame_0000.png ] || fail "--out run.1/ did not write run.1/frame_0000.png"
+# Names that cannot hold what was asked: exit 2, one line that says what to write instead, nothing left behind.
+check_out_error() {  # FRAMES NAME WORDS: the error must contain WORDS
+  "$rendu" --frames "$1" --out "$2" scene.json >/dev/null 2>out_name.err
+  local rc=$?
+  [ $rc -eq 2 ] || fail "--frames $1 --out $2 exited $rc, expected 2"
+  [ "$(lines out_name.err)" = 1 ] || fail "--frames $1 --out $2 printed $(lines out_name.err) lines: $(cat out_name.err)"
+  grep -q -- "$3" out_name.err || fail "--frames $1 --out $2: the error does not say '$3': $(cat out_name.err)"
+  [ ! -e "$2" ] || fail "--frames $1 --out $2 left $2 behind"
+}
+check_out_error 1 picture.bmp ".bmp is not an image format rendu writes"
+check_out_error 1 picture.bmp "frame pattern such as"
+check_out_error 2 x.png "one file for 2 frames: name a folder"
+check_out_error 3 'bad_%s.png' "a frame pattern takes %d"
+check_out_error 3 'two_%d_%d.png' "one %d"
+check_out_error 3 'no_ext_%d' "must end in .png, .jpg or .ppm"
+check_out_error 3 '50%.png' "write %% for a percent sign"
 
 # --depth-out writes the z-buffer image; with the handout's mapping gray = 255 (z + 1) / 2, so the vertices of the
 # depth-tested triangle (z 0.2, 0.7, -0.5) are 153, 217 and 64, and an empty pixel (z = +1) is white.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # --frame-range and --out - end to end: a range writes exactly its frames, under their index in the whole orbit and
-# byte-identical to a full run's; the P6 stream holds the same frames back to back, its first one the same bytes as a
+# byte-identical to a full run's (into a folder or through a frame pattern); the P6 stream holds the same frames back to back, its first one the same bytes as a
 # one-frame .ppm; bad ranges are usage errors (exit 2, one line); progress reaches stderr on a long run, not with -q.
 set -euo pipefail
 rendu=$1
@@ -15,6 +15,14 @@ size=96x64
 for i in 2 3 4; do cmp -s "$d/full/frame_000$i.png" "$d/part/frame_000$i.png" || fail "frame $i of the range differs from the full run"; done
 # The frames differ from each other (the camera orbits), so equal files above are not a coincidence of a still scene.
 ! cmp -s "$d/full/frame_0002.png" "$d/full/frame_0003.png" || fail "frames 2 and 3 are the same image"
+
+# A frame pattern keeps each frame's index in the whole orbit too, with the same bytes.
+"$rendu" --frames 6 --frame-range 2:5 --size $size --out "$d/pattern/f%02d.png" -q
+[ "$(ls "$d/pattern" | tr '\n' ' ')" = "f02.png f03.png f04.png " ] || fail "range 2:5 through a pattern wrote: $(ls "$d/pattern")"
+for i in 2 3 4; do cmp -s "$d/full/frame_000$i.png" "$d/pattern/f0$i.png" || fail "frame $i through the pattern differs from the full run"; done
+# One frame of a range names one file.
+"$rendu" --frames 6 --frame-range 3:4 --size $size --out "$d/three.png" -q
+cmp -s "$d/full/frame_0003.png" "$d/three.png" || fail "--frame-range 3:4 --out three.png differs from frame 3"
 
 "$rendu" --frames 6 --size $size --out - -q > "$d/all.ppm"
 frame_bytes=$(( $(printf 'P6\n96 64\n255\n' | wc -c) + 96 * 64 * 3 ))
