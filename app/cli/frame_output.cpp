@@ -16,6 +16,16 @@ namespace {
 
 constexpr const char* kFormats = ".png, .jpg or .ppm";
 
+// Image and video formats rendu does not write: such a name is surely meant as a file, not a folder. Any other
+// extension is part of a folder's name (run.1/, bunny.obj_frames/).
+bool is_unwritten_format(const std::string& ext) {
+    static const char* const kUnwritten[] = {".bmp", ".tga", ".gif", ".tif", ".tiff", ".webp", ".exr", ".hdr", ".pgm",
+                                             ".pnm", ".pbm", ".avif", ".heic", ".mp4", ".mkv", ".mov", ".avi", ".webm"};
+    for (const char* known : kUnwritten)
+        if (ext == known) return true;
+    return false;
+}
+
 // The name with each %% made one %, as the file will be named.
 std::string unescaped(const std::string& s, std::size_t begin, std::size_t end) {
     std::string r;
@@ -66,10 +76,10 @@ FrameOutput FrameOutput::of(const std::string& out, int frames_rendered) {
     std::error_code ec;
     if (out.back() == '/' || fs::is_directory(out, ec)) return {Kind::Folder, out};
     const std::string ext = lower_extension(out);
-    if (ext.empty()) return {Kind::Folder, out};
-    if (!is_supported_output(out))
+    if (is_unwritten_format(ext))
         throw UsageError(where + ext + " is not an image format rendu writes: name a " + kFormats +
-                         " file, a folder (end it with /), or a frame pattern such as frames/f_%04d.png");
+                         " file, a folder, or a frame pattern such as frames/f_%04d.png");
+    if (!is_supported_output(out)) return {Kind::Folder, out};
     if (frames_rendered != 1)
         throw UsageError(where + "one file for " + std::to_string(frames_rendered) +
                          " frames: name a folder (frames/) or a frame pattern such as frames/f_%04d" + ext);

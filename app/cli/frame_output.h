@@ -18,7 +18,8 @@ public:
     //   extension: a pattern, filled with each frame's index in the orbit;
     // - an existing folder, or a name ending in '/': a folder;
     // - a name ending in .png, .jpg, .jpeg or .ppm: that file, when one frame is rendered (more is an error);
-    // - any other extension is an error; a name with none is a folder.
+    // - a name ending in another image or video format (.bmp, .tga, .exr, .gif, .mp4, ...) is an error;
+    // - any other name is a folder (run.1, bunny.obj_frames).
     static FrameOutput of(const std::string& out, int frames_rendered);
 
     Kind kind() const { return kind_; }

@@ -190,6 +190,8 @@ mkdir dotted.png
 [ -e dotted.png/frame_0000.png ] || fail "the existing folder dotted.png did not get frame_0000.png"
 "$rendu" -q --frames 1 --out run.1/ scene.json 2>/dev/null || fail "--out run.1/ failed"
 [ -e run.1/frame_0000.png ] || fail "--out run.1/ did not write run.1/frame_0000.png"
+"$rendu" -q --frames 2 --out bunny.obj_frames scene.json 2>/dev/null || fail "--out bunny.obj_frames failed"
+[ -e bunny.obj_frames/frame_0001.png ] || fail "a dotted name that is no image format is not a folder"
 # Names that cannot hold what was asked: exit 2, one line that says what to write instead, nothing left behind.
 check_out_error() {  # FRAMES NAME WORDS: the error must contain WORDS
   "$rendu" --frames "$1" --out "$2" scene.json >/dev/null 2>out_name.err
@@ -202,6 +204,7 @@ check_out_error() {  # FRAMES NAME WORDS: the error must contain WORDS
 check_out_error 1 picture.bmp ".bmp is not an image format rendu writes"
 check_out_error 1 picture.bmp "frame pattern such as"
 check_out_error 2 x.png "one file for 2 frames: name a folder"
+check_out_error 24 orbit.mp4 ".mp4 is not an image format rendu writes"
 check_out_error 3 'bad_%s.png' "a frame pattern takes %d"
 check_out_error 3 'two_%d_%d.png' "one %d"
 check_out_error 3 'no_ext_%d' "must end in .png, .jpg or .ppm"
