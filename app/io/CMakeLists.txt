@@ -5,6 +5,7 @@ add_library(app_io STATIC
   gltf_writer.cpp
   image_io.cpp
   load_options.cpp
+  model_files.cpp
   model_loader.cpp
   obj_loader.cpp
   obj_polygons.cpp

@@ -7,6 +7,7 @@
 #include "app/io/gltf_loader.h"
 
 #include "app/io/image_io.h"
+#include "app/io/model_files.h"
 #include "app/scene/error.h"
 
 #include <tiny_gltf.h>
@@ -200,6 +201,28 @@ bool read_named_file(std::vector<unsigned char>* out, std::string* err, const st
     return true;
 }
 
+// The files tinygltf looks up, held to the rule for a model's files (model_files.h). tinygltf joins each URI to the
+// folder it is given (here the model's own, absolute) and then to ".", the working folder; only the first is
+// answered, and a URI the rule refuses is kept to be reported as it is.
+struct ModelFileLookup {
+    std::string prefix;  // the model's folder and a separator, as tinygltf joins it to a URI
+    std::string refused_uri, refusal;
+
+    static bool exists(const std::string& joined, void* self) {
+        auto& lookup = *static_cast<ModelFileLookup*>(self);
+        if (joined.rfind(lookup.prefix, 0) != 0) return false;  // the working folder: never looked in
+        const std::string uri = joined.substr(lookup.prefix.size());
+        if (const std::optional<std::string> why = model_file_refusal(uri)) {
+            if (lookup.refused_uri.empty()) lookup.refused_uri = uri, lookup.refusal = *why;
+            return false;
+        }
+        std::error_code ec;
+        return fs::is_regular_file(joined, ec);
+    }
+    // No ~ or $VARIABLE expansion (tinygltf's own runs wordexp on the path).
+    static std::string as_is(const std::string& path, void*) { return path; }
+};
+
 // Image callback: keep the encoded bytes, decode later only what a material uses. A bufferView image is read later
 // from the validated view, because tinygltf hands over a pointer it has not range-checked.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
@@ -259,9 +282,10 @@ private:
 
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(keep_encoded_image, nullptr);
-        loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_named_file, &tinygltf::WriteWholeFile, nullptr});
+        const std::string base_dir = model_folder(path_).string();
+        ModelFileLookup lookup{base_dir.empty() || base_dir.back() == '/' ? base_dir : base_dir + "/", {}, {}};
+        loader.SetFsCallbacks({&ModelFileLookup::exists, &ModelFileLookup::as_is, &read_named_file, &tinygltf::WriteWholeFile, &lookup});
         std::string err, warnings;
-        const std::string base_dir = path_.parent_path().string();
         bool ok = false;
         try {
             ok = binary ? loader.LoadBinaryFromMemory(&gltf_, &err, &warnings, bytes.data(), static_cast<unsigned int>(bytes.size()), base_dir)
@@ -270,6 +294,7 @@ private:
         } catch (const std::exception& e) {
             fail(one_line(e.what()));
         }
+        if (!lookup.refused_uri.empty()) fail("URI '" + lookup.refused_uri + "' " + lookup.refusal);
         if (!ok) fail(err.empty() ? std::string("tinygltf could not read it") : one_line(err));
         for (const std::string& line : lines_of(warnings)) warn(line);
     }

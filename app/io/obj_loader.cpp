@@ -7,6 +7,7 @@
 #include "app/io/obj_loader.h"
 
 #include "app/io/image_io.h"
+#include "app/io/model_files.h"
 #include "app/io/obj_polygons.h"
 #include "app/scene/error.h"
 
@@ -54,11 +55,11 @@ std::string join(const std::vector<std::string_view>& tokens, std::size_t first)
     return out;
 }
 
-std::string quote_token(std::string_view token) {
+std::string quote_token(std::string_view token, std::size_t max = 40) {
     // Binary junk must not break the one-line message.
     std::string out = "'";
-    for (char c : token.substr(0, 40)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-    if (token.size() > 40) out += "...";
+    for (char c : token.substr(0, max)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+    if (token.size() > max) out += "...";
     return out + "'";
 }
 
@@ -424,6 +425,7 @@ private:
         else
             for (std::size_t i = 1; i < t.size(); ++i) files.emplace_back(t[i]);
         for (std::string file : files) {
+            if (const std::optional<std::string> why = model_file_refusal(file)) fail(line, "material library " + quote_token(file, file.size()) + " " + *why);
             std::replace(file.begin(), file.end(), '\\', '/');
             const fs::path path = base_dir_ / file;
             if (!fs::is_regular_file(path, ec)) {
@@ -514,6 +516,7 @@ private:
         }
         if (i >= t.size()) mtl_fail("'map_Kd' without a file name");
         std::string file = join(t, i);
+        if (const std::optional<std::string> why = model_file_refusal(file)) mtl_fail("texture " + quote_token(file, file.size()) + " " + *why);
         std::replace(file.begin(), file.end(), '\\', '/');
         if (!options_.textures) return;
         const fs::path path = mtl_dir / file;
@@ -609,7 +612,7 @@ Model parse_obj(std::string_view text, const std::string& name, const fs::path& 
 
 Model load_obj(const fs::path& path, const LoadOptions& options) {
     const std::string text = read_text_file(path);
-    return parse_obj(text, path.string(), path.parent_path(), options);
+    return parse_obj(text, path.string(), model_folder(path), options);
 }
 
 }  // namespace app

@@ -503,6 +503,61 @@ TEST(GltfWritten, InterleavedNormalizedStripWithU8Indices) {
     EXPECT_EQ(fan.meshes[0].triangles[1], glm::uvec3(0, 2, 3));
 }
 
+// The rule for the files a model names (app/io/model_files.h): relative to the model's folder, .. allowed; an absolute
+// path, a file: URI or another scheme refused with a line naming the URI and the rule, however the model was named;
+// the working folder is never searched.
+TEST(GltfWritten, TheFilesAModelNamesFollowOneRule) {
+    const io_test::TempDir dir("uris");
+    const std::vector<std::uint8_t> bytes = interleaved_quad();
+    io_test::write_file(dir.path() / "quad.bin", std::string(bytes.begin(), bytes.end()));
+    const auto with_buffer = [](const std::string& uri) {
+        std::string json = quad_gltf("4");
+        const std::size_t at = json.find("\"uri\": \"data:");
+        json.replace(at, json.find('"', at + 8) + 1 - at, "\"uri\": \"" + uri + "\"");
+        return json;
+    };
+    EXPECT_EQ(load_text(dir, with_buffer("quad.bin")).meshes.size(), 1u);
+    fs::create_directories(dir.path() / "sub");
+    io_test::write_file(dir.path() / "sub" / "model.gltf", with_buffer("../quad.bin"));
+    EXPECT_EQ(app::load_gltf(dir.path() / "sub" / "model.gltf").meshes.size(), 1u) << "a ../ path real assets use";
+
+    const std::string model = (dir.path() / "model.gltf").string();
+    const std::string absolute = (dir.path() / "quad.bin").string();
+    const std::string rule = "a model names its files relative to its own folder (docs/scene.md)";
+    EXPECT_EQ(load_error(dir, with_buffer(absolute)), model + ": URI '" + absolute + "' is an absolute path; " + rule);
+    EXPECT_EQ(load_error(dir, with_buffer("file://" + absolute)), model + ": URI 'file://" + absolute + "' is a file: URI; " + rule);
+    EXPECT_EQ(load_error(dir, with_buffer("https://example.com/quad.bin")),
+              model + ": URI 'https://example.com/quad.bin' is a https: URI; rendu reads only files, and " + rule);
+    // The same rule when the model is named relative to the working folder, from its own folder.
+    io_test::write_file(dir.path() / "model.gltf", with_buffer(absolute));
+    const fs::path before = fs::current_path();
+    fs::current_path(dir.path());
+    std::string relative_named;
+    try {
+        app::load_gltf("model.gltf");
+    } catch (const InputError& e) {
+        relative_named = e.what();
+    }
+    // Only in the working folder, not beside the model: not found, not read.
+    fs::create_directories(dir.path() / "elsewhere");
+    io_test::write_file(dir.path() / "elsewhere" / "model.gltf", with_buffer("quad.bin"));
+    std::string cwd_only;
+    try {
+        app::load_gltf(dir.path() / "elsewhere" / "model.gltf");
+    } catch (const InputError& e) {
+        cwd_only = e.what();
+    }
+    fs::current_path(before);
+    EXPECT_EQ(relative_named, "model.gltf: URI '" + absolute + "' is an absolute path; " + rule);
+    EXPECT_NE(cwd_only.find("File not found : quad.bin"), std::string::npos) << cwd_only;
+
+    // An image URI: the same rule.
+    std::string image = quad_gltf("4");
+    image.insert(image.size() - 1, R"(, "images": [{"uri": ")" + (dir.path() / "tex.png").string() + R"("}])");
+    io_test::write_file(dir.path() / "tex.png", "not read");
+    EXPECT_EQ(load_error(dir, image), model + ": URI '" + (dir.path() / "tex.png").string() + "' is an absolute path; " + rule);
+}
+
 TEST(GltfWritten, PunctualLights) {
     const io_test::TempDir dir("lights");
     const std::string lights = R"(, "extensionsUsed": ["KHR_lights_punctual"],

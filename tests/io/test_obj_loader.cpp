@@ -208,6 +208,38 @@ TEST(ObjFiles, MissingMaterialLibraryIsAWarningAndBadMtlAnError) {
     EXPECT_THROW(app::load_obj(dir.path()), InputError);
 }
 
+// The rule for the files a model names (app/io/model_files.h), as in glTF: relative to the naming file's folder, ..
+// allowed; an absolute path or a URI refused with a line naming it and the rule.
+TEST(ObjFiles, TheFilesAModelNamesFollowOneRule) {
+    const io_test::TempDir dir("mtl-rule");
+    fs::create_directories(dir.path() / "sub");
+    io_test::write_file(dir.path() / "shared.mtl", "newmtl x\nKd 0 1 0\n");
+    io_test::write_file(dir.path() / "sub" / "up.obj", "mtllib ../shared.mtl\n" + kSquare + "usemtl x\nf 1 2 3\n");
+    const Model up = app::load_obj(dir.path() / "sub" / "up.obj");
+    ASSERT_EQ(up.materials.size(), 1u);
+    EXPECT_EQ(up.materials[0].base_color, glm::vec3(0, 1, 0)) << "a ../ material library";
+
+    const std::string rule = "a model names its files relative to its own folder (docs/scene.md)";
+    const auto error_of = [](const fs::path& obj) {
+        try {
+            app::load_obj(obj);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    const std::string mtl = (dir.path() / "shared.mtl").string();
+    io_test::write_file(dir.path() / "abs.obj", "mtllib " + mtl + "\n" + kSquare + "f 1 2 3\n");
+    EXPECT_EQ(error_of(dir.path() / "abs.obj"), (dir.path() / "abs.obj").string() + ":1: material library '" + mtl + "' is an absolute path; " + rule);
+    io_test::write_file(dir.path() / "uri.obj", "mtllib file:///etc/shared.mtl\n" + kSquare + "f 1 2 3\n");
+    EXPECT_EQ(error_of(dir.path() / "uri.obj"), (dir.path() / "uri.obj").string() + ":1: material library 'file:///etc/shared.mtl' is a file: URI; " + rule);
+    io_test::write_file(dir.path() / "tex.ppm", "P3\n1 1\n255\n255 0 0\n");
+    io_test::write_file(dir.path() / "abs_map.mtl", "newmtl x\nKd 1 1 1\nmap_Kd " + (dir.path() / "tex.ppm").string() + "\n");
+    io_test::write_file(dir.path() / "map.obj", "mtllib abs_map.mtl\n" + kSquare + "usemtl x\nf 1 2 3\n");
+    EXPECT_EQ(error_of(dir.path() / "map.obj"),
+              (dir.path() / "abs_map.mtl").string() + ":3: texture '" + (dir.path() / "tex.ppm").string() + "' is an absolute path; " + rule);
+}
+
 // [SECTION] The bad/ corpus
 
 struct BadObj {
