@@ -35,6 +35,7 @@
 #include <new>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace app::viewer {
 namespace {
@@ -211,6 +212,7 @@ private:
     FramePresenter presenter_;
     raster::Framebuffer frame_;
     FramePlacement placement_;
+    std::vector<PanelRect> panel_rects_;  // the panels drawn this frame: a fitted 2D frame sits beside them
     FrameReport report_;
     FrameTimeHistory history_;
     std::optional<PickedTriangle> hovered_triangle_;
@@ -413,7 +415,7 @@ void Viewer::draw_frame(bool final_frame) {
     report_.rendered = dirty_ || display_.continuous;
     if (report_.rendered) render(canvas);
     else ++quiet_frames_;
-    placement_ = canvas ? fit_frame({frame_.width(), frame_.height()}, window_size)
+    placement_ = canvas ? fit_frame_beside({frame_.width(), frame_.height()}, window_size, panel_rects_.data(), panel_rects_.size())
                         : fill_window({frame_.width(), frame_.height()}, window_size);
     report_.frame_width = frame_.width();
     report_.frame_height = frame_.height();
@@ -529,7 +531,15 @@ void Viewer::draw_ui(float seconds) {
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kSettingsWidth, std::max(200.0f, viewport->Size.y - 16.0f)), ImGuiCond_FirstUseEver);
     if (drawn_frames_ == 0) ImGui::SetNextWindowFocus();
-    if (ImGui::Begin("rendu")) {
+    const bool settings_open = ImGui::Begin("rendu");
+    // Where the panels are this frame, so that a fitted 2D frame sits beside them, and follows when they move or fold.
+    panel_rects_.clear();
+    const auto note_panel = [&] {
+        const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        panel_rects_.push_back({{pos.x, pos.y}, {pos.x + size.x, pos.y + size.y}});
+    };
+    note_panel();
+    if (settings_open) {
         ImGui::PushItemWidth(-150.0f);  // room for the labels right of the sliders
         warnings_panel(scene_.model.warnings);
         if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) handle(file_panel(file_state_, scene_));
@@ -551,8 +561,9 @@ void Viewer::draw_ui(float seconds) {
     // Stats in a window of their own, top right, so that the frame rate stays in sight whatever the panel shows.
     ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - kStatsWidth - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kStatsWidth, 0.0f), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing) && stats_panel(report_, history_, error_measurement_))
-        measure_frame_error();
+    const bool stats_open = ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_NoFocusOnAppearing);
+    note_panel();
+    if (stats_open && stats_panel(report_, history_, error_measurement_)) measure_frame_error();
     ImGui::End();
     bresenham_step_window(display_.show_bresenham_steps, bresenham_view_, seconds);
     scanline_step_window(display_.show_scanline_steps, scanline_view_, seconds);

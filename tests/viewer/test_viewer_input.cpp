@@ -249,6 +249,24 @@ TEST(FramePlacement, TwoDCanvasFitsAtAWholeZoom) {
     EXPECT_FALSE(fit_frame({160, 100}, {0.0f, 0.0f}).pixel_at({0.0f, 0.0f}).has_value());
 }
 
+// A fitted 2D frame sits beside a panel that stands along the window's side, not under it; a short floating panel
+// (the stats) does not move it, and panels that leave too little room give the whole window back.
+TEST(FramePlacement, FitBesideTheColumnPanels) {
+    const PanelRect settings{{8.0f, 8.0f}, {368.0f, 712.0f}}, stats{{952.0f, 8.0f}, {1272.0f, 200.0f}};
+    const PanelRect panels[] = {settings, stats};
+    const FramePlacement p = fit_frame_beside({160, 100}, {1280.0f, 720.0f}, panels, 2);
+    EXPECT_EQ(p.size, glm::vec2(800.0f, 500.0f));  // zoom 5: floor(min(912 / 160, 720 / 100))
+    EXPECT_EQ(p.origin, glm::vec2(368.0f + 56.0f, 110.0f));
+    EXPECT_FALSE(p.pixel_at({300.0f, 360.0f}).has_value()) << "no frame pixel under the panel";
+    const FramePlacement folded = fit_frame_beside({160, 100}, {1280.0f, 720.0f}, &stats, 1);
+    EXPECT_EQ(folded.origin, fit_frame({160, 100}, {1280.0f, 720.0f}).origin) << "the panel folded: the whole window";
+    const PanelRect wide{{0.0f, 0.0f}, {1100.0f, 720.0f}};
+    EXPECT_EQ(fit_frame_beside({160, 100}, {1280.0f, 720.0f}, &wide, 1).origin, fit_frame({160, 100}, {1280.0f, 720.0f}).origin);
+    const PanelRect right_column{{900.0f, 0.0f}, {1280.0f, 720.0f}};
+    const FramePlacement r = fit_frame_beside({160, 100}, {1280.0f, 720.0f}, &right_column, 1);
+    EXPECT_LE(r.origin.x + r.size.x, 900.0f);
+}
+
 TEST(FramePlacement, ScaledFrameFillsTheWindow) {
     const FramePlacement p = fill_window({640, 360}, {1280.0f, 720.0f});
     EXPECT_EQ(p.pixel_at({1279.0f, 719.0f}), glm::ivec2(639, 359));

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 
 namespace app::viewer {
@@ -42,6 +43,29 @@ inline FramePlacement fit_frame(const glm::ivec2& frame, const glm::vec2& window
     const float zoom = fit >= 1.0f ? std::floor(fit) : fit;
     p.size = glm::vec2(frame) * zoom;
     p.origin = glm::floor((window - p.size) * 0.5f);
+    return p;
+}
+
+// A panel's rectangle in window coordinates.
+struct PanelRect {
+    glm::vec2 min{0.0f}, max{0.0f};
+};
+
+// fit_frame in the part of the window that the panels standing along its sides leave free: a panel at least half
+// the window tall is a column, on the left or the right by its centre, and the frame fits between the columns (a
+// short panel, such as the stats, floats over the frame as before). When the columns leave less than a quarter of the
+// width, the frame fits the whole window.
+inline FramePlacement fit_frame_beside(const glm::ivec2& frame, const glm::vec2& window, const PanelRect* panels, std::size_t count) {
+    float left = 0.0f, right = window.x;
+    for (std::size_t i = 0; i < count; ++i) {
+        const PanelRect& r = panels[i];
+        if (r.max.y - r.min.y < 0.5f * window.y) continue;
+        if (r.min.x + r.max.x < window.x) left = std::max(left, std::min(r.max.x, window.x));
+        else right = std::min(right, std::max(r.min.x, 0.0f));
+    }
+    if (right - left < 0.25f * window.x) return fit_frame(frame, window);
+    FramePlacement p = fit_frame(frame, {right - left, window.y});
+    p.origin.x += left;
     return p;
 }
 
