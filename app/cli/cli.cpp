@@ -1,8 +1,7 @@
 #include "app/cli/cli.h"
 
-#include "app/cli/frame_output.h"
-
 #include "app/cli/cli_choices.h"
+#include "app/cli/frame_output.h"
 #include "app/io/scene_json.h"
 #include "app/scene/error.h"
 
@@ -12,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <regex>
+#include <string_view>
 
 namespace app {
 namespace {
@@ -137,6 +137,25 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         ->transform(choice_of(sources));
     cli.add_flag("--print-stats", o.print_stats, "Viewer: on close, print frame times and the CPU-vs-OpenGL difference on stdout");
     cli.add_flag("--continuous", o.continuous, "Viewer: render every frame, not only when something changed (to measure fps)");
+    // An unknown option first: CLI11 would check the positional scene first, so that `--rasterizer scanline` said
+    // "scene: File does not exist: scanline".
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg == "--") break;
+        if (arg.size() < 3 || arg.substr(0, 2) != "--") continue;
+        const std::string name(arg.substr(0, arg.find('=')));
+        if (cli.get_option_no_throw(name) != nullptr) continue;
+        std::string hint;
+        for (const CLI::Option* known : cli.get_options()) {
+            const std::string& long_name = known->get_lnames().empty() ? std::string() : known->get_lnames().front();
+            const std::string given = name.substr(2);
+            if (long_name.size() >= 4 && given.size() >= 4 && (given.rfind(long_name, 0) == 0 || long_name.rfind(given, 0) == 0)) {
+                hint = " (did you mean --" + long_name + "?)";
+                break;
+            }
+        }
+        throw UsageError(name + " is not an option" + hint);
+    }
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -177,6 +196,8 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         if (o.has_viewer_options()) throw UsageError("--export-gltf opens no viewer: drop the viewer's options");
     }
     if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png, .jpg or .ppm file");
+    if (!o.depth_out.empty() && std::filesystem::path(o.depth_out).lexically_normal() == std::filesystem::path(o.out).lexically_normal())
+        throw UsageError("--depth-out " + o.depth_out + " is the --out file too: the z-buffer image would replace the frame; name another file");
     return o;
 }
 

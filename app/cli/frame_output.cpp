@@ -39,6 +39,7 @@ std::string unescaped(const std::string& s, std::size_t begin, std::size_t end) 
 }  // namespace
 
 FrameOutput FrameOutput::of(const std::string& out, int frames_rendered) {
+    if (out.empty()) throw UsageError("--out is empty: name a file, a folder, a frame pattern or -");
     if (out == "-") return {Kind::Stdout, out};
     const std::string where = "--out " + out + ": ";
 

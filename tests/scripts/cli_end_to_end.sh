@@ -50,6 +50,19 @@ rc=$?
 [ "$(lines unknown.err)" = 1 ] || fail "unknown option printed $(lines unknown.err) lines on stderr, expected 1: $(cat unknown.err)"
 grep -q -- '--no-such-option' unknown.err || fail "the usage error does not name the option: $(cat unknown.err)"
 
+# An unknown option followed by a value is named as such (CLI11 alone reported the value as a missing scene file),
+# with the option it resembles.
+"$rendu" --frames 1 --out near_miss.png --rasterizer scanline scene.json >/dev/null 2>near_miss.err
+rc=$?
+[ $rc -eq 2 ] || fail "--rasterizer scanline exited $rc, expected 2"
+grep -q -- "--rasterizer is not an option (did you mean --raster?)" near_miss.err || fail "--rasterizer scanline said: $(cat near_miss.err)"
+[ ! -e near_miss.png ] || fail "an unknown option left an output file"
+# --depth-out naming the --out file would replace the frame with the z-buffer.
+"$rendu" --frames 1 --out same.png --depth-out ./same.png scene.json >/dev/null 2>same.err
+rc=$?
+[ $rc -eq 2 ] && grep -q "is the --out file too" same.err || fail "--depth-out = --out: exit $rc, $(cat same.err)"
+[ ! -e same.png ] || fail "--depth-out = --out left a file"
+
 # A bad choice: exit 2, one line that names the option, the value and the choices, nothing written.
 "$rendu" --frames 1 --out bad_choice.png --shading glossy scene.json >/dev/null 2>bad_choice.err
 rc=$?
