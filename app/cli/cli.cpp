@@ -2,11 +2,13 @@
 
 #include "app/cli/cli_choices.h"
 #include "app/cli/frame_output.h"
+#include "app/io/file_extension.h"
 #include "app/io/scene_json.h"
 #include "app/scene/error.h"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -66,6 +68,28 @@ std::pair<int, int> parse_frame_range(const std::string& text, int frames) {
     return {a, b};
 }
 
+// --ppm and --compression shape one format each: given with no output of that format, they would be ignored.
+void check_format_options(const Options& o, const std::optional<FrameOutput>& output, bool ppm_given, bool compression_given) {
+    std::vector<std::string> formats;  // the extensions of what this run writes
+    if (output) {
+        switch (output->kind()) {
+            case FrameOutput::Kind::File:
+            case FrameOutput::Kind::Pattern: formats.push_back(lower_extension(output->path_of(0))); break;
+            case FrameOutput::Kind::Folder: formats.push_back(".png"); break;
+            case FrameOutput::Kind::Stdout: break;
+        }
+    }
+    for (const std::string& file : {o.depth_out, o.screenshot})
+        if (!file.empty()) formats.push_back(lower_extension(file));
+    const auto writes = [&](const char* ext) { return std::find(formats.begin(), formats.end(), ext) != formats.end(); };
+    const bool binary_to_stdout = o.out_is_stdout() && o.ppm == PpmEncoding::Binary;  // what --out - writes anyway
+    if (ppm_given && !writes(".ppm") && !binary_to_stdout)
+        throw UsageError(o.out_is_stdout() ? "--out - writes binary PPM (P6), the flavour ffmpeg reads; drop --ppm ascii"
+                                           : "--ppm shapes .ppm files, and this run writes none (--out and --depth-out name the files)");
+    if (compression_given && !writes(".png"))
+        throw UsageError("--compression shapes .png files, and this run writes none (--out and --depth-out name the files)");
+}
+
 }  // namespace
 
 std::optional<Options> parse_cli(int argc, const char* const* argv) {
@@ -76,7 +100,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     cli.add_option("--frames", o.frames, "Render N frames headless (no window, no display needed) and exit")
         ->check(CLI::Range(1, 100000));
     cli.add_option("--out", o.out,
-                   "Output: a .png, .jpg or .ppm file when one frame is rendered; a folder (created; an existing one, or "
+                   "Output: a .png, .jpg, .ppm, .bmp or .tga file when one frame is rendered; a folder (created; an existing one, or "
                    "a name ending in /) for frame_0000.png, frame_0001.png, ...; a frame pattern with one %d, %Nd or %0Nd "
                    "filled with each frame's index, as ffmpeg reads them (orbit/f_%04d.png; %% for a percent sign); or '-' "
                    "for every frame on stdout as binary PPM (P6), one after another");
@@ -95,7 +119,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "Print the fragment at pixel X,Y (x right, y down from the top-left): its triangle, weights, depth, "
                    "Phong terms and colour (repeatable)")
         ->take_all()->allow_extra_args(false);
-    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png, .jpg or .ppm)");
+    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png, .jpg, .ppm, .bmp or .tga)");
     const std::map<std::string, DepthView> depth_maps{{"handout", DepthView::Handout}, {"linear", DepthView::Linear}};
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
@@ -176,18 +200,21 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     if (o.frames > 0 && viewer_only)
         throw UsageError("--screenshot, --quit-after, --replay, --vsync, --scale, --window, --view-source, --print-stats and "
                          "--continuous are for the viewer; drop --frames");
-    if (!o.screenshot.empty() && !is_supported_output(o.screenshot)) throw UsageError("--screenshot: use a .png, .jpg or .ppm file");
+    if (!o.screenshot.empty() && !is_supported_output(o.screenshot))
+        throw UsageError("--screenshot: use a " + std::string(kWrittenFormats) + " file");
     if (o.frames > 0 && o.out.empty())
-        throw UsageError("--frames needs --out (a .png, .jpg or .ppm file for 1 frame, a folder, or a pattern such as frames/f_%04d.png)");
+        throw UsageError("--frames needs --out (a " + std::string(kWrittenFormats) +
+                         " file for 1 frame, a folder, or a pattern such as frames/f_%04d.png)");
     if (!o.out.empty() && o.frames == 0) throw UsageError("--out needs --frames N");
+    // The viewer prints no trace: without --frames they would be dropped, or printed only where no display is found.
+    if (o.frames == 0 && (o.trace || !o.trace_pixels.empty()))
+        throw UsageError("--trace and --trace-pixel print what a headless run draws: add --frames 1 --out FILE");
     if (!frame_range.empty()) {
         if (o.frames == 0) throw UsageError("--frame-range needs --frames N, the length of the whole orbit");
         o.frame_range = parse_frame_range(frame_range, o.frames);
     }
-    if (o.frames > 0) {
-        const auto [first, end] = o.frames_to_render();
-        (void)FrameOutput::of(o.out, end - first);  // a name that cannot hold these frames is a usage error now
-    }
+    std::optional<FrameOutput> output;
+    if (o.frames > 0) output = o.frame_output();  // a name that cannot hold these frames is a usage error now
     if (o.out_is_stdout() && (o.trace || !o.trace_pixels.empty()))
         throw UsageError("--out - writes the frames on stdout: --trace and --trace-pixel would mix text into them");
     if (!o.export_gltf.empty()) {
@@ -195,9 +222,11 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
         if (ext != ".glb" && ext != ".gltf") throw UsageError("--export-gltf: use a .glb or .gltf file");
         if (o.has_viewer_options()) throw UsageError("--export-gltf opens no viewer: drop the viewer's options");
     }
-    if (!o.depth_out.empty() && !is_supported_output(o.depth_out)) throw UsageError("--depth-out: use a .png, .jpg or .ppm file");
+    if (!o.depth_out.empty() && !is_supported_output(o.depth_out))
+        throw UsageError("--depth-out: use a " + std::string(kWrittenFormats) + " file");
     if (!o.depth_out.empty() && std::filesystem::path(o.depth_out).lexically_normal() == std::filesystem::path(o.out).lexically_normal())
         throw UsageError("--depth-out " + o.depth_out + " is the --out file too: the z-buffer image would replace the frame; name another file");
+    check_format_options(o, output, cli.count("--ppm") > 0, cli.count("--compression") > 0);
     return o;
 }
 

@@ -1,6 +1,7 @@
 // The command line: parse_cli() turns argv into Options or throws UsageError (exit 2); --help prints and exits 0.
 #pragma once
 
+#include "app/cli/frame_output.h"
 #include "app/cli/render_overrides.h"
 #include "app/io/image_io.h"
 
@@ -43,6 +44,11 @@ struct Options {
     bool out_is_stdout() const { return out == "-"; }
     // The orbit frames that --frames renders: [0, N), or --frame-range's part of it.
     std::pair<int, int> frames_to_render() const { return frame_range.value_or(std::pair{0, frames}); }
+    // What --out names for those frames; throws UsageError when it cannot hold them.
+    FrameOutput frame_output() const {
+        const auto [first, end] = frames_to_render();
+        return FrameOutput::of(out, end - first);
+    }
 
     bool has_viewer_options() const {
         return !screenshot.empty() || quit_after > 0 || !replay.empty() || window.has_value() || view_source != ViewSource::Cpu ||

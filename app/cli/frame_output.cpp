@@ -14,12 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormats = ".png, .jpg or .ppm";
-
 // Image and video formats rendu does not write: such a name is surely meant as a file, not a folder. Any other
 // extension is part of a folder's name (run.1/, bunny.obj_frames/).
 bool is_unwritten_format(const std::string& ext) {
-    static const char* const kUnwritten[] = {".bmp", ".tga", ".gif", ".tif", ".tiff", ".webp", ".exr", ".hdr", ".pgm",
+    static const char* const kUnwritten[] = {".gif", ".tif", ".tiff", ".webp", ".exr", ".hdr", ".pgm",
                                              ".pnm", ".pbm", ".avif", ".heic", ".mp4", ".mkv", ".mov", ".avi", ".webm"};
     for (const char* known : kUnwritten)
         if (ext == known) return true;
@@ -67,24 +65,25 @@ FrameOutput FrameOutput::of(const std::string& out, int frames_rendered) {
     if (conversions > 1) throw UsageError(where + "a frame pattern holds one %d, for the frame's index");
     if (conversions == 1) {
         if (!is_supported_output(unescaped(out, 0, begin) + "0" + unescaped(out, end, out.size())))
-            throw UsageError(where + "a frame pattern must end in " + kFormats + ", such as frames/f_%04d.png");
+            throw UsageError(where + "a frame pattern must end in " + kWrittenFormats + ", such as frames/f_%04d.png");
         FrameOutput f(Kind::Pattern, out);
         f.conversion_begin_ = begin, f.conversion_end_ = end, f.width_ = width, f.zero_pad_ = zero_pad;
         return f;
     }
-    if (out.find('%') != std::string::npos) return {Kind::Folder, unescaped(out, 0, out.size())};  // only %% pairs
-
+    // No conversion: the %% pairs are percent signs, and the name is a file or a folder like any other (100%%.png is
+    // the file 100%.png).
+    const std::string name = unescaped(out, 0, out.size());
     std::error_code ec;
-    if (out.back() == '/' || fs::is_directory(out, ec)) return {Kind::Folder, out};
-    const std::string ext = lower_extension(out);
+    if (name.back() == '/' || fs::is_directory(name, ec)) return {Kind::Folder, name};
+    const std::string ext = lower_extension(name);
     if (is_unwritten_format(ext))
-        throw UsageError(where + ext + " is not an image format rendu writes: name a " + kFormats +
+        throw UsageError(where + ext + " is not an image format rendu writes: name a " + kWrittenFormats +
                          " file, a folder, or a frame pattern such as frames/f_%04d.png");
-    if (!is_supported_output(out)) return {Kind::Folder, out};
+    if (!is_supported_output(name)) return {Kind::Folder, name};
     if (frames_rendered != 1)
         throw UsageError(where + "one file for " + std::to_string(frames_rendered) +
                          " frames: name a folder (frames/) or a frame pattern such as frames/f_%04d" + ext);
-    return {Kind::File, out};
+    return {Kind::File, name};
 }
 
 fs::path FrameOutput::path_of(int index) const {

@@ -17,9 +17,11 @@ public:
     // - a name holding one printf integer conversion (%d, %4d, %04d; %% is a percent sign) and ending in an image
     //   extension: a pattern, filled with each frame's index in the orbit;
     // - an existing folder, or a name ending in '/': a folder;
-    // - a name ending in .png, .jpg, .jpeg or .ppm: that file, when one frame is rendered (more is an error);
-    // - a name ending in another image or video format (.bmp, .tga, .exr, .gif, .mp4, ...) is an error;
+    // - a name ending in .png, .jpg, .jpeg, .ppm, .bmp or .tga: that file, when one frame is rendered (more is an
+    //   error);
+    // - a name ending in another image or video format (.exr, .gif, .tif, .mp4, ...) is an error;
     // - any other name is a folder (run.1, bunny.obj_frames).
+    // Without a conversion, each %% is a percent sign of the file's or folder's name.
     static FrameOutput of(const std::string& out, int frames_rendered);
 
     Kind kind() const { return kind_; }

@@ -3,6 +3,7 @@
 #include "app/cli/frame_output.h"
 #include "app/cli/input.h"
 #include "app/headless/frame_writer.h"
+#include "app/headless/progress.h"
 #include "app/io/gltf_writer.h"
 #include "app/io/image_io.h"
 #include "app/render/depth_image.h"
@@ -40,39 +41,6 @@ static CameraSettings orbit_step(CameraSettings camera, float degrees) {
     return camera;
 }
 
-namespace {
-
-// Frames done, frames per second and the time left, on stderr, once a run has taken a second: one line that updates in
-// place on a terminal, else a line at every tenth of the run. A frame is done when it is rendered and queued for the
-// writer, whose queue is short, so the rate is the writer's when encoding is the slower part.
-class Progress {
-public:
-    Progress(int total, bool enabled) : total_(total), enabled_(enabled), tty_(::isatty(STDERR_FILENO) == 1) {}
-
-    void frame_done(int done) {
-        if (!enabled_ || total_ < 2) return;
-        const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-        if (seconds < 1.0) return;
-        const int tenth = done * 10 / total_;
-        if (!tty_ && tenth == last_tenth_) return;
-        last_tenth_ = tenth;
-        const double fps = done / seconds;
-        std::fprintf(stderr, "%srendu: frame %d/%d (%d%%), %.1f fps, ETA %.1f s%s", tty_ ? "\r" : "", done, total_, done * 100 / total_,
-                     fps, (total_ - done) / fps, tty_ && done < total_ ? "   " : "\n");
-        std::fflush(stderr);
-    }
-
-private:
-    using Clock = std::chrono::steady_clock;
-    int total_;
-    bool enabled_;
-    bool tty_;
-    int last_tenth_ = 0;
-    Clock::time_point start_ = Clock::now();
-};
-
-}  // namespace
-
 std::vector<std::string> export_scene_gltf(const Options& options) {
     const Scene scene = load_input(options);
     const GltfExport file = export_gltf(scene.model, scene.camera, scene.settings.light, scene.width, scene.height,
@@ -89,12 +57,19 @@ std::vector<std::string> run_headless(const Options& options) {
     }
     if (!options.trace_pixels.empty()) {
         std::vector<glm::ivec2> pixels;
-        for (const auto& [x, y] : options.trace_pixels) pixels.emplace_back(x, y);
+        for (const auto& [x, y] : options.trace_pixels) {
+            // The image's size is known once the scene is read: a usage error still, before any output.
+            if (x >= scene.width || y >= scene.height)
+                throw UsageError("--trace-pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                                 std::to_string(scene.width) + "x" + std::to_string(scene.height) + " image (x below " +
+                                 std::to_string(scene.width) + ", y below " + std::to_string(scene.height) + ")");
+            pixels.emplace_back(x, y);
+        }
         print_fragment_traces(scene, pixels, std::cout);
     }
 
     const auto [first, end] = options.frames_to_render();
-    const FrameOutput output = FrameOutput::of(options.out, end - first);
+    const FrameOutput output = options.frame_output();
     const bool to_stdout = output.kind() == FrameOutput::Kind::Stdout;
     if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw InputError("-: stdout is a terminal; --out - is for a pipe (ffmpeg, a file, another program)");
@@ -112,7 +87,8 @@ std::vector<std::string> run_headless(const Options& options) {
     if (output.kind() == FrameOutput::Kind::Folder) make_folder(first);
     for (const std::string& warning : scene.model.warnings)
         if (!options.quiet) std::fprintf(stderr, "rendu: warning: %s\n", warning.c_str());
-    Progress progress(end - first, !options.quiet);
+    Progress progress(end - first, ::isatty(STDERR_FILENO) == 1);
+    const auto started = std::chrono::steady_clock::now();
     std::vector<std::string> written;
     std::vector<double> frame_ms;
     FrameStats last;
@@ -141,7 +117,11 @@ std::vector<std::string> run_headless(const Options& options) {
             write_image(options.depth_out, depth_to_image(frame.depth, options.depth_mapping, camera, scene.settings.depth), options.ppm,
                         options.png_compression);
         }
-        progress.frame_done(i + 1 - first);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (const auto line = progress.frame_done(i + 1 - first, seconds); line && !options.quiet) {
+            std::fputs(line->c_str(), stderr);
+            std::fflush(stderr);
+        }
     }
     writer.finish();
     if (options.render.stats || scene.print_stats) {

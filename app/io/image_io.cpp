@@ -60,7 +60,7 @@ raster::ColorImage to_color_image(const Rgb8Image& image) {
 
 bool is_supported_output(const fs::path& path) {
     const std::string ext = lower_extension(path);
-    return ext == ".png" || ext == ".ppm" || ext == ".jpg" || ext == ".jpeg";
+    return ext == ".png" || ext == ".ppm" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga";
 }
 
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding) {
@@ -106,14 +106,36 @@ std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression comp
     return {bytes, bytes + size};
 }
 
+namespace {
+
+// stb_image_write's writers call back with the bytes; they land in one vector.
+void append_bytes(void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+    bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+}
+
+InputError cannot_encode(const Rgb8Image& image, const char* format) {
+    return InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " " + format);
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode_jpeg(const Rgb8Image& image, int quality) {
     std::vector<std::uint8_t> out;
-    auto append = [](void* context, void* data, int size) {
-        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
-        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
-    };
-    if (!stbi_write_jpg_to_func(append, &out, image.width, image.height, 3, image.rgb.data(), quality))
-        throw InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " JPEG");
+    if (!stbi_write_jpg_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data(), quality))
+        throw cannot_encode(image, "JPEG");
+    return out;
+}
+
+std::vector<std::uint8_t> encode_bmp(const Rgb8Image& image) {
+    std::vector<std::uint8_t> out;
+    if (!stbi_write_bmp_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data())) throw cannot_encode(image, "BMP");
+    return out;
+}
+
+std::vector<std::uint8_t> encode_tga(const Rgb8Image& image) {
+    std::vector<std::uint8_t> out;
+    if (!stbi_write_tga_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data())) throw cannot_encode(image, "TGA");
     return out;
 }
 
@@ -145,7 +167,9 @@ void write_image(const fs::path& path, const Rgb8Image& image, PpmEncoding ppm, 
     if (ext == ".png") bytes = encode_png(image, png);
     else if (ext == ".ppm") bytes = encode_ppm(image, ppm);
     else if (ext == ".jpg" || ext == ".jpeg") bytes = encode_jpeg(image);
-    else throw InputError(path.string() + ": unknown image format '" + ext + "' (use .png, .jpg or .ppm)");
+    else if (ext == ".bmp") bytes = encode_bmp(image);
+    else if (ext == ".tga") bytes = encode_tga(image);
+    else throw InputError(path.string() + ": unknown image format '" + ext + "' (use " + kWrittenFormats + ")");
     write_file_atomically(path, bytes.data(), bytes.size());
 }
 

@@ -1,4 +1,5 @@
-// Image files: PPM (P3 ASCII as in the handout, and P6) and PNG/JPEG through stb. Files are written whole or not at
+// Image files: PPM (P3 ASCII as in the handout, and P6), PNG through libspng, JPEG through stb; BMP and TGA written
+// through stb. Files are written whole or not at
 // all: the bytes go to a temporary file in the same folder, which is then renamed over the target.
 #pragma once
 
@@ -26,7 +27,11 @@ Rgb8Image to_rgb8(const raster::ColorImage& image);
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image);
 raster::ColorImage to_color_image(const Rgb8Image& image);
 
-// Format from the extension: .png, .jpg or .jpeg (lossy, quality kJpegQuality), .ppm (P3 unless `ppm` says Binary).
+// The extensions write_image knows, for messages and --help.
+inline constexpr const char* kWrittenFormats = ".png, .jpg, .ppm, .bmp or .tga";
+
+// Format from the extension: .png, .jpg or .jpeg (lossy, quality kJpegQuality), .ppm (P3 unless `ppm` says Binary),
+// .bmp (24-bit, uncompressed), .tga (24-bit, run-length encoded).
 // Throws InputError naming the path.
 void write_image(const std::filesystem::path& path, const Rgb8Image& image, PpmEncoding ppm = PpmEncoding::Ascii,
                  PngCompression png = PngCompression::Fast);
@@ -47,6 +52,8 @@ std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression comp
 // (question 6) that the format is lossy, blocks and ringing at edges.
 inline constexpr int kJpegQuality = 90;
 std::vector<std::uint8_t> encode_jpeg(const Rgb8Image& image, int quality = kJpegQuality);
+std::vector<std::uint8_t> encode_bmp(const Rgb8Image& image);
+std::vector<std::uint8_t> encode_tga(const Rgb8Image& image);
 
 // Writes `bytes` to `path` atomically (temporary file + rename).
 void write_file_atomically(const std::filesystem::path& path, const void* bytes, std::size_t size);

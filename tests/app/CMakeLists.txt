@@ -10,6 +10,7 @@ add_executable(test_app
   test_trace.cpp
   test_handout_index.cpp
   test_frame_writer.cpp
+  test_progress.cpp
   test_antialiasing_depth.cpp
 )
 target_link_libraries(test_app PRIVATE app_headless app_report viewer_models GTest::gtest_main rendu_warnings)

@@ -4,6 +4,7 @@
 #include "app/scene/error.h"
 
 #include <gtest/gtest.h>
+#include <stb_image.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -67,6 +68,25 @@ TEST(Ppm, AsciiAndBinaryRoundTrips) {
             const std::string bytes = as_text(app::encode_ppm(image, encoding));
             EXPECT_EQ(bytes.substr(0, 2), encoding == app::PpmEncoding::Ascii ? "P3" : "P6");
             EXPECT_TRUE(same_image(app::decode_ppm(bytes, "round.ppm"), image)) << w << "x" << h;
+        }
+    }
+}
+
+// BMP and TGA go out through stb_image_write; stb_image, an independent reader of both, must find the same bytes.
+TEST(BmpAndTga, RoundTripThroughStbImage) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {7, 3}, {3, 7}, {40, 25}}) {
+        const app::Rgb8Image image = random_image(w, h, static_cast<unsigned>(w * 31 + h));
+        for (const bool bmp : {true, false}) {
+            const std::vector<std::uint8_t> bytes = bmp ? app::encode_bmp(image) : app::encode_tga(image);
+            if (bmp) {
+                EXPECT_EQ(as_text(bytes).substr(0, 2), "BM");
+            }
+            int width = 0, height = 0, channels = 0;
+            stbi_uc* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 3);
+            ASSERT_NE(pixels, nullptr) << (bmp ? "BMP " : "TGA ") << w << "x" << h;
+            const app::Rgb8Image decoded{width, height, {pixels, pixels + 3 * width * height}};
+            stbi_image_free(pixels);
+            EXPECT_TRUE(same_image(decoded, image)) << (bmp ? "BMP " : "TGA ") << w << "x" << h;
         }
     }
 }
@@ -217,13 +237,15 @@ TEST_F(ImageFiles, WriteToAnUnwritableFolderThrowsAndLeavesNoFile) {
 }
 
 TEST_F(ImageFiles, UnknownExtensionIsRefusedBeforeWriting) {
-    EXPECT_THROW(app::write_image(folder_ / "out.bmp", random_image(2, 2, 5)), app::InputError);
+    EXPECT_THROW(app::write_image(folder_ / "out.gif", random_image(2, 2, 5)), app::InputError);
     EXPECT_TRUE(fs::is_empty(folder_));
     EXPECT_TRUE(app::is_supported_output("a.PNG"));
     EXPECT_TRUE(app::is_supported_output("dir/a.ppm"));
     EXPECT_TRUE(app::is_supported_output("a.jpg"));
     EXPECT_TRUE(app::is_supported_output("a.JPEG"));
-    EXPECT_FALSE(app::is_supported_output("a.bmp"));
+    EXPECT_TRUE(app::is_supported_output("a.bmp"));
+    EXPECT_TRUE(app::is_supported_output("a.TGA"));
+    EXPECT_FALSE(app::is_supported_output("a.gif"));
     EXPECT_FALSE(app::is_supported_output("frames"));
 }
 

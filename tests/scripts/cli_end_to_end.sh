@@ -214,14 +214,48 @@ check_out_error() {  # FRAMES NAME WORDS: the error must contain WORDS
   grep -q -- "$3" out_name.err || fail "--frames $1 --out $2: the error does not say '$3': $(cat out_name.err)"
   [ ! -e "$2" ] || fail "--frames $1 --out $2 left $2 behind"
 }
-check_out_error 1 picture.bmp ".bmp is not an image format rendu writes"
-check_out_error 1 picture.bmp "frame pattern such as"
+check_out_error 1 picture.gif ".gif is not an image format rendu writes"
+check_out_error 1 picture.gif "frame pattern such as"
+check_out_error 2 '100%%.png' "one file for 2 frames"
 check_out_error 2 x.png "one file for 2 frames: name a folder"
 check_out_error 24 orbit.mp4 ".mp4 is not an image format rendu writes"
 check_out_error 3 'bad_%s.png' "a frame pattern takes %d"
 check_out_error 3 'two_%d_%d.png' "one %d"
-check_out_error 3 'no_ext_%d' "must end in .png, .jpg or .ppm"
+check_out_error 3 'no_ext_%d' "must end in .png, .jpg, .ppm, .bmp or .tga"
 check_out_error 3 '50%.png' "write %% for a percent sign"
+
+# Without a conversion, %% is a percent sign of the name: 100%%.png is the file 100%.png.
+"$rendu" -q --frames 1 --out '100%%.png' scene.json 2>/dev/null || fail "--out 100%%.png failed"
+[ "$(png_size '100%.png')" = "40 25" ] || fail "--out 100%%.png did not write the file 100%.png: $(ls -d 100* 2>&1)"
+# BMP (24-bit) and TGA (run-length encoded) through stb_image_write; test_image_io reads their pixels back.
+"$rendu" -q --frames 1 --out picture.bmp scene.json 2>/dev/null || fail "--out picture.bmp failed"
+[ "$(head -c 2 picture.bmp)" = "BM" ] || fail "picture.bmp is not a BMP"
+"$rendu" -q --frames 2 --out 'orbit_%d.tga' scene.json 2>/dev/null || fail "--out orbit_%d.tga failed"
+[ "$(od -An -tu1 -j2 -N1 orbit_1.tga | tr -d ' ')" = 10 ] || fail "orbit_1.tga is not a run-length encoded true-colour TGA"
+
+# Options that shape something this run does not do: exit 2, one line, nothing written.
+check_usage_error() {  # WORDS ARGS...: rendu ARGS must fail with exit 2 and one line containing WORDS
+  local words=$1
+  shift
+  rm -rf unwritten
+  "$rendu" "$@" >/dev/null 2>usage.err
+  local rc=$?
+  [ $rc -eq 2 ] || fail "rendu $* exited $rc, expected 2"
+  [ "$(lines usage.err)" = 1 ] || fail "rendu $* printed $(lines usage.err) lines: $(cat usage.err)"
+  grep -q -- "$words" usage.err || fail "rendu $*: the error does not say '$words': $(cat usage.err)"
+  [ ! -e unwritten ] && [ ! -e unwritten.png ] || fail "rendu $* left a file behind"
+}
+check_usage_error "--ppm shapes .ppm files" --frames 1 --out unwritten.png --ppm binary scene.json
+check_usage_error "drop --ppm ascii" --frames 1 --out - --ppm ascii scene.json
+check_usage_error "--compression shapes .png files" --frames 1 --out unwritten.ppm --compression small scene.json
+check_usage_error "--compression shapes .png files" --frames 1 --out - --compression fast scene.json
+check_usage_error "is outside the 40x25 image" --frames 1 --out unwritten.png --trace-pixel 40,0 scene.json
+check_usage_error "add --frames 1 --out FILE" --trace scene.json
+check_usage_error "add --frames 1 --out FILE" --trace-pixel 1,1 scene.json
+# Each is fine where its format is written.
+"$rendu" -q --frames 1 --out - --ppm binary scene.json | head -c 2 | grep -q P6 || fail "--out - --ppm binary failed"
+"$rendu" -q --frames 1 --out small.ppm --depth-out small_depth.png --compression small scene.json 2>/dev/null ||
+  fail "--compression with a .png --depth-out failed"
 
 # --depth-out writes the z-buffer image; with the handout's mapping gray = 255 (z + 1) / 2, so the vertices of the
 # depth-tested triangle (z 0.2, 0.7, -0.5) are 153, 217 and 64, and an empty pixel (z = +1) is white.

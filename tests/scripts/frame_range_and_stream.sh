@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # --frame-range and --out - end to end: a range writes exactly its frames, under their index in the whole orbit and
 # byte-identical to a full run's (into a folder or through a frame pattern); the P6 stream holds the same frames back to back, its first one the same bytes as a
-# one-frame .ppm; bad ranges are usage errors (exit 2, one line); progress reaches stderr on a long run, not with -q.
+# one-frame .ppm; bad ranges are usage errors (exit 2, one line); progress lines on stderr have their form, and -q prints none.
 set -euo pipefail
 rendu=$1
 d=$(mktemp -d)
@@ -49,17 +49,11 @@ set +e; "$rendu" --frame-range 0:1 2> "$d/err"; rc=$?; set -e
 set +e; "$rendu" --frames 50 --size $size --out - -q 2> "$d/err" | head -c 10 > /dev/null; rc=${PIPESTATUS[0]}; set -e
 [ $rc -eq 1 ] && grep -q "cannot write frame" "$d/err" || fail "a closed pipe gave exit $rc and: $(cat "$d/err")"
 
-# Progress, on a run long enough to show it (over a second; stderr is a file here: a line at every tenth).
-start=$(date +%s%N)
+# Progress: its rule (nothing in the first second, a line per tenth into a file) is test_app's Progress.*, with the
+# clock given. Here, on a run of over a second, what does reach stderr has that form; -q prints nothing.
 "$rendu" --frames 10 --size 1600x1200 --compression small --out "$d/long" 2> "$d/progress"
-ms=$(( ($(date +%s%N) - start) / 1000000 ))
-if [ $ms -lt 1500 ]; then
-  echo "note: 10 frames took $ms ms here, too short to expect progress lines; not checked"
-else
-  grep -Eq '^rendu: frame 10/10 \(100%\), [0-9.]+ fps, ETA 0\.0 s$' "$d/progress" || fail "no final progress line in: $(cat "$d/progress")"
-  lines=$(grep -c '^rendu: frame' "$d/progress")
-  [ "$lines" -le 10 ] || fail "$lines progress lines, expected at most one per tenth of the run"
-  ! grep -q '^rendu: frame 1/10 ' "$d/progress" || fail "a progress line before the first second: $(head -1 "$d/progress")"
+if grep -v -Eq '^rendu: frame [0-9]+/10 \([0-9]+%\), [0-9.]+ fps, ETA [0-9.]+ s$' "$d/progress"; then
+  fail "stderr holds other lines than progress: $(cat "$d/progress")"
 fi
 "$rendu" --frames 10 --size 1600x1200 --compression small --out "$d/long" -q 2> "$d/quiet"
 [ ! -s "$d/quiet" ] || fail "-q still printed: $(cat "$d/quiet")"
