@@ -119,7 +119,7 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "Print the fragment at pixel X,Y (x right, y down from the top-left): its triangle, weights, depth, "
                    "Phong terms and colour (repeatable)")
         ->take_all()->allow_extra_args(false);
-    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer as an image (.png, .jpg, .ppm, .bmp or .tga)");
+    cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer of the first frame rendered as an image (.png, .jpg, .ppm, .bmp or .tga)");
     const std::map<std::string, DepthView> depth_maps{{"handout", DepthView::Handout}, {"linear", DepthView::Linear}};
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
