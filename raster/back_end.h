@@ -52,20 +52,32 @@ bool shade_and_write(const S& shader, Sw sw, Framebuffer& fb, int x, int y, floa
     return true;
 }
 
-// The fragment stage on 8 fragments (px, py) of one triangle at once: their colours as RGBA8 words.
+// The varyings of 8 fragments of one triangle, at offsets (ox, oy) from its bounds' first pixel; w is each one's clip
+// w (1 for affine varyings). One function for every caller, so a fragment's varyings are the same bits however it
+// reaches the fragment stage.
 template <class S, class Sw, class Item>
-Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Float8 z) {
+std::array<Float8, kFloatCount<typename S::Varyings>> varying_lanes8(Sw sw, const Item& item, Float8 ox, Float8 oy, Float8& w) {
     constexpr int N = kFloatCount<typename S::Varyings>;
     const auto& s = item.tri;
-    const Float8 ox = to_float8(px - s.bounds.x0), oy = to_float8(py - s.bounds.y0);
     std::array<Float8, N> f;
-    Float8 w = Float8{} + 1.0f;
+    w = Float8{} + 1.0f;
     if (sw.perspective && N > 0) {
         w = 1.0f / s.inv_w.at(ox, oy);
         for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
     } else {
         for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
     }
+    return f;
+}
+
+// The fragment stage on 8 fragments (px, py) of one triangle at once: their colours as RGBA8 words.
+template <class S, class Sw, class Item>
+Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Float8 z) {
+    constexpr int N = kFloatCount<typename S::Varyings>;
+    const auto& s = item.tri;
+    Float8 w;
+    const std::array<Float8, N> f =
+        varying_lanes8<S>(sw, item, to_float8(px - s.bounds.x0), to_float8(py - s.bounds.y0), w);
     LaneVaryings<S> v;
     if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
     const FragmentOf<Float8> fragment{z, s.front_facing};
@@ -146,6 +158,74 @@ private:
     }
 };
 
+// Fragments that passed the depth test, their varyings already interpolated, waiting for a batch of 8. A batch may
+// hold the fragments of several triangles, so that small triangles fill whole batches instead of a part-empty one
+// each: for shaders that get nothing else of a triangle (no face, no derivatives), and one facing per batch.
+// With multisampling, each fragment carries the samples it won (kSampleMasks).
+template <int N, bool kSampleMasks = false>
+struct FragmentQueue {
+    static constexpr int kSlots = 2 * kLanes;  // a row of 8 lands after up to 7 waiting
+    alignas(32) std::int32_t x[kSlots], y[kSlots];
+    alignas(32) float z[kSlots];
+    alignas(32) float v[N > 0 ? N : 1][kSlots];
+    alignas(32) std::int32_t samples[kSampleMasks ? kSlots : 1];
+    int count = 0;
+    int older = 0;  // how many of the first fragments are of triangles before the current one
+    bool front_facing = true;
+
+    // The lanes of `pass`, packed after those waiting.
+    void append(unsigned pass, Int8 px, Int8 py, Float8 pz, const std::array<Float8, N>& f, Int8 won = Int8{}) {
+        if constexpr (kSampleMasks) store(samples + count, compact(won, pass));
+        store(x + count, compact(px, pass));
+        store(y + count, compact(py, pass));
+        store(z + count, compact(pz, pass));
+        for (int k = 0; k < N; ++k) store(v[k] + count, compact(f[k], pass));
+        count += std::popcount(pass);
+    }
+    // The first 8 of an array: the batch to shade.
+    template <class L, class T>
+    static L first(const T* p) {
+        L lanes;
+        std::memcpy(&lanes, p, sizeof lanes);
+        return lanes;
+    }
+    // Idle lanes, past `count`, repeat the first fragment, so that they compute nothing unusual; they are not written.
+    void fill_idle_lanes() {
+        for (int i = count; i < kLanes; ++i) {
+            x[i] = x[0];
+            y[i] = y[0];
+            z[i] = z[0];
+            for (int k = 0; k < N; ++k) v[k][i] = v[k][0];
+        }
+    }
+    // After the first batch is shaded: the rest move to the front.
+    void drop_batch() {
+        count = std::max(0, count - kLanes);
+        older = std::max(0, older - kLanes);
+        std::memcpy(x, x + kLanes, sizeof(Int8));
+        std::memcpy(y, y + kLanes, sizeof(Int8));
+        std::memcpy(z, z + kLanes, sizeof(Float8));
+        for (int k = 0; k < N; ++k) std::memcpy(v[k], v[k] + kLanes, sizeof(Float8));
+        if constexpr (kSampleMasks) std::memcpy(samples, samples + kLanes, sizeof(Int8));
+    }
+
+private:
+    template <class T, class L>
+    static void store(T* p, L lanes) { std::memcpy(p, &lanes, sizeof lanes); }
+};
+
+// The fragment stage on a queue's first 8 fragments: their colours as RGBA8 words, lane i for fragment i.
+template <class S, class Queue>
+Int8 shade_first_batch(const S& shader, Queue& queue) {
+    constexpr int N = kFloatCount<typename S::Varyings>;
+    if (queue.count < kLanes) queue.fill_idle_lanes();
+    LaneVaryings<S> v;
+    if constexpr (N > 0)
+        for (int k = 0; k < N; ++k) std::memcpy(reinterpret_cast<char*>(&v) + k * sizeof(Float8), queue.v[k], sizeof(Float8));
+    const Float8 z = Queue::template first<Float8>(queue.z);
+    return to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{z, queue.front_facing}, typename FaceOf<S>::type{}));
+}
+
 // The farthest depth stored in each 8x8 block of a tile, or kUnknown until a triangle asks. Depth only ever
 // decreases under the less-than test, so a value once read stays an upper bound for the rest of the draw: a triangle
 // whose nearest point in a block is behind it is skipped there whole.
@@ -211,6 +291,7 @@ struct CoarseDepthWalk {
     }
 
     void note_written(unsigned pass, Float8 z) {
+        if (!whole) return;  // only a block covered whole can learn its new depth bound
         written += std::popcount(pass);
         const Float8 z_written = select(lanes_of(pass), z, Float8{} - std::numeric_limits<float>::infinity());
         written_max = select(written_max < z_written, z_written, written_max);  // a NaN is never taken, as std::max
@@ -284,10 +365,14 @@ struct DepthPass : CoarseDepthWalk {
 // Rasterizes one set-up triangle over a tile by blocks (block_raster.h): depth first for 8 pixels at once, then the
 // varyings and the fragment stage for the pixels that passed. kWinnersOnly: the second pass of deferred shading,
 // which shades only the pixels this triangle won in the first (depth is final by then: no test, no write).
+// end_triangle() after each triangle, flush() after the last.
 template <class S, class Sw, class Item, bool kWinnersOnly = false>
 struct TileFill : CoarseDepthWalk {
     using V = typename S::Varyings;
     static constexpr int N = kFloatCount<V>;
+    // Batches across triangles (FragmentQueue): depth is written when a fragment passes, its colour when its batch is
+    // shaded, in the order the fragments passed, so a later triangle's fragment still lands over an earlier one's.
+    static constexpr bool kAcrossTriangles = LaneShader<S> && !HasFace<S> && !WantsDerivatives<S>;
     TileFill(const S& s, Sw switches, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s), sw(switches) {}
     const S& shader;
     [[no_unique_address]] Sw sw;
@@ -296,6 +381,7 @@ struct TileFill : CoarseDepthWalk {
     const TileWinners* winners = nullptr;  // kWinnersOnly
     std::uint32_t id = 0;
     PendingFragments pending;
+    FragmentQueue<N> queue;
 
     bool enter(const PixelRect& b, bool covered) {
         if (sw.depth) return enter_block(item->tri, b, covered);
@@ -308,16 +394,23 @@ struct TileFill : CoarseDepthWalk {
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
-        const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
+        const float oy = static_cast<float>(y - s.bounds.y0);
+        const Float8 z = s.z.at(ox, oy);
         unsigned pass = mask;
         if (sw.depth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
-            const float* depth = fb.depth.row(y).data() + x;
+            float* depth = fb.depth.row(y).data() + x;
             const int lanes = fb.width() - x;
             const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
             pass &= sign_bits(z < stored);
             if (!pass) return;
             note_written(pass, z);
+            if constexpr (kAcrossTriangles) {
+                if (pass == 0xffu && lanes >= kLanes) std::memcpy(depth, &z, sizeof z);
+                else if (lanes >= kLanes) store_selected(depth, z, pass);
+                else
+                    for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = z[std::countr_zero(m)];
+            }
         }
         if constexpr (kWinnersOnly) {
             Int8 won;
@@ -326,7 +419,20 @@ struct TileFill : CoarseDepthWalk {
             if (!pass) return;
         }
         shaded += static_cast<unsigned>(std::popcount(pass));
-        if constexpr (LaneShader<S>) {
+        if constexpr (kAcrossTriangles) {
+            if (pass == 0xffu) {
+                // A full row is shaded at once, from its own lanes. Waiting fragments of an earlier triangle may lie
+                // under it, and are written first.
+                if (queue.older > 0) flush();
+                shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes, false);
+                return;
+            }
+            if (queue.count > 0 && queue.front_facing != s.front_facing) flush();
+            queue.front_facing = s.front_facing;
+            Float8 w;
+            queue.append(pass, Int8{} + x + kLaneIndex, Int8{} + y, z, varying_lanes8<S>(sw, *item, ox, Float8{} + oy, w));
+            if (queue.count >= kLanes) shade_queued();
+        } else if constexpr (LaneShader<S>) {
             if (pass == 0xffu && pending.count == 0) {
                 shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
                 return;
@@ -344,9 +450,17 @@ struct TileFill : CoarseDepthWalk {
         }
     }
 
-    // Shades what is pending; called when the batch is full and after each triangle.
+    // A batch that does not span triangles is shaded before the next triangle tests depth against its pixels.
+    void end_triangle() {
+        if constexpr (kAcrossTriangles) queue.older = queue.count;
+        else flush();
+    }
+
+    // Shades what is pending; called when the batch is full, and after the last triangle.
     void flush() {
-        if constexpr (LaneShader<S>) {
+        if constexpr (kAcrossTriangles) {
+            while (queue.count > 0) shade_queued();
+        } else if constexpr (LaneShader<S>) {
             if (pending.count == 0) return;
             pending.fill_idle_lanes();
             shade_and_store8(pending.lanes_x(), pending.lanes_y(), pending.lanes_z(), pending.count);
@@ -354,19 +468,37 @@ struct TileFill : CoarseDepthWalk {
         }
     }
 
-    // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written.
-    void shade_and_store8(Int8 px, Int8 py, Float8 z, int count) {
+    // The fragment stage on the queue's first 8 fragments, and their colour writes, in the order they passed.
+    void shade_queued() {
+        const int count = std::min(queue.count, kLanes);
+        const Int8 words = shade_first_batch(shader, queue);
+        const Int8 px = queue.template first<Int8>(queue.x), py = queue.template first<Int8>(queue.y);
+        store_colors(px, py, words, count);
+        queue.drop_batch();
+    }
+
+    // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written, with their depth unless
+    // it is written already.
+    void shade_and_store8(Int8 px, Int8 py, Float8 z, int count, bool write_depth = true) {
         const Int8 words = shade_lanes8(shader, sw, *item, px, py, z);
-        const bool one_row = count == kLanes && sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu;
-        if (one_row) {  // 8 pixels side by side: two wide stores
+        store_colors(px, py, words, count);
+        if (!sw.depth || !write_depth) return;
+        if (count == kLanes && one_row(px, py)) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
+        else
+            for (int i = 0; i < count; ++i) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
+    }
+
+private:
+    static bool one_row(Int8 px, Int8 py) { return sign_bits((py == py[0]) & (px == px[0] + kLaneIndex)) == 0xffu; }
+
+    // Lane i's colour to (px[i], py[i]), lane by lane in order, or in one wide store for 8 pixels side by side.
+    void store_colors(Int8 px, Int8 py, Int8 words, int count) {
+        if (count == kLanes && one_row(px, py)) {
             std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
-            if (sw.depth) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
             return;
         }
-        for (int i = 0; i < count; ++i) {
+        for (int i = 0; i < count; ++i)
             std::memcpy(static_cast<void*>(fb.color.row(py[i]).data() + px[i]), reinterpret_cast<const char*>(&words) + 4 * i, 4);
-            if (sw.depth) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
-        }
     }
 };
 
@@ -389,7 +521,9 @@ struct MultisampleFill {
     std::array<DepthPlane, kMaxSamples> z;  // the triangle's depth moved to each sample (setup_at_sample's)
     unsigned live = 0;                      // the samples the block's coarse depth lets through
     unsigned long long shaded = 0;
+    static constexpr bool kAcrossTriangles = TileFill<S, Sw, Item>::kAcrossTriangles;  // as there
     PendingFragments pending;
+    FragmentQueue<kFloatCount<typename S::Varyings>, true> queue;
 
     void begin(const Item& i) {
         item = &i;
@@ -439,7 +573,20 @@ struct MultisampleFill {
         if (!pixels) return;
         shaded += static_cast<unsigned>(std::popcount(pixels));
         const Float8 zc = s.z.at(ox, oy);
-        if constexpr (LaneShader<S>) {
+        if constexpr (kAcrossTriangles) {
+            if (pixels != 0xffu) {
+                if (queue.count > 0 && queue.front_facing != s.front_facing) flush();
+                queue.front_facing = s.front_facing;
+                Float8 w;
+                queue.append(pixels, Int8{} + x + kLaneIndex, Int8{} + y, zc, varying_lanes8<S>(sw, *item, ox, Float8{} + oy, w),
+                             lane_samples);
+                if (queue.count >= kLanes) shade_queued();
+                return;
+            }
+            if (queue.older > 0) flush();  // fragments of an earlier triangle may lie under this row
+            const Int8 words = shade_lanes8(shader, sw, *item, Int8{} + x + kLaneIndex, Int8{} + y, zc);
+            for (int k = 0; k < samples; ++k) write_row(k, x, y, won[k], words);
+        } else if constexpr (LaneShader<S>) {
             if (pixels == 0xffu && pending.count == 0) {
                 const Int8 words = shade_lanes8(shader, sw, *item, Int8{} + x + kLaneIndex, Int8{} + y, zc);
                 for (int k = 0; k < samples; ++k) write_row(k, x, y, won[k], words);
@@ -457,9 +604,15 @@ struct MultisampleFill {
         }
     }
 
-    // Called when the batch is full and after each triangle, before the next one writes the same samples.
+    // As TileFill's: after each triangle, and after the last.
+    void end_triangle() {
+        if constexpr (kAcrossTriangles) queue.older = queue.count;
+        else flush();
+    }
     void flush() {
-        if constexpr (LaneShader<S>) {
+        if constexpr (kAcrossTriangles) {
+            while (queue.count > 0) shade_queued();
+        } else if constexpr (LaneShader<S>) {
             if (pending.count == 0) return;
             pending.fill_idle_lanes();
             const Int8 words = shade_lanes8(shader, sw, *item, pending.lanes_x(), pending.lanes_y(), pending.lanes_z());
@@ -470,6 +623,18 @@ struct MultisampleFill {
             }
             pending.count = 0;
         }
+    }
+
+    // The fragment stage on the queue's first 8 fragments; each colour goes to the samples its fragment won.
+    void shade_queued() {
+        const int count = std::min(queue.count, kLanes);
+        const Int8 words = shade_first_batch(shader, queue);
+        for (int i = 0; i < count; ++i) {
+            Rgba8 c;
+            std::memcpy(&c, reinterpret_cast<const char*>(&words) + 4 * i, 4);
+            write_samples(queue.x[i], queue.y[i], static_cast<unsigned>(queue.samples[i]), c);
+        }
+        queue.drop_batch();
     }
 
 private:

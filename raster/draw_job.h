@@ -139,8 +139,9 @@ struct TileJob {
         for_each_item(t, [&](const Item& item) {
             visit.begin(item);
             rasterize_sample_blocks(item.tri, sample_edge_offsets(item.tri, *target.pattern), tile, visit);
-            visit.flush();
+            visit.end_triangle();
         });
+        visit.flush();
         return visit.shaded;
     }
 
@@ -180,8 +181,9 @@ struct TileJob {
         for_each_item(t, [&](const Item& item) {
             visit.item = &item;
             rasterize_blocks(item.tri, tile, visit);
-            visit.flush();  // before the next triangle tests depth against these pixels
+            visit.end_triangle();
         });
+        visit.flush();
         return visit.shaded;
     }
 
@@ -212,10 +214,11 @@ struct TileJob {
                 shade.item = &item;
                 shade.id = id;
                 rasterize_blocks(item.tri, tile, shade);
-                shade.flush();
+                shade.end_triangle();
             }
             ++id;
         });
+        shade.flush();
         return depth.passed;
     }
 };

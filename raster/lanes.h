@@ -3,6 +3,7 @@
 // same expression computes on one float (the build turns off FMA contraction, which would change the rounding).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -118,6 +119,27 @@ void store_selected(T* p, L v, unsigned mask) {
     std::memcpy(p, &merged, sizeof merged);
 }
 
+// compact's permutations: row m lists the set bits of m in increasing order.
+inline constexpr auto kCompactIndex = [] {
+    std::array<std::array<std::int32_t, kLanes>, 1 << kLanes> index{};
+    for (unsigned m = 0; m < index.size(); ++m) {
+        int n = 0;
+        for (int i = 0; i < kLanes; ++i)
+            if (m >> i & 1u) index[m][static_cast<std::size_t>(n++)] = i;
+    }
+    return index;
+}();
+
+// The lanes that an 8-bit mask selects, moved to the front in their order (the lanes after them are unspecified):
+// with it a queue takes a row's chosen pixels in one permute and one store (vpermps in the AVX2 copy), not a store
+// per pixel.
+template <class L>
+L compact(L v, unsigned mask) {
+    static_assert(kWidthOf<L> == kLanes);
+    Int8 index;
+    std::memcpy(&index, kCompactIndex[mask].data(), sizeof index);
+    return __builtin_shuffle(v, index);
+}
 
 // IEEE square root, correctly rounded, as std::sqrt is. Written lane by lane so that the compiler vectorises it for
 // the function it lands in: one 256-bit vsqrtps in the AVX2 copy of the back end (an SSE intrinsic there took two

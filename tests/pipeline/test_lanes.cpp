@@ -204,6 +204,21 @@ float random_coordinate(std::mt19937& rng) {
     }
 }
 
+TEST(Lanes, CompactMovesTheChosenLanesToTheFrontInOrder) {
+    const raster::Float8 values = raster::to_float8(raster::kLaneIndex) * 1.5f + 0.25f;
+    for (unsigned mask = 0; mask < 256; ++mask) {
+        const raster::Int8 index = raster::compact(raster::kLaneIndex, mask);
+        const raster::Float8 packed = raster::compact(values, mask);
+        int lane = 0;
+        for (int i = 0; i < raster::kLanes; ++i) {
+            if (!(mask >> i & 1u)) continue;
+            EXPECT_EQ(index[lane], i) << "mask " << mask;
+            EXPECT_EQ(packed[lane], values[i]) << "mask " << mask;
+            ++lane;
+        }
+    }
+}
+
 TEST(Lanes, FloorAsStd) {
     std::mt19937 rng(4);
     for (int n = 0; n < 20000; ++n) {

@@ -133,4 +133,29 @@ TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) {
     expect_same_as_reference(scene, 333, 257, 20000);
 }
 
+TEST(TiledBackEnd, SmallTrianglesSharingBatchesAsThePlainPipeline) {
+    // A batch of 8 holds the pixels of several small triangles (FragmentQueue): here they are stacked on the same few
+    // pixels, each nearer than the last or each farther, so a pixel may wait in one batch twice, and its later
+    // fragment must land last. Quads drawn in between give full rows of 8, shaded at once after the waiting pixels.
+    Scene scene;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int k = 0; k < 600; ++k) {
+        const bool nearer_each_time = k < 300;
+        const float d = nearer_each_time ? 10.0f - 0.02f * static_cast<float>(k) : 4.0f + 0.02f * static_cast<float>(k - 300);
+        const glm::vec3 centre(0.08f * d * u(rng), 0.08f * d * u(rng), -d);  // within 5 pixels of the middle
+        const float r = 0.04f * d * (1.0f + u(rng) * 0.5f);                    // 2 to 7 pixels across
+        const auto base = static_cast<unsigned>(scene.positions.size());
+        for (int i = 0; i < 3; ++i) {
+            const float a = 2.1f * static_cast<float>(i) + 0.3f * u(rng);
+            scene.positions.push_back(centre + glm::vec3(r * std::cos(a), r * std::sin(a), 0.0f));
+            scene.normals.push_back(glm::normalize(glm::vec3(u(rng), u(rng), 2.0f)));
+            scene.colors.push_back({0.5f + 0.5f * u(rng), 0.5f, 0.5f - 0.5f * u(rng)});
+        }
+        scene.triangles.push_back({base, base + 1, base + 2});
+        if (k % 100 == 50) add_quad(scene, d - 0.01f, 0.15f * d, {0.2f, 0.9f, 0.4f}, 0.0f);  // 18 pixels across
+    }
+    expect_same_as_reference(scene, 160, 120, 300);
+}
+
 }  // namespace
