@@ -3,6 +3,7 @@
 #include "app/cli/crash_log.h"
 #include "app/cli/input.h"
 #include "app/headless/headless.h"
+#include "app/report/compare.h"
 #include "app/report/report.h"
 #include "app/scene/error.h"
 #include "raster/error.h"
@@ -56,10 +57,13 @@ int run_main_job(app::Options options) {
 int main(int argc, char** argv) {
     app::install_crash_handlers();
     if (const char* kind = std::getenv("RENDU_CRASH_TEST")) app::crash_on_purpose(kind);  // tests/scripts/cli_end_to_end.sh
-    // `rendu report` has options of its own; a scene file named "report" is still reached as ./report.
+    // `rendu report` and `rendu compare` have options of their own; a scene file named "report" is still reached as
+    // ./report.
     const bool report = argc > 1 && std::string_view(argv[1]) == "report";
+    const bool compare = argc > 1 && std::string_view(argv[1]) == "compare";
     try {
         if (report) return app::run_report(argc - 1, argv + 1);
+        if (compare) return app::run_compare(argc - 1, argv + 1);
         const auto options = app::parse_cli(argc, argv);
         if (!options) return 0;
         if (!options->export_gltf.empty()) {
@@ -71,7 +75,7 @@ int main(int argc, char** argv) {
         app::run_headless(*options);
         return 0;
     } catch (const app::UsageError& e) {
-        std::fprintf(stderr, "rendu: %s (see rendu %s--help)\n", e.what(), report ? "report " : "");
+        std::fprintf(stderr, "rendu: %s (see rendu %s--help)\n", e.what(), report ? "report " : compare ? "compare " : "");
         return 2;
     } catch (const app::InputError& e) {
         std::fprintf(stderr, "rendu: %s\n", e.what());

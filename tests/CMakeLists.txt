@@ -19,6 +19,9 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 60)
 add_test(NAME frame_range_and_stream
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/frame_range_and_stream.sh" "$<TARGET_FILE:rendu>")
 set_tests_properties(frame_range_and_stream PROPERTIES TIMEOUT 120)
+add_test(NAME compare_end_to_end
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_end_to_end.sh" "$<TARGET_FILE:rendu>")
+set_tests_properties(compare_end_to_end PROPERTIES TIMEOUT 60)
 if(NOT RENDU_SANITIZE AND NOT RENDU_SANITIZE_THREAD)   # the package is the Release tree's, with the viewer
   add_test(NAME package
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")

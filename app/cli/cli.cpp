@@ -33,7 +33,9 @@ constexpr const char* kDescription =
     "                                         stream the frames to stdout as binary PPM\n"
     "  rendu report [--quick] [--out DIR] [SCENE...]\n"
     "                                         image error against run time of each way to draw, measured against a\n"
-    "                                         64-sample ground truth: tables, a plot, heat maps (rendu report --help)\n\n"
+    "                                         64-sample ground truth: tables, a plot, heat maps (rendu report --help)\n"
+    "  rendu compare EXPECTED ACTUAL          screenshot tests: two images or two folders of frames, within a\n"
+    "                                         tolerance or not, exit status as diff's (rendu compare --help)\n\n"
     "SCENE is a JSON scene (docs/scene.md). Exit status: 0 ok, 1 bad input or render failure, 2 bad usage.\n";
 
 }  // namespace

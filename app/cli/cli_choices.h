@@ -1,9 +1,12 @@
-// A CLI11 validator for options that take one of a few names.
+// A CLI11 validator for options that take one of a few names, and the parse that the subcommands share.
 #pragma once
+
+#include "app/scene/error.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <iostream>
 #include <map>
 #include <string>
 
@@ -30,6 +33,22 @@ CLI::Validator choice_of(const std::map<std::string, E>& choices) {
 inline const std::map<std::string, bool>& on_off_choices() {
     static const std::map<std::string, bool> choices{{"on", true}, {"off", false}};
     return choices;
+}
+
+// Parses a subcommand's arguments (`rendu report`, `rendu compare`): false when --help was asked for and printed; a
+// UsageError of one line for anything CLI11 refuses.
+inline bool parse_subcommand(CLI::App& cli, int argc, const char* const* argv) {
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << cli.help();
+        return false;
+    } catch (const CLI::ParseError& e) {
+        std::string message = e.what();
+        for (char& ch : message) if (ch == '\n') ch = ' ';
+        throw UsageError(message);
+    }
+    return true;
 }
 
 }  // namespace app

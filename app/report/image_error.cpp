@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace app {
 namespace {
@@ -108,6 +109,74 @@ raster::Image<float> error_per_pixel(const raster::Image<raster::Rgba8>& image, 
         out.data()[i] = std::max({d[0], d[1], d[2]});
     }
     return out;
+}
+
+double percent_over(const raster::Image<float>& error_steps, float threshold) {
+    if (error_steps.size() == 0) return 0.0;
+    std::size_t over = 0;
+    for (std::size_t i = 0; i < error_steps.size(); ++i) over += error_steps.data()[i] > threshold;
+    return 100.0 * static_cast<double>(over) / static_cast<double>(error_steps.size());
+}
+
+namespace {
+
+// The 11-tap Gaussian of sigma 1.5, and a separable blur with it, its window cut at the borders and renormalised.
+constexpr int kSsimRadius = 5;
+
+std::array<double, 2 * kSsimRadius + 1> ssim_weights() {
+    std::array<double, 2 * kSsimRadius + 1> w{};
+    for (int i = -kSsimRadius; i <= kSsimRadius; ++i) w[static_cast<std::size_t>(i + kSsimRadius)] = std::exp(-0.5 * i * i / (1.5 * 1.5));
+    return w;
+}
+
+std::vector<double> gaussian_blur(const std::vector<double>& plane, int width, int height) {
+    static const auto w = ssim_weights();
+    std::vector<double> across(plane.size()), out(plane.size());
+    const auto blur_line = [&](const double* in, double* result, int n, int stride) {
+        for (int i = 0; i < n; ++i) {
+            double sum = 0.0, weight = 0.0;
+            for (int k = std::max(-kSsimRadius, -i); k <= std::min(kSsimRadius, n - 1 - i); ++k) {
+                const double wk = w[static_cast<std::size_t>(k + kSsimRadius)];
+                sum += wk * in[static_cast<std::ptrdiff_t>(i + k) * stride];
+                weight += wk;
+            }
+            result[static_cast<std::ptrdiff_t>(i) * stride] = sum / weight;
+        }
+    };
+    for (int y = 0; y < height; ++y) blur_line(plane.data() + static_cast<std::size_t>(y) * width, across.data() + static_cast<std::size_t>(y) * width, width, 1);
+    for (int x = 0; x < width; ++x) blur_line(across.data() + x, out.data() + x, height, width);
+    return out;
+}
+
+}  // namespace
+
+double ssim(const raster::Image<raster::Rgba8>& image, const StepImage& truth) {
+    require_same_size(image, truth);
+    const int width = image.width(), height = image.height();
+    constexpr double c1 = (0.01 * 255.0) * (0.01 * 255.0), c2 = (0.03 * 255.0) * (0.03 * 255.0);
+    double total = 0.0;
+    for (int channel = 0; channel < 3; ++channel) {
+        std::vector<double> a(image.size()), b(image.size()), aa(image.size()), bb(image.size()), ab(image.size());
+        for (std::size_t i = 0; i < image.size(); ++i) {
+            const raster::Rgba8& p = image.data()[i];
+            a[i] = channel == 0 ? p.r : channel == 1 ? p.g : p.b;
+            b[i] = truth.data()[i][channel];
+            aa[i] = a[i] * a[i];
+            bb[i] = b[i] * b[i];
+            ab[i] = a[i] * b[i];
+        }
+        const std::vector<double> mu_a = gaussian_blur(a, width, height), mu_b = gaussian_blur(b, width, height);
+        const std::vector<double> s_aa = gaussian_blur(aa, width, height), s_bb = gaussian_blur(bb, width, height),
+                                  s_ab = gaussian_blur(ab, width, height);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < image.size(); ++i) {
+            const double var_a = s_aa[i] - mu_a[i] * mu_a[i], var_b = s_bb[i] - mu_b[i] * mu_b[i];
+            const double cov = s_ab[i] - mu_a[i] * mu_b[i];
+            sum += (2.0 * mu_a[i] * mu_b[i] + c1) * (2.0 * cov + c2) / ((mu_a[i] * mu_a[i] + mu_b[i] * mu_b[i] + c1) * (var_a + var_b + c2));
+        }
+        total += sum / static_cast<double>(image.size());
+    }
+    return total / 3.0;
 }
 
 StepImage box_average(const raster::Image<raster::Rgba8>& samples, int factor, SampleEncoding encoding) {

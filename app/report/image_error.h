@@ -29,6 +29,15 @@ ImageError measure_error(const raster::Image<raster::Rgba8>& image, const StepIm
 // Per pixel, the largest channel difference in 8-bit steps: what the heat maps show.
 raster::Image<float> error_per_pixel(const raster::Image<raster::Rgba8>& image, const StepImage& truth);
 
+// The percent of pixels whose error_per_pixel is above `threshold` steps (measure_error's pct_over_2 at 2).
+double percent_over(const raster::Image<float>& error_steps, float threshold);
+
+// The structural similarity index of Wang, Bovik, Sheikh and Simoncelli (2004), the mean over R, G and B of each
+// channel's mean SSIM: an 11 x 11 Gaussian window of sigma 1.5, K1 = 0.01, K2 = 0.03, L = 255, as their reference
+// code. At the borders the window is cut to the image and its weights renormalised, so that every pixel counts (their
+// code and scikit-image leave a 5-pixel border out instead). 1 for equal images; throws as measure_error.
+double ssim(const raster::Image<raster::Rgba8>& image, const StepImage& truth);
+
 // How the bytes of a frame are averaged into one pixel.
 enum class SampleEncoding {
     Linear,  // the bytes are linear values: average them as they are

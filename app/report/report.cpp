@@ -1,6 +1,7 @@
 #include "app/report/report.h"
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_choices.h"
 #include "app/cli/input.h"
 #include "app/io/image_io.h"
 #include "app/io/scene_json.h"
@@ -423,16 +424,7 @@ int run_report(int argc, const char* const* argv) {
     cli.add_option("--data", data, "Folder where a scene's relative file paths are looked up when they are not beside it (repeatable)")
         ->check(CLI::ExistingDirectory)->take_all()->allow_extra_args(false);
     cli.add_flag("-q,--quiet", quiet, "No progress on stderr");
-    try {
-        cli.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::cout << cli.help();
-        return 0;
-    } catch (const CLI::ParseError& e) {
-        std::string message = e.what();
-        for (char& ch : message) if (ch == '\n') ch = ' ';
-        throw UsageError(message);
-    }
+    if (!parse_subcommand(cli, argc, argv)) return 0;
     if (out_dir.empty()) throw UsageError("--out: expected a folder, got ''");
     auto [width, height] = quick ? std::pair{320, 240} : std::pair{640, 480};
     if (!size_text.empty()) {

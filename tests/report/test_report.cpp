@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -72,6 +73,50 @@ TEST(ErrorPerPixel, IsTheLargestChannelDifference) {
     const raster::Image<float> e = app::error_per_pixel(image, app::StepImage(2, 1, glm::vec3(10.0f)));
     EXPECT_EQ(e(0, 0), 0.0f);
     EXPECT_EQ(e(1, 0), 6.0f);
+}
+
+TEST(PercentOver, CountsPixelsAboveTheThreshold) {
+    raster::Image<float> steps(4, 1, 0.0f);
+    steps(1, 0) = 2.0f;
+    steps(2, 0) = 2.5f;
+    steps(3, 0) = 9.0f;
+    EXPECT_DOUBLE_EQ(app::percent_over(steps, 0.0f), 75.0);
+    EXPECT_DOUBLE_EQ(app::percent_over(steps, 2.0f), 50.0);  // 2 is not above 2
+    EXPECT_DOUBLE_EQ(app::percent_over(steps, 9.0f), 0.0);
+}
+
+TEST(Ssim, FlatImagesHaveTheLuminanceTermAlone) {
+    // With no variance the contrast and structure term is C2 / C2: SSIM = (2ab + C1) / (a^2 + b^2 + C1), each channel.
+    const double c1 = (0.01 * 255.0) * (0.01 * 255.0);
+    const auto expected = [&](double a, double b) { return (2.0 * a * b + c1) / (a * a + b * b + c1); };
+    const app::StepImage truth(13, 9, glm::vec3(100.0f, 50.0f, 0.0f));
+    const double got = app::ssim(uniform(13, 9, {110, 50, 20, 255}), truth);
+    EXPECT_NEAR(got, (expected(110, 100) + 1.0 + expected(20, 0)) / 3.0, 1e-12);
+}
+
+TEST(Ssim, OneForEqualImagesAndFallingWithNoise) {
+    raster::Image<Rgba8> image(40, 30);
+    app::StepImage truth(40, 30);
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 40; ++x) {
+            const auto v = static_cast<std::uint8_t>((x * 7 + y * 13) % 256);
+            image(x, y) = {v, static_cast<std::uint8_t>(255 - v), static_cast<std::uint8_t>(x * 6), 255};
+            truth(x, y) = {image(x, y).r, image(x, y).g, image(x, y).b};
+        }
+    EXPECT_EQ(app::ssim(image, truth), 1.0);
+    double last = 1.0;
+    for (const int amplitude : {2, 8, 32}) {
+        raster::Image<Rgba8> noisy = image;
+        for (std::size_t i = 0; i < noisy.size(); ++i) {
+            const int n = (static_cast<int>(i * 2654435761u % 1000u) - 500) * amplitude / 500;
+            noisy.data()[i].r = static_cast<std::uint8_t>(std::clamp(noisy.data()[i].r + n, 0, 255));
+        }
+        const double s = app::ssim(noisy, truth);
+        EXPECT_LT(s, last) << amplitude;
+        EXPECT_GT(s, 0.0) << amplitude;
+        last = s;
+    }
+    EXPECT_THROW(app::ssim(uniform(3, 3, {}), app::StepImage(4, 3)), raster::ContractError);
 }
 
 TEST(BoxAverage, EachBlockIsTheMeanOfItsSamples) {
