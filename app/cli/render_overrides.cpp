@@ -1,8 +1,10 @@
 #include "app/cli/render_overrides.h"
 
 #include "app/cli/cli_choices.h"
+#include "app/io/camera_poses.h"
 #include "app/io/scene_3d_json.h"
 #include "app/io/texture_files.h"
+#include "app/scene/camera.h"
 #include "app/scene/error.h"
 #include "app/scene/model_cameras_lights.h"
 #include "app/scene/model_textures.h"
@@ -11,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace app {
@@ -45,6 +48,14 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
                    "Look through camera N (from 0) of a glTF model file instead of orbiting; --fov, --near, --far still apply")
         ->check(CLI::Range(0, 1 << 20))->excludes("--camera")->group(group);
     cli.add_option("--fov", o.fov, "Vertical field of view in degrees (default 60)")->check(CLI::Range(0.01f, 179.0f))->group(group);
+    cli.add_option("--intrinsics", o.intrinsics,
+                   "Pinhole camera FX,FY,CX,CY in pixels, as OpenCV gives them (x right, y down, the top-left pixel's centre "
+                   "at 0,0), instead of --fov")
+        ->excludes("--fov")->group(group);
+    cli.add_option("--pose", o.pose,
+                   "Camera-to-world pose in OpenCV's axes (x right, y down, z forward): 16 numbers, a 4x4 matrix row by row "
+                   "(or 12, its top rows), or a file of one pose a line, frame i looking from pose i (docs/scene.md)")
+        ->excludes("--camera")->excludes("--file-camera")->group(group);
     cli.add_option("--near", o.near_plane, "Near plane distance (default 0.1)")->check(CLI::Range(1e-6f, 1e9f))->group(group);
     cli.add_option("--far", o.far_plane, "Far plane distance (default 100)")->check(CLI::Range(1e-6f, 1e30f))->group(group);
     cli.add_option("--light", o.light, "Point light X,Y,Z in view space (default: a headlight at the eye)")->group(group);
@@ -99,7 +110,21 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
                              (count == 0 ? "the model has no cameras" : "the model has cameras 0.." + std::to_string(count - 1)));
         c = camera_from_file(scene.model.cameras[static_cast<std::size_t>(*o.file_camera)], scene.model);
     }
-    if (o.fov) c.fov_deg = *o.fov;
+    if (o.fov) {
+        c.fov_deg = *o.fov;
+        c.intrinsics.reset();  // the command line's field of view wins over the scene's intrinsics
+    }
+    if (!o.intrinsics.empty()) {
+        if (!c.perspective) throw UsageError("--intrinsics are a pinhole camera's: the scene's projection is orthographic");
+        c.intrinsics = parse_intrinsics(o.intrinsics, "--intrinsics");
+    }
+    if (!o.pose.empty()) {
+        std::error_code ec;
+        scene.trajectory = std::filesystem::is_regular_file(o.pose, ec) ? read_poses(o.pose) : std::vector{parse_pose(o.pose, "--pose")};
+        set_pose(c, scene.trajectory.front());
+    } else if (!o.camera.empty() || o.file_camera) {
+        scene.trajectory.clear();  // the command line's camera wins over the scene's poses
+    }
     if (o.near_plane) c.near_plane = *o.near_plane;
     if (o.far_plane) c.far_plane = *o.far_plane;
     if (!(c.far_plane > c.near_plane)) throw UsageError("--far must be greater than --near");

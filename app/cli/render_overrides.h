@@ -22,6 +22,8 @@ struct RenderOverrides {
     std::string camera;  // "AZ,EL,DIST"
     std::optional<int> file_camera;  // index into the model file's cameras
     std::optional<float> fov, near_plane, far_plane;
+    std::string intrinsics;  // "FX,FY,CX,CY" in pixels, OpenCV's convention
+    std::string pose;        // 16 (or 12) numbers of a camera-to-world matrix, or a file of one pose a line
     std::string light;   // "X,Y,Z" in view space
     std::optional<float> ka, kd, ks, shininess;
     std::optional<bool> fit;

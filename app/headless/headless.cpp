@@ -10,6 +10,7 @@
 #include "app/render/renderer.h"
 #include "app/render/trace.h"
 #include "app/render/trace_3d.h"
+#include "app/scene/camera.h"
 #include "app/scene/error.h"
 
 #include <unistd.h>
@@ -51,6 +52,10 @@ std::vector<std::string> export_scene_gltf(const Options& options) {
 
 std::vector<std::string> run_headless(const Options& options) {
     const Scene scene = load_input(options);
+    // A trajectory gives every frame its pose; without one, N frames orbit the camera through 360 degrees.
+    if (!scene.trajectory.empty() && scene.trajectory.size() < static_cast<std::size_t>(options.frames))
+        throw InputError(scene.name + ": " + std::to_string(scene.trajectory.size()) + " camera pose" + (scene.trajectory.size() == 1 ? "" : "s") +
+                         " for " + std::to_string(options.frames) + " frames: give a pose file with one pose a frame, or fewer --frames");
     if (options.trace) {
         print_trace(scene, std::cout);
         print_trace_3d(scene, std::cout);
@@ -96,8 +101,9 @@ std::vector<std::string> run_headless(const Options& options) {
     // Two frames may wait for the encoder: enough to keep it busy, and a bound on memory at any size.
     FrameWriter writer(2);
     for (int i = first; i < end; ++i) {
-        // N frames orbit the camera through 360 degrees.
-        CameraSettings camera = orbit_step(scene.camera, 360.0f * static_cast<float>(i) / static_cast<float>(options.frames));
+        CameraSettings camera = scene.camera;
+        if (scene.trajectory.empty()) camera = orbit_step(scene.camera, 360.0f * static_cast<float>(i) / static_cast<float>(options.frames));
+        else set_pose(camera, scene.trajectory[static_cast<std::size_t>(i)]);
         last = render_frame(scene, camera, scene.settings, frame);
         frame_ms.push_back(last.ms);
         if (to_stdout) {

@@ -3,6 +3,7 @@
 add_library(app_io STATIC
   gltf_loader.cpp
   gltf_writer.cpp
+  camera_poses.cpp
   image_io.cpp
   load_options.cpp
   model_files.cpp

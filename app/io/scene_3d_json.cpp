@@ -1,7 +1,9 @@
 #include "app/io/scene_3d_json.h"
 
+#include "app/io/camera_poses.h"
 #include "app/io/model_loader.h"
 #include "app/io/texture_files.h"
+#include "app/scene/camera.h"
 #include "app/scene/error.h"
 #include "app/scene/mesh_bounds.h"
 #include "app/scene/mesh_transform.h"
@@ -191,9 +193,26 @@ void parse_mesh(const Node& n, const FileSearch& files, Scene& scene) {
     scene.model.meshes.push_back(std::move(mesh));
 }
 
-void parse_camera(const Node& n, CameraSettings& camera) {
-    n.expect_object({"orbit", "eye", "target", "up"});
+// A pose key's value: a list of 16 numbers (a 4x4 camera-to-world matrix, row by row) or 12 (its top three rows).
+glm::mat4 pose_value(const Node& n) {
+    n.array_size(12, 16, "16 numbers, a 4x4 camera-to-world matrix row by row, or 12, its top three rows");
+    std::vector<float> numbers;
+    for (std::size_t i = 0; i < n.value().size(); ++i) numbers.push_back(n.item(i).number());
+    glm::mat4 pose;
+    if (const std::string why = pose_from_numbers(numbers, pose); !why.empty()) n.fail(why);
+    return pose;
+}
+
+void parse_camera(const Node& n, const FileSearch& files, Scene& scene) {
+    CameraSettings& camera = scene.camera;
+    n.expect_object({"orbit", "eye", "target", "up", "pose", "poses"});
     if (n.has("orbit") && n.has("eye")) n.fail("give either 'orbit' or 'eye', not both");
+    if ((n.has("pose") || n.has("poses")) && (n.has("orbit") || n.has("eye") || n.has("target") || n.has("up")))
+        n.fail("a pose places the camera: give 'pose' or 'poses' without 'orbit', 'eye', 'target' and 'up'");
+    if (n.has("pose") && n.has("poses")) n.fail("give either 'pose' or 'poses', not both");
+    if (n.has("pose")) scene.trajectory = {pose_value(n.at("pose"))};
+    if (n.has("poses")) scene.trajectory = read_poses(files.find(n.at("poses")));
+    if (!scene.trajectory.empty()) set_pose(camera, scene.trajectory.front());
     if (n.has("orbit")) {
         const Node o = n.at("orbit");
         o.array_size(3, 3, "[azimuth degrees, elevation degrees, distance]");
@@ -207,7 +226,15 @@ void parse_camera(const Node& n, CameraSettings& camera) {
 }
 
 void parse_projection(const Node& n, CameraSettings& camera) {
-    n.expect_object({"fov", "near", "far", "orthographic", "height"});
+    n.expect_object({"fov", "near", "far", "orthographic", "height", "intrinsics"});
+    if (n.has("intrinsics")) {
+        const Node k = n.at("intrinsics");
+        if (n.has("fov")) k.fail("intrinsics set the field of view: give 'fov' or 'intrinsics', not both");
+        if (n.has("orthographic") && n.at("orthographic").boolean()) k.fail("intrinsics are a pinhole camera's: not orthographic");
+        k.array_size(4, 4, "[fx, fy, cx, cy] in pixels");
+        camera.intrinsics = Intrinsics{k.item(0).number_in(1e-6f, 1e9f), k.item(1).number_in(1e-6f, 1e9f), k.item(2).number(),
+                                       k.item(3).number()};
+    }
     if (n.has("fov")) camera.fov_deg = n.at("fov").number_in(0.01f, 179.0f);
     if (n.has("near")) camera.near_plane = n.at("near").number_in(1e-6f, 1e9f);
     if (n.has("far")) camera.far_plane = n.at("far").number_in(1e-6f, 1e30f);
@@ -241,7 +268,7 @@ void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
     }
     // Top-level "fit" frames the whole model (all meshes together), after each mesh's own operations.
     if (root.has("fit") && root.at("fit").boolean()) auto_fit(scene.model);
-    if (root.has("camera")) parse_camera(root.at("camera"), scene.camera);
+    if (root.has("camera")) parse_camera(root.at("camera"), files, scene);
     if (root.has("projection")) parse_projection(root.at("projection"), scene.camera);
     if (root.has("light")) {
         const Node l = root.at("light");

@@ -133,9 +133,8 @@ shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, cons
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
     FrameStats stats;
     if (frame.width() == 0 || frame.height() == 0) return stats;
-    const float aspect = static_cast<float>(frame.width()) / static_cast<float>(frame.height());
     const glm::mat4 view = view_from_world(camera);
-    const glm::mat4 projection = clip_from_view(camera, aspect, settings.depth);
+    const glm::mat4 projection = clip_from_view(camera, frame.width(), frame.height(), settings.depth);
 
     raster::DrawState state;
     state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;

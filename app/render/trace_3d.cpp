@@ -120,8 +120,7 @@ bool culls(const Scene& scene, const Mesh& mesh, const RenderSettings& settings)
 }  // namespace
 
 FrameTransforms frame_transforms(const CameraSettings& camera, const glm::ivec2& frame_size) {
-    const float aspect = static_cast<float>(frame_size.x) / static_cast<float>(frame_size.y);
-    return {view_from_world(camera), clip_from_view(camera, aspect), frame_size};
+    return {view_from_world(camera), clip_from_view(camera, frame_size.x, frame_size.y), frame_size};
 }
 
 std::vector<VertexStage> trace_mesh_vertices(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings,

@@ -1,6 +1,9 @@
 #include "app/scene/camera.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -48,6 +51,43 @@ glm::mat4 clip_from_view(const CameraSettings& camera, float aspect, DepthMode d
         m[3][2] = static_cast<float>(f / (f - n));
     }
     return m;
+}
+
+glm::mat4 clip_from_view(const CameraSettings& camera, int width, int height, DepthMode depth) {
+    glm::mat4 m = clip_from_view(camera, static_cast<float>(width) / static_cast<float>(height), depth);
+    if (!camera.intrinsics || !camera.perspective) return m;
+    // OpenCV's u = fx x / z + cx (z forward) is window x = u + 1/2 (pixel centres at halves), and NDC x = 2 x / width - 1;
+    // y is flipped twice (y down in the image, up in NDC; z forward there, -z in view space). The depth row stays.
+    const Intrinsics& k = *camera.intrinsics;
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    m[0][0] = 2.0f * k.fx / w;
+    m[1][1] = 2.0f * k.fy / h;
+    m[2][0] = 1.0f - 2.0f * (k.cx + 0.5f) / w;
+    m[2][1] = 2.0f * (k.cy + 0.5f) / h - 1.0f;
+    return m;
+}
+
+void set_pose(CameraSettings& camera, const glm::mat4& camera_to_world) {
+    const glm::vec3 eye(camera_to_world[3]), down(camera_to_world[1]), forward(camera_to_world[2]);
+    camera.look_at_eye = eye;
+    camera.target = eye + forward;
+    camera.up = -down;
+}
+
+std::string pose_problem(const glm::mat4& pose) {
+    if (pose[0][3] != 0.0f || pose[1][3] != 0.0f || pose[2][3] != 0.0f || pose[3][3] != 1.0f) return "its last row is not 0 0 0 1";
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            if (!std::isfinite(pose[i][j])) return "it holds a value that is not a number";
+    const glm::mat3 r(pose);
+    for (int i = 0; i < 3; ++i) {
+        const float length = glm::length(r[i]);
+        if (std::abs(length - 1.0f) > 1e-3f) return "axis " + std::to_string(i) + " has length " + std::to_string(length) + ", not 1: it scales";
+        for (int j = i + 1; j < 3; ++j)
+            if (std::abs(glm::dot(r[i], r[j])) > 1e-3f) return "axes " + std::to_string(i) + " and " + std::to_string(j) + " are not at right angles";
+    }
+    if (glm::determinant(r) < 0.0f) return "it mirrors (its rotation's determinant is -1)";
+    return {};
 }
 
 float view_distance_from_depth(float stored, const CameraSettings& camera, DepthMode depth) {

@@ -41,6 +41,12 @@ struct LightSettings {
 };
 
 // Orbit camera (docs/conventions.md): eye = target + d (cos(el) sin(az), sin(el), cos(el) cos(az)); or a look-at.
+// A calibrated camera's pinhole intrinsics in pixels, OpenCV's convention: x right, y down, the centre of the
+// top-left pixel at (0, 0), so an ideal camera's principal point is ((width - 1) / 2, (height - 1) / 2).
+struct Intrinsics {
+    float fx = 0.0f, fy = 0.0f, cx = 0.0f, cy = 0.0f;
+};
+
 struct CameraSettings {
     float azimuth_deg = 0.0f, elevation_deg = 0.0f, distance = 3.0f;
     glm::vec3 target{0.0f, 0.0f, 0.0f};
@@ -50,6 +56,7 @@ struct CameraSettings {
     float fov_deg = 60.0f, near_plane = 0.1f, far_plane = 100.0f;
     float ortho_height = 2.0f;         // for orthographic projection
     bool infinite_far = false;         // perspective: no far plane (far_plane is then unused)
+    std::optional<Intrinsics> intrinsics;  // set: the perspective projection is these, not fov_deg and the aspect
 };
 
 // How varyings are interpolated. Each rasterizer has its own: halfspace is perspective-correct, as OpenGL; scanline

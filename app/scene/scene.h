@@ -7,6 +7,7 @@
 #include "app/scene/texture_cache.h"
 #include "raster/color.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
 #include <array>
@@ -51,6 +52,9 @@ struct Scene {
     std::vector<Draw2D> draws;
     Model model;                    // 3D content; empty for a 2D scene
     CameraSettings camera;
+    // Camera-to-world poses in OpenCV's axes (--pose, scene key "pose" or "poses"): headless frame i looks from pose i
+    // instead of orbiting; `camera` holds the first.
+    std::vector<glm::mat4> trajectory;
     RenderSettings settings;
     bool print_stats = false;       // scene key "stats" (--stats): one JSON line of frame statistics after headless frames
     // The model's textures with their mip chains, built on first use; copies of the scene share it.

@@ -244,9 +244,8 @@ void GlSceneView::render(const Scene& scene, std::uint64_t scene_generation, con
         }))
         note_ += "Trilinear: GL picks its own mip level and builds its own mips, so minified texels may differ. ";
 
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 view = view_from_world(camera);
-    const glm::mat4 projection = clip_from_view(camera, aspect);
+    const glm::mat4 projection = clip_from_view(camera, width, height);
     const glm::vec3 light_position = settings.light.headlight   ? glm::vec3(0.0f)
                                      : settings.light.view_space ? settings.light.position
                                                                  : glm::vec3(view * glm::vec4(settings.light.position, 1.0f));

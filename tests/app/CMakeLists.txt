@@ -12,6 +12,7 @@ add_executable(test_app
   test_frame_writer.cpp
   test_progress.cpp
   test_antialiasing_depth.cpp
+  test_calibrated_camera.cpp
 )
 target_link_libraries(test_app PRIVATE app_headless app_report viewer_models GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE

@@ -295,6 +295,29 @@ grep -q '^fragment (32, 32): mesh\[0\] triangle\[0\]' trace3d.out || fail "--tra
 [ $? -eq 2 ] || fail "--trace-pixel 32 did not exit 2"
 grep -q -- "--trace-pixel: expected X,Y" pixel.err || fail "--trace-pixel 32: $(cat pixel.err)"
 
+# Calibrated cameras: a pose file gives frame i pose i; its first pose given alone draws the same frame 0; a file
+# shorter than --frames, or with a pose that is not rigid, is one line naming it, exit 1, nothing written.
+cat >poses.txt <<'EOF'
+# camera-to-world, OpenCV axes: at (0, 0, 3) looking down -z, then at (3, 0, 0) looking down -x
+1 0 0 0   0 -1 0 0   0 0 -1 3   0 0 0 1
+0 0 -1 3  0 -1 0 0  -1 0 0 0
+EOF
+"$rendu" -q --frames 2 --size 64x48 --intrinsics 60,60,31.5,23.5 --pose poses.txt --out posed/ tri3d.json 2>pose.err ||
+  fail "--pose poses.txt failed: $(cat pose.err)"
+"$rendu" -q --frames 1 --size 64x48 --intrinsics 60,60,31.5,23.5 --pose "1 0 0 0 0 -1 0 0 0 0 -1 3 0 0 0 1" --out posed_0.png tri3d.json ||
+  fail "--pose with 16 numbers failed"
+cmp -s posed/frame_0000.png posed_0.png || fail "frame 0 of the pose file differs from its first pose given alone"
+cmp -s posed/frame_0000.png posed/frame_0001.png && fail "the two poses drew the same frame"
+"$rendu" --frames 3 --intrinsics 60,60,31.5,23.5 --pose poses.txt --out unposed/ tri3d.json >/dev/null 2>pose.err
+[ $? -eq 1 ] && [ "$(lines pose.err)" = 1 ] && grep -q '2 camera poses for 3 frames' pose.err && [ ! -e unposed ] ||
+  fail "a pose file shorter than --frames: $(cat pose.err)"
+printf '1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n2 0 0 0 0 1 0 0 0 0 1 0\n' >scaled.txt
+"$rendu" --frames 2 --pose scaled.txt --out unposed/ tri3d.json >/dev/null 2>pose.err
+[ $? -eq 1 ] && grep -q 'scaled.txt:2: not a rigid camera-to-world transform: axis 0 has length' pose.err ||
+  fail "a scaled pose in a file: $(cat pose.err)"
+"$rendu" --frames 1 --intrinsics 60,-1,31.5,23.5 --out unposed.png tri3d.json >/dev/null 2>pose.err
+[ $? -eq 2 ] && grep -q 'focal lengths FX and FY must be positive' pose.err || fail "a negative focal length: $(cat pose.err)"
+
 if [ $failures -ne 0 ]; then
   echo "$failures check(s) failed" >&2
   exit 1

@@ -35,7 +35,7 @@ std::optional<PickedTriangle> pick_3d_triangle(const Scene& scene, const CameraS
     if (frame_size.x <= 0 || frame_size.y <= 0) return std::nullopt;
     const double width = frame_size.x, height = frame_size.y;
     const glm::mat4 view = view_from_world(camera);
-    const glm::mat4 projection = clip_from_view(camera, static_cast<float>(width / height));
+    const glm::mat4 projection = clip_from_view(camera, static_cast<int>(width), static_cast<int>(height));
     const double cx = pixel.x + 0.5, cy = pixel.y + 0.5;
     const bool cull = settings.cull_back && settings.view != ViewMode::Overdraw;
     std::optional<PickedTriangle> best;
