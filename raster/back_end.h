@@ -226,6 +226,31 @@ Int8 shade_first_batch(const S& shader, Queue& queue) {
     return to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{z, queue.front_facing}, typename FaceOf<S>::type{}));
 }
 
+// Queues a row's pixels that passed (`pass`, at x .. x + 7 of row y) for a fill that batches across triangles
+// (TileFill, MultisampleFill): what waits is shaded first when the facing changes, and a batch once 8 wait. `won`: each
+// pixel's samples, with multisampling.
+template <class S, class Fill>
+void queue_row(Fill& fill, unsigned pass, int x, int y, Float8 ox, float oy, Float8 z, Int8 won = Int8{}) {
+    auto& queue = fill.queue;
+    const bool front = fill.item->tri.front_facing;
+    if (queue.count > 0 && queue.front_facing != front) fill.flush();
+    queue.front_facing = front;
+    Float8 w;
+    queue.append(pass, Int8{} + x + kLaneIndex, Int8{} + y, z, varying_lanes8<S>(fill.sw, *fill.item, ox, Float8{} + oy, w), won);
+    if (queue.count >= kLanes) fill.shade_queued();
+}
+
+// Writes the lanes of z that `pass` selects to a depth row, of whose 8 places the first `lanes` are in the frame.
+inline void store_depth_lanes(float* depth, Float8 z, unsigned pass, int lanes) {
+    if (lanes < kLanes) {
+        for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = z[std::countr_zero(m)];
+    } else if (pass == 0xffu) {
+        std::memcpy(depth, &z, sizeof z);
+    } else {
+        store_selected(depth, z, pass);
+    }
+}
+
 // The farthest depth stored in each 8x8 block of a tile, or kUnknown until a triangle asks. Depth only ever
 // decreases under the less-than test, so a value once read stays an upper bound for the rest of the draw: a triangle
 // whose nearest point in a block is behind it is skipped there whole.
@@ -405,12 +430,7 @@ struct TileFill : CoarseDepthWalk {
             pass &= sign_bits(z < stored);
             if (!pass) return;
             note_written(pass, z);
-            if constexpr (kAcrossTriangles) {
-                if (pass == 0xffu && lanes >= kLanes) std::memcpy(depth, &z, sizeof z);
-                else if (lanes >= kLanes) store_selected(depth, z, pass);
-                else
-                    for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = z[std::countr_zero(m)];
-            }
+            if constexpr (kAcrossTriangles) store_depth_lanes(depth, z, pass, lanes);
         }
         if constexpr (kWinnersOnly) {
             Int8 won;
@@ -427,11 +447,7 @@ struct TileFill : CoarseDepthWalk {
                 shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes, false);
                 return;
             }
-            if (queue.count > 0 && queue.front_facing != s.front_facing) flush();
-            queue.front_facing = s.front_facing;
-            Float8 w;
-            queue.append(pass, Int8{} + x + kLaneIndex, Int8{} + y, z, varying_lanes8<S>(sw, *item, ox, Float8{} + oy, w));
-            if (queue.count >= kLanes) shade_queued();
+            queue_row<S>(*this, pass, x, y, ox, oy, z);
         } else if constexpr (LaneShader<S>) {
             if (pass == 0xffu && pending.count == 0) {
                 shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
@@ -560,9 +576,7 @@ struct MultisampleFill {
                     pass &= sign_bits(zk < stored);
                     if (pass) {
                         walks[k]->note_written(pass, zk);
-                        if (lanes >= kLanes) store_selected(depth, zk, pass);
-                        else
-                            for (unsigned m = pass; m; m &= m - 1) depth[std::countr_zero(m)] = zk[std::countr_zero(m)];
+                        store_depth_lanes(depth, zk, pass, lanes);
                     }
                 }
             }
@@ -575,12 +589,7 @@ struct MultisampleFill {
         const Float8 zc = s.z.at(ox, oy);
         if constexpr (kAcrossTriangles) {
             if (pixels != 0xffu) {
-                if (queue.count > 0 && queue.front_facing != s.front_facing) flush();
-                queue.front_facing = s.front_facing;
-                Float8 w;
-                queue.append(pixels, Int8{} + x + kLaneIndex, Int8{} + y, zc, varying_lanes8<S>(sw, *item, ox, Float8{} + oy, w),
-                             lane_samples);
-                if (queue.count >= kLanes) shade_queued();
+                queue_row<S>(*this, pixels, x, y, ox, oy, zc, lane_samples);
                 return;
             }
             if (queue.older > 0) flush();  // fragments of an earlier triangle may lie under this row
