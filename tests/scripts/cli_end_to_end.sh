@@ -4,26 +4,7 @@
 # folder, or a frame pattern), the names --out refuses,
 # --trace in 2D and 3D, --trace-pixel.
 set -u
-
-rendu=${1:?usage: cli_end_to_end.sh PATH_TO_RENDU}
-[ -x "$rendu" ] || { echo "FAIL: $rendu is not an executable" >&2; exit 1; }
-rendu=$(cd "$(dirname "$rendu")" && pwd)/$(basename "$rendu")  # the checks run in a scratch folder
-work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_cli.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-lines() { if [ -s "$1" ]; then wc -l <"$1" | tr -d ' '; else echo 0; fi; }
-
-# Width and height from a PNG's IHDR chunk, after checking the 8-byte signature: "W H", or nothing if not a PNG.
-png_size() {
-  [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = "89504e470d0a1a0a" ] || return 1
-  local w h
-  w=$(od -An -tu4 --endian=big -j16 -N4 "$1" | tr -d ' ')
-  h=$(od -An -tu4 --endian=big -j20 -N4 "$1" | tr -d ' ')
-  echo "$w $h"
-}
+source "$(dirname "$0")/end_to_end.sh" cli_end_to_end "$@"
 
 # The issue's minimal scene.
 cat >scene.json <<'EOF'
@@ -318,8 +299,4 @@ printf '1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n2 0 0 0 0 1 0 0 0 0 1 0\n' >scaled.txt
 "$rendu" --frames 1 --intrinsics 60,-1,31.5,23.5 --out unposed.png tri3d.json >/dev/null 2>pose.err
 [ $? -eq 2 ] && grep -q 'focal lengths FX and FY must be positive' pose.err || fail "a negative focal length: $(cat pose.err)"
 
-if [ $failures -ne 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "cli_end_to_end: all checks passed"
+finish

@@ -3,17 +3,7 @@
 # another way differ with the figures and exit 1, tolerances let them pass, each kind of trouble exits 2 with one
 # line naming the file, --heat writes maps of the pairs that differ only, --json and --junit parse.
 set -u
-
-rendu=${1:?usage: compare_end_to_end.sh PATH_TO_RENDU}
-[ -x "$rendu" ] || { echo "FAIL: $rendu is not an executable" >&2; exit 1; }
-rendu=$(cd "$(dirname "$rendu")" && pwd)/$(basename "$rendu")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_compare.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-lines() { if [ -s "$1" ]; then wc -l <"$1" | tr -d ' '; else echo 0; fi; }
+source "$(dirname "$0")/end_to_end.sh" compare_end_to_end "$@"
 expect_status() {  # STATUS ARGS...: rendu compare ARGS must exit STATUS; its stdout and stderr are left in out, err
   local want=$1
   shift
@@ -96,8 +86,4 @@ grep -q 'actual is required' err || fail "one argument: $(cat err)"
 expect_status 2 golden same --threshold -1
 expect_status 2 golden same --min-ssim 2
 
-if [ $failures -ne 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "compare_end_to_end: all checks passed"
+finish

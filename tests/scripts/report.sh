@@ -4,21 +4,7 @@
 # 1024 x 768) and one heat map per row; the figures say what they must on the thin-features scene; bad arguments fail
 # with one line and write nothing.
 set -u
-
-rendu=${1:?usage: report.sh PATH_TO_RENDU}
-[ -x "$rendu" ] || { echo "FAIL: $rendu is not an executable" >&2; exit 1; }
-rendu=$(cd "$(dirname "$rendu")" && pwd)/$(basename "$rendu")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rendu_report.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-lines() { if [ -s "$1" ]; then wc -l <"$1" | tr -d ' '; else echo 0; fi; }
-png_size() {
-  [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = "89504e470d0a1a0a" ] || return 1
-  echo "$(od -An -tu4 --endian=big -j16 -N4 "$1" | tr -d ' ') $(od -An -tu4 --endian=big -j20 -N4 "$1" | tr -d ' ')"
-}
+source "$(dirname "$0")/end_to_end.sh" report "$@"
 
 "$rendu" report --help >help.out 2>&1 || fail "report --help exited $?"
 for word in ground truth 8 x 8 report.csv error_vs_time.png --quick --size --out msaa4_sample_shading half_res; do
@@ -114,8 +100,4 @@ rc=$?
 [ "$(lines out_bad.err)" = 1 ] || fail "--out a_file/sub: $(cat out_bad.err)"
 grep -q 'a_file/sub: cannot create the output folder' out_bad.err || fail "--out a_file/sub: $(cat out_bad.err)"
 
-if [ $failures -gt 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "report: all checks passed"
+finish
