@@ -336,8 +336,8 @@ public:
         // Bounds reach every sample only where triangles are filled: a wireframe alone is the same at any sample count.
         const bool multisample = R == Rasterizer::Halfspace && target_.samples() > 1 && state_.polygon_mode != PolygonMode::Line;
         const FrontEndState front{state_.cull, state_.depth_mode, lines(), multisample};
-        run_front_end<S, R>(shader_, sw_, projected_, vertex_count_, triangles_.subspan(begin, end - begin), viewport_,
-                                          front, out);
+        run_front_end<S, R>(shader_, sw_, projected_, vertex_count_, triangles_.subspan(begin, end - begin),
+                            static_cast<std::uint32_t>(begin), viewport_, front, out);
         bins_[c] = bin_items(grid_, out.spans.data(), out.spans.size(), buffers.bin_offsets, buffers.bin_index);
     }
 

@@ -132,8 +132,8 @@ struct FrontEndState {
 // vertices: the clip-space ones were 40% of its writes, and it is bound by its writes.
 template <class S, Rasterizer R, class Sw, class Item>
 void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typename S::Varyings>>* projected,
-                   std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, const PixelRect& viewport, const FrontEndState& state,
-                   ChunkOutput<Item>& out) {
+                   std::uint32_t vertex_count, std::span<const glm::uvec3> triangles, std::uint32_t first_triangle, const PixelRect& viewport,
+                   const FrontEndState& state, ChunkOutput<Item>& out) {
     const Cull cull = state.cull;
     const bool wireframe = state.wireframe;
     constexpr int N = kFloatCount<typename S::Varyings>;
@@ -239,7 +239,7 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
                 reach = {std::max(xl, 0), std::max(yl, 0), std::min(xh + 1, width), std::min(yh + 1, height)};
             }
             item.tri.front_facing = front;
-            if constexpr (HasFace<S>) item.face = shader.face(t.x, t.y, t.z);
+            if constexpr (HasFace<S>) item.face = face_of(shader, t, first_triangle + static_cast<std::uint32_t>(&t - triangles.data()));
             TriangleEdges e;
             if (wireframe) {
                 if constexpr (R == Rasterizer::Halfspace) {

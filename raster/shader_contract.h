@@ -1,6 +1,8 @@
 // The contract between the pipeline and a shader (shaders_cpu/). A shader is a plain type:
 //   using Varyings = ...;                        interpolated per fragment (kFloatCount<Varyings> floats)
-//   using Face = ...;                            optional: computed once per triangle (flat shading), never interpolated
+//   using Face = ...;                            optional: computed once per triangle (flat shading), never interpolated,
+//   Face face(uint32_t i0, uint32_t i1, uint32_t i2[, uint32_t triangle]) const;  from its corners [and its index in
+//                                                  the draw's triangle list, for ids]
 //   VertexOut<Varyings> vertex(uint32_t i) const;  clip-space position + varyings of vertex i; a pure function of i,
 //                                                  called again for the corners of a triangle that is clipped
 //   glm::vec3 fragment(const Varyings&, const FragmentInput&[, const Face&][, const Derivatives<Varyings>&]) const;
@@ -49,6 +51,13 @@ template <class S>
 struct FaceOf { using type = NoFace; };
 template <HasFace S>
 struct FaceOf<S> { using type = typename S::Face; };
+
+// The per-triangle Face of a shader that has one, from the corners, or from the corners and the triangle's index.
+template <HasFace S>
+typename S::Face face_of(const S& s, const glm::uvec3& t, std::uint32_t triangle) {
+    if constexpr (requires { s.face(t.x, t.y, t.z, triangle); }) return s.face(t.x, t.y, t.z, triangle);
+    else return s.face(t.x, t.y, t.z);
+}
 
 template <class S>
 constexpr ColorWrite color_write_of() {

@@ -56,6 +56,7 @@ rendu_pipelines(shader_pipelines phong HEADERS shaders_cpu/phong.h
                 TYPES "PhongShader<Albedo::Uniform>" "PhongShader<Albedo::VertexColor>")
 rendu_pipelines(shader_pipelines debug_views HEADERS shaders_cpu/debug_views.h
                 TYPES NormalsShader DepthShader OverdrawShader)
+rendu_pipelines(shader_pipelines visibility HEADERS shaders_cpu/visibility.h TYPES VisibilityShader)
 
 # The textured shaders, a family per Sampling: level 0 (nearest or bilinear) and mipmapped (trilinear).
 foreach(sampling Level0 Mipmapped)
