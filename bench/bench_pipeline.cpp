@@ -2,6 +2,7 @@
 // per shading mode, and that a mode pays only for the varyings it interpolates), and the whole app::render_frame on
 // the built-in scene at 1280x720 and 1920x1080, the viewer's 60 fps target, with its meshes drawn one by one against
 // one batch. docs/benchmarks.md says how to read the counters.
+#include "app/render/aov.h"
 #include "app/render/renderer.h"
 #include "app/scene/camera.h"
 #include "app/scene/default_scene.h"
@@ -172,6 +173,27 @@ void bm_render_frame(benchmark::State& state, int width, int height, int threads
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
+// The --aov buffers of the same frame (app::render_aovs): the visibility pass, then what each asked buffer takes from
+// the pixel's triangle. Against render_frame above, what --aov adds to a frame.
+void bm_render_aovs(benchmark::State& state, int width, int height, int threads, int msaa, app::AovSet set) {
+    app::Scene scene = app::default_scene();
+    app::RenderSettings settings = scene.settings;
+    settings.threads = threads;
+    settings.msaa = msaa;
+    double seconds = 0.0;
+    app::AovBuffers buffers;  // reused, as a program rendering frame after frame would
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        app::render_aovs(scene, scene.camera, settings, width, height, set, buffers);
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(buffers.covered.data());
+        const double s = std::chrono::duration<double>(t1 - t0).count();
+        state.SetIterationTime(s);
+        seconds += s;
+    }
+    state.counters["ms_per_frame"] = seconds * 1e3 / static_cast<double>(state.iterations());
+}
+
 using FramePhong = shaders::PhongShader<shaders::Albedo::VertexColor>;
 
 // The built-in scene's meshes as Phong draws, without the rest of render_frame.
@@ -281,6 +303,20 @@ int main(int argc, char** argv) {
                 bm_render_frame(st, c.size.x, c.size.y, threads, c.msaa, c.sample_shading);
             })->UseManualTime()->Unit(benchmark::kMillisecond);
         }
+    // --aov at full HD: the ids alone (the visibility pass and its decoding), and every buffer.
+    app::AovSet ids, every;
+    ids.add(app::Aov::MeshId);
+    ids.add(app::Aov::TriangleId);
+    for (const auto& [aov_name, aov] : app::kAovNames) every.add(aov);
+    for (const auto& [set_name, set] : {std::pair{"ids", ids}, std::pair{"all", every}})
+        for (const int msaa : {1, 4})
+            for (const int threads : {1, 2}) {
+                const std::string name = std::string("render_aovs/default_scene/1920x1080/") + set_name + (msaa == 1 ? "" : "/msaa:4") +
+                                         "/threads:" + std::to_string(threads);
+                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+                    bm_render_aovs(st, 1920, 1080, threads, msaa, set);
+                })->UseManualTime()->Unit(benchmark::kMillisecond);
+            }
     // The scenes and meshes live to the end of main, while the benchmarks run.
     const app::Scene built_in = app::default_scene();
     register_frame_draws("default_scene", default_scene_draws(built_in, 1920, 1080), 1920, 1080);

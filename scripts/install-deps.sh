@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config git
   libglm-dev libglfw3-dev libimgui-dev libstb-dev libtinygltf-dev libtinyobjloader-dev
-  libcli11-dev nlohmann-json3-dev libtbb-dev libspng-dev libplplot-dev plplot-driver-cairo
+  libcli11-dev nlohmann-json3-dev libtbb-dev libspng-dev libopenexr-dev libplplot-dev plplot-driver-cairo
   libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   help2man
 )

@@ -122,6 +122,9 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
                    "Phong terms and colour (repeatable)")
         ->take_all()->allow_extra_args(false);
     cli.add_option("--depth-out", o.depth_out, "Also save the z-buffer of the first frame rendered as an image (.png, .jpg, .ppm, .bmp or .tga)");
+    cli.add_flag("--aov-png", o.aov_png,
+                 "With --aov: also write each buffer as a 16-bit PNG to look at (frame.depth.png, ...): depth and position "
+                 "stretched over the covered range, normal as 0.5 + 0.5 n, uv clamped to 0..1, ids in colours of their own");
     const std::map<std::string, DepthView> depth_maps{{"handout", DepthView::Handout}, {"linear", DepthView::Linear}};
     cli.add_option("--depth-map", o.depth_mapping,
                    "z-buffer image: 'handout' = 255 (z + 1) / 2, 'linear' = view distance stretched over the covered range "
@@ -217,6 +220,10 @@ std::optional<Options> parse_cli(int argc, const char* const* argv) {
     }
     std::optional<FrameOutput> output;
     if (o.frames > 0) output = o.frame_output();  // a name that cannot hold these frames is a usage error now
+    if ((!o.render.aov.empty() || o.aov_png) && o.frames == 0)
+        throw UsageError("--aov and --aov-png write files beside headless frames: add --frames N --out FILE");
+    if (o.out_is_stdout() && !o.render.aov.empty())
+        throw UsageError("--aov writes files beside each frame, and --out - writes none: give --out a file, folder or pattern");
     if (o.out_is_stdout() && (o.trace || !o.trace_pixels.empty()))
         throw UsageError("--out - writes the frames on stdout: --trace and --trace-pixel would mix text into them");
     if (!o.export_gltf.empty()) {

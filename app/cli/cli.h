@@ -22,6 +22,7 @@ struct Options {
     bool trace = false;
     std::vector<std::pair<int, int>> trace_pixels;  // --trace-pixel X,Y: the fragments to trace
     std::string depth_out;              // also save the z-buffer there
+    bool aov_png = false;               // beside each --aov buffer's EXR file, a 16-bit PNG to look at
     DepthView depth_mapping = DepthView::Linear;
     PpmEncoding ppm = PpmEncoding::Ascii;
     PngCompression png_compression = PngCompression::Fast;

@@ -85,11 +85,28 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
         ->group(group);
     cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
         ->group(group);
+    cli.add_option("--aov", o.aov,
+                   "With --frames: also write these buffers of each frame, from the same rasterization, as OpenEXR files "
+                   "beside it (frame.depth.exr, ...): a comma list of depth (linear view depth), normal (view space), "
+                   "position (world), uv, mesh_id and triangle_id (exact 32-bit ids; under --msaa, sample 0's). docs/aov.md")
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+                std::string problem;
+                return parse_aov_list(text, problem) ? std::string() : problem;
+            },
+            "LIST"))
+        ->group(group);
 }
 
 void apply_overrides(const RenderOverrides& o, Scene& scene) {
     RenderSettings& s = scene.settings;
     CameraSettings& c = scene.camera;
+    if (!o.aov.empty()) {
+        std::string problem;
+        const std::optional<AovSet> set = parse_aov_list(o.aov, problem);
+        if (!set) throw UsageError("--aov: " + problem);
+        scene.aovs = *set;
+    }
     if (o.shading) s.shading = *o.shading;
     if (o.view) s.view = *o.view;
     if (o.rasterizer) s.rasterizer = *o.rasterizer;

@@ -35,6 +35,7 @@ struct RenderOverrides {
     std::optional<DepthMode> depth;
     bool infinite_far = false;
     bool stats = false;
+    std::string aov;  // "depth,normal,...": the buffers written beside each headless frame
 };
 
 void add_render_options(CLI::App& cli, RenderOverrides& o);

@@ -1,5 +1,7 @@
-# app_headless: --frames without a window or a GL context, the frame writer's thread, progress on stderr, --export-gltf.
+# app_headless: --frames without a window or a GL context, the frame writer's thread, progress on stderr, the --aov
+# buffers' files, --export-gltf.
 add_library(app_headless STATIC
+  aov_files.cpp
   frame_writer.cpp
   headless.cpp
   progress.cpp

@@ -2,10 +2,12 @@
 
 #include "app/cli/frame_output.h"
 #include "app/cli/input.h"
+#include "app/headless/aov_files.h"
 #include "app/headless/frame_writer.h"
 #include "app/headless/progress.h"
 #include "app/io/gltf_writer.h"
 #include "app/io/image_io.h"
+#include "app/render/aov.h"
 #include "app/render/depth_image.h"
 #include "app/render/renderer.h"
 #include "app/render/trace.h"
@@ -81,6 +83,10 @@ std::vector<std::string> run_headless(const Options& options) {
     // A reader that stops early (ffmpeg on an error, head) makes the next write fail with EPIPE, reported as an error
     // naming the frame, rather than killing rendu silently with SIGPIPE.
     if (to_stdout) std::signal(SIGPIPE, SIG_IGN);
+    // The scene may ask for buffers too: the same rules as the command line's --aov, once the scene is read.
+    if (!scene.aovs.empty() && to_stdout)
+        throw UsageError(scene.name + " asks for --aov buffers, which are files beside each frame, and --out - writes none: give --out a file, folder or pattern");
+    if (options.aov_png && scene.aovs.empty()) throw UsageError("--aov-png previews the --aov buffers, and none is asked for: add --aov LIST");
     // A folder, or a pattern's folder, exists before its first frame is written (a pattern may put frames in several).
     const auto make_folder = [&](int index) {
         const fs::path folder = output.folder_of(index);
@@ -118,6 +124,12 @@ std::vector<std::string> run_headless(const Options& options) {
                 write_image(path, image, ppm, png);
             });
             written.push_back(path.string());
+            if (!scene.aovs.empty()) {
+                AovBuffers buffers = render_aovs(scene, camera, scene.settings, frame.width(), frame.height(), scene.aovs);
+                writer.push([path, buffers = std::move(buffers), previews = options.aov_png, png = options.png_compression] {
+                    write_aov_files(path, buffers, previews, png);
+                });
+            }
         }
         if (!options.depth_out.empty() && i == first) {
             write_image(options.depth_out, depth_to_image(frame.depth, options.depth_mapping, camera, scene.settings.depth), options.ppm,

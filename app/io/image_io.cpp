@@ -80,10 +80,13 @@ std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encodin
     return out;
 }
 
-std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression) {
+namespace {
+
+// One PNG of 8-bit or 16-bit samples (the latter in host order, which libspng turns to PNG's big-endian order).
+std::vector<std::uint8_t> encode_png_samples(int width, int height, int bit_depth, int color_type, const void* samples, std::size_t size,
+                                             PngCompression compression) {
     const auto fail = [&](int code) {
-        return InputError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) +
-                          " PNG: " + spng_strerror(code));
+        return InputError("cannot encode a " + std::to_string(width) + " x " + std::to_string(height) + " PNG: " + spng_strerror(code));
     };
     const std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
     if (!ctx) throw fail(SPNG_EMEM);
@@ -92,18 +95,29 @@ std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression comp
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, fast ? 1 : 9);
     spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, fast ? SPNG_FILTER_CHOICE_NONE : SPNG_FILTER_CHOICE_SUB);
     spng_ihdr header{};
-    header.width = static_cast<std::uint32_t>(image.width);
-    header.height = static_cast<std::uint32_t>(image.height);
-    header.bit_depth = 8;
-    header.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+    header.width = static_cast<std::uint32_t>(width);
+    header.height = static_cast<std::uint32_t>(height);
+    header.bit_depth = static_cast<std::uint8_t>(bit_depth);
+    header.color_type = static_cast<std::uint8_t>(color_type);
     if (const int e = spng_set_ihdr(ctx.get(), &header)) throw fail(e);
-    if (const int e = spng_encode_image(ctx.get(), image.rgb.data(), image.rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE)) throw fail(e);
-    std::size_t size = 0;
+    if (const int e = spng_encode_image(ctx.get(), samples, size, SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE)) throw fail(e);
+    std::size_t png_size = 0;
     int error = 0;
-    const std::unique_ptr<void, decltype(&std::free)> png(spng_get_png_buffer(ctx.get(), &size, &error), std::free);
+    const std::unique_ptr<void, decltype(&std::free)> png(spng_get_png_buffer(ctx.get(), &png_size, &error), std::free);
     if (!png) throw fail(error);
     const auto* bytes = static_cast<const std::uint8_t*>(png.get());
-    return {bytes, bytes + size};
+    return {bytes, bytes + png_size};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression) {
+    return encode_png_samples(image.width, image.height, 8, SPNG_COLOR_TYPE_TRUECOLOR, image.rgb.data(), image.rgb.size(), compression);
+}
+
+std::vector<std::uint8_t> encode_png16(const Image16& image, PngCompression compression) {
+    return encode_png_samples(image.width, image.height, 16, image.channels == 1 ? SPNG_COLOR_TYPE_GRAYSCALE : SPNG_COLOR_TYPE_TRUECOLOR,
+                              image.samples.data(), image.samples.size() * sizeof(std::uint16_t), compression);
 }
 
 namespace {

@@ -23,6 +23,12 @@ struct Rgb8Image {
     std::vector<std::uint8_t> rgb;  // 3 bytes per pixel, row-major, top row first
 };
 
+// 16 bits a sample, gray (1 channel) or RGB (3): the --aov-png previews.
+struct Image16 {
+    int width = 0, height = 0, channels = 1;
+    std::vector<std::uint16_t> samples;  // channels per pixel, row-major, top row first
+};
+
 Rgb8Image to_rgb8(const raster::ColorImage& image);
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image);
 raster::ColorImage to_color_image(const Rgb8Image& image);
@@ -48,6 +54,7 @@ Rgb8Image decode_image(std::string_view bytes, const std::string& name);
 void check_declared_size(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
 std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression = PngCompression::Fast);
+std::vector<std::uint8_t> encode_png16(const Image16& image, PngCompression compression = PngCompression::Fast);
 // stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point
 // (question 6) that the format is lossy, blocks and ringing at edges.
 inline constexpr int kJpegQuality = 90;

@@ -318,6 +318,17 @@ void parse_scene_3d(const Node& root, const FileSearch& files, Scene& scene) {
     if (root.has("depth")) s.depth = root.at("depth").choice(depth_mode_names());
     if (root.has("infinite_far")) scene.camera.infinite_far = root.at("infinite_far").boolean();
     if (root.has("stats")) scene.print_stats = root.at("stats").boolean();
+    if (root.has("aov")) {
+        const Node list = root.at("aov");
+        const std::size_t n = list.array_size(1, kAovNames.size(), "a list of buffer names, such as [\"depth\", \"mesh_id\"]");
+        scene.aovs = {};
+        for (std::size_t i = 0; i < n; ++i) {
+            const Node item = list.item(i);
+            const std::optional<Aov> aov = item.value().is_string() ? aov_from_name(item.value().get<std::string>()) : std::nullopt;
+            if (!aov) item.fail("expected one of " + aov_name_list() + ", got " + item.value().dump());
+            scene.aovs.add(*aov);
+        }
+    }
 }
 
 }  // namespace app

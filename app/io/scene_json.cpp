@@ -90,7 +90,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::vec
     }
     const Node root(document, "", name);
     root.expect_object({"size", "background", "draw", "meshes", "camera", "projection", "light", "material", "shading", "view",
-                        "rasterizer", "cull", "threads", "terms", "perspective_correct", "depth_view", "fit", "wireframe_color", "filter", "srgb", "stats", "msaa", "sample_shading", "depth", "infinite_far"});
+                        "rasterizer", "cull", "threads", "terms", "perspective_correct", "depth_view", "fit", "wireframe_color", "filter", "srgb", "stats", "aov", "msaa", "sample_shading", "depth", "infinite_far"});
     Scene scene;
     scene.name = name;
     if (root.has("size")) {

@@ -1,6 +1,7 @@
 # app_render: the one render function shared by the viewer and headless mode, and what it draws with: the classic 2D
 # drawers, the templated 3D pipeline per shader, depth images, and the --trace printers. It reads and writes no file.
 add_library(app_render STATIC
+  aov.cpp
   depth_image.cpp
   render_2d.cpp
   render_3d.cpp

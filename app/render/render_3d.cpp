@@ -130,22 +130,27 @@ shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, cons
     return lighting;
 }
 
+raster::DrawState draw_state(const RenderSettings& settings) {
+    raster::DrawState state;
+    state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
+    state.perspective_correct = perspective_correct(settings);
+    state.threads = settings.thread_count();
+    state.rasterizer = settings.rasterizer == RasterizerKind::Scanline ? raster::Rasterizer::Scanline : raster::Rasterizer::Halfspace;
+    state.depth_mode = raster_depth_mode(settings.depth);
+    return state;
+}
+
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
     FrameStats stats;
     if (frame.width() == 0 || frame.height() == 0) return stats;
     const glm::mat4 view = view_from_world(camera);
     const glm::mat4 projection = clip_from_view(camera, frame.width(), frame.height(), settings.depth);
 
-    raster::DrawState state;
-    state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
-    state.perspective_correct = perspective_correct(settings);
-    state.threads = settings.thread_count();
-    state.rasterizer = settings.rasterizer == RasterizerKind::Scanline ? raster::Rasterizer::Scanline : raster::Rasterizer::Halfspace;
+    raster::DrawState state = draw_state(settings);
     state.polygon_mode = settings.view == ViewMode::Wireframe         ? raster::PolygonMode::Line
                          : settings.view == ViewMode::ShadedWireframe ? raster::PolygonMode::FillAndLine
                                                                       : raster::PolygonMode::Fill;
     state.line_color = settings.wireframe_color;
-    state.depth_mode = raster_depth_mode(settings.depth);
     if (settings.view == ViewMode::Overdraw) {
         state.cull = raster::Cull::None;
         state.depth_test = false;

@@ -4,6 +4,7 @@
 
 #include "app/scene/render_settings.h"
 #include "app/scene/scene.h"
+#include "raster/draw.h"
 #include "raster/framebuffer.h"
 #include "shaders_cpu/lighting.h"
 
@@ -14,6 +15,9 @@ namespace app {
 // The shaders' lighting uniforms for a frame: the settings' Phong coefficients, term mask and light, the light placed
 // in view space (the headlight at the eye).
 shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, const glm::mat4& view_from_world);
+
+// The draw state the settings give every mesh's filled triangles: culling, interpolation, threads, rasterizer, depth.
+raster::DrawState draw_state(const RenderSettings& settings);
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame);
 

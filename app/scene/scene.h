@@ -2,6 +2,7 @@
 // drawn in list order with the classic algorithms.
 #pragma once
 
+#include "app/scene/aov_set.h"
 #include "app/scene/model.h"
 #include "app/scene/render_settings.h"
 #include "app/scene/texture_cache.h"
@@ -56,6 +57,7 @@ struct Scene {
     // instead of orbiting; `camera` holds the first.
     std::vector<glm::mat4> trajectory;
     RenderSettings settings;
+    AovSet aovs;                    // scene key "aov" (--aov): the buffers headless frames write beside the colour
     bool print_stats = false;       // scene key "stats" (--stats): one JSON line of frame statistics after headless frames
     // The model's textures with their mip chains, built on first use; copies of the scene share it.
     std::shared_ptr<TextureCache> textures = std::make_shared<TextureCache>();

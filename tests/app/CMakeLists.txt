@@ -13,8 +13,9 @@ add_executable(test_app
   test_progress.cpp
   test_antialiasing_depth.cpp
   test_calibrated_camera.cpp
+  test_aov.cpp
 )
-target_link_libraries(test_app PRIVATE app_headless app_report viewer_models GTest::gtest_main rendu_warnings)
+target_link_libraries(test_app PRIVATE app_headless app_report viewer_models rendu::stb GTest::gtest_main rendu_warnings)
 target_compile_definitions(test_app PRIVATE
   RENDU_ASSET_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   RENDU_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

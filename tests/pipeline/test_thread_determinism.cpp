@@ -8,7 +8,9 @@
 // an odd size (333 x 257: 16 bands on 2 to 8 threads) and a tall one (141 x 1031: 16, 24, 40 and 64 bands),
 // multisampling at each count (per pixel and per sample, textured, with lines, overdraw) and reversed-Z; and a
 // big sphere (160k triangles at 512 x 384: 16 or 24 bands) through raster::draw directly with DrawState::threads.
-// Each case also checks that it drew something, so it cannot pass on an empty frame.
+// Each case also checks that it drew something, so it cannot pass on an empty frame. The --aov buffers get the same
+// matrix, smaller (AovDeterminism).
+#include "app/render/aov.h"
 #include "app/render/renderer.h"
 #include "app/scene/camera.h"
 #include "app/scene/default_scene.h"
@@ -502,5 +504,71 @@ TEST_P(ThreadDeterminism, SameBytesOnEveryThreadCount) {
 
 INSTANTIATE_TEST_SUITE_P(Matrix, ThreadDeterminism, testing::ValuesIn(all_cases()),
                          [](const testing::TestParamInfo<Case>& param) { return param.param.name; });
+
+// The --aov buffers too: every buffer bit for bit, at 1 and 4 samples, both rasterizers and both depth modes.
+struct AovCase {
+    std::string name;
+    std::function<app::Scene()> scene;
+};
+void PrintTo(const AovCase& c, std::ostream* os) { *os << c.name; }
+
+template <class T>
+bool same_bits(const raster::Image<T>& a, const raster::Image<T>& b) {
+    return a.width() == b.width() && a.height() == b.height() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+class AovDeterminism : public testing::TestWithParam<AovCase> {};
+
+TEST_P(AovDeterminism, SameBuffersOnEveryThreadCount) {
+    app::Scene scene = GetParam().scene();
+    app::AovSet all;
+    for (const auto& [name, aov] : app::kAovNames) all.add(aov);
+    const auto render = [&](int threads) {
+        scene.settings.threads = threads;
+        return app::render_aovs(scene, scene.camera, scene.settings, scene.width, scene.height, all);
+    };
+    const app::AovBuffers one = render(1);
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < one.covered.size(); ++i) covered += one.covered.data()[i];
+    ASSERT_GT(covered, one.covered.size() / 20) << "the case covers too little to test";
+    for (int threads : kThreadCounts) {
+        const app::AovBuffers many = render(threads);
+        EXPECT_TRUE(same_bits(one.covered, many.covered)) << threads << " threads: coverage";
+        EXPECT_TRUE(same_bits(one.depth, many.depth)) << threads << " threads: depth";
+        EXPECT_TRUE(same_bits(one.normal, many.normal)) << threads << " threads: normal";
+        EXPECT_TRUE(same_bits(one.position, many.position)) << threads << " threads: position";
+        EXPECT_TRUE(same_bits(one.uv, many.uv)) << threads << " threads: uv";
+        EXPECT_TRUE(same_bits(one.mesh_id, many.mesh_id)) << threads << " threads: mesh_id";
+        EXPECT_TRUE(same_bits(one.triangle_id, many.triangle_id)) << threads << " threads: triangle_id";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, AovDeterminism,
+                         testing::Values(AovCase{"Odd_Halfspace", odd_default_scene},
+                                         AovCase{"Odd_Msaa4_Halfspace", [] {
+                                                     app::Scene scene = odd_default_scene();
+                                                     scene.settings.msaa = 4;
+                                                     return scene;
+                                                 }},
+                                         AovCase{"Odd_Msaa4_ReversedDepth", [] {
+                                                     app::Scene scene = odd_default_scene();
+                                                     scene.settings.msaa = 4;
+                                                     scene.settings.depth = app::DepthMode::Reversed;
+                                                     return scene;
+                                                 }},
+                                         AovCase{"Tall_Textured_Msaa8", [] {
+                                                     app::Scene scene = textured_scene(Filter::Bilinear);
+                                                     scene.width = kTallWidth;
+                                                     scene.height = kTallHeight;
+                                                     scene.settings.msaa = 8;
+                                                     return scene;
+                                                 }},
+                                         AovCase{"Odd_Scanline_CullOff", [] {
+                                                     app::Scene scene = odd_default_scene();
+                                                     scene.settings.rasterizer = RasterizerKind::Scanline;
+                                                     scene.settings.cull_back = false;
+                                                     return scene;
+                                                 }}),
+                         [](const testing::TestParamInfo<AovCase>& param) { return param.param.name; });
 
 }  // namespace

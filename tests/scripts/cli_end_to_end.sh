@@ -299,4 +299,26 @@ printf '1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n2 0 0 0 0 1 0 0 0 0 1 0\n' >scaled.txt
 "$rendu" --frames 1 --intrinsics 60,-1,31.5,23.5 --out unposed.png tri3d.json >/dev/null 2>pose.err
 [ $? -eq 2 ] && grep -q 'focal lengths FX and FY must be positive' pose.err || fail "a negative focal length: $(cat pose.err)"
 
+# --aov: the buffers beside each frame, named after it; the scene key does the same; bad names and options that
+# would write nothing are one line, exit 2, nothing written.
+"$rendu" -q --frames 2 --aov depth,mesh_id --aov-png --out aov/ tri3d.json 2>aov.err || fail "--aov failed: $(cat aov.err)"
+for f in frame_0000.png frame_0000.depth.exr frame_0000.depth.png frame_0000.mesh_id.exr frame_0000.mesh_id.png frame_0001.depth.exr; do
+  [ -s "aov/$f" ] || fail "--aov did not write aov/$f: $(ls aov)"
+done
+[ "$(ls aov | wc -l)" = 10 ] || fail "--aov wrote $(ls aov | wc -l) files, want 10: $(ls aov)"
+[ "$(head -c 4 aov/frame_0000.depth.exr | od -An -tx1 | tr -d ' ')" = 762f3101 ] || fail "frame_0000.depth.exr is not an OpenEXR file"
+file aov/frame_0000.depth.png | grep -q '16-bit grayscale' || fail "the depth preview: $(file aov/frame_0000.depth.png)"
+sed 's/"shading": "gouraud"}/"shading": "gouraud", "aov": ["normal"]}/' tri3d.json >tri3d_aov.json
+"$rendu" -q --frames 1 --out keyed.png tri3d_aov.json || fail "the scene key aov failed"
+[ -s keyed.normal.exr ] && [ ! -e keyed.depth.exr ] || fail "the scene key aov [\"normal\"] wrote: $(ls keyed.*)"
+check_usage_error "--aov: unknown buffer 'colour'; the buffers are depth, normal" --frames 1 --aov depth,colour --out unwritten.png tri3d.json
+check_usage_error "add --frames N --out FILE" --aov depth tri3d.json
+check_usage_error "--out - writes none" --frames 1 --aov depth --out - tri3d.json
+check_usage_error "--out - writes none" --frames 1 --out - tri3d_aov.json
+check_usage_error "none is asked for: add --aov LIST" --frames 1 --aov-png --out unwritten.png tri3d.json
+sed 's/"aov": \["normal"\]/"aov": ["normal", "albedo"]/' tri3d_aov.json >tri3d_bad_aov.json
+"$rendu" --frames 1 --out unwritten.png tri3d_bad_aov.json >/dev/null 2>aov.err
+[ $? -eq 1 ] && [ "$(lines aov.err)" = 1 ] && grep -q 'tri3d_bad_aov.json: aov\[1\]: expected one of depth, normal' aov.err && [ ! -e unwritten.png ] ||
+  fail "an unknown buffer in the scene: $(cat aov.err)"
+
 finish

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The AVX2 and the baseline x86-64 back ends draw the same bytes: every shading, view and rasterizer of the built-in
-# scene, a textured scene, odd sizes and multisampling, rendered once with each (RENDU_ISA=baseline forces the portable path).
+# scene, a textured scene, odd sizes and multisampling, and the --aov buffers, rendered once with each (RENDU_ISA=baseline forces the portable path).
 # On a processor without AVX2, or from a build with the baseline back end alone (--one-isa: RENDU_AVX2=OFF, the
 # robustness trees), both runs take the baseline path, and the test says so.
 set -euo pipefail
@@ -23,6 +23,9 @@ for s in unlit flat gouraud phong blinn; do cases+=("$scenes/textured_checker.js
 # Multisampling: the one-walk back end at each count, sample shading, a textured draw, an odd size.
 cases+=("--msaa 2 --size 480x320" "--msaa 4 --size 333x257" "--msaa 8 --shading gouraud --size 480x320" "--msaa 16 --shading flat --size 301x203"
         "--msaa 4 --sample-shading --size 320x240" "$scenes/textured_checker.json --msaa 4 --filter trilinear --size 400x300")
+# The --aov buffers: each .exr beside the frame is compared too.
+aov=depth,normal,position,uv,mesh_id,triangle_id
+cases+=("--aov $aov --size 333x257" "--aov $aov --msaa 4 --size 333x257" "$scenes/textured_checker.json --aov $aov --msaa 8 --size 301x203")
 n=0
 for c in "${cases[@]}"; do
   n=$((n + 1))
@@ -34,5 +37,17 @@ for c in "${cases[@]}"; do
     echo "FAIL: the two back ends differ on: $c" >&2
     exit 1
   fi
+  for base in "$out/base_$n".*.exr; do
+    [[ -e $base ]] || continue
+    if ! cmp -s "$base" "${base/base_/best_}"; then
+      echo "FAIL: the two back ends' ${base#"$out/base_$n".} differ on: $c" >&2
+      exit 1
+    fi
+    exrs=$((${exrs:-0} + 1))
+  done
 done
-echo "$n cases, the same bytes from both back ends"
+if ((${exrs:-0} != 18)); then
+  echo "FAIL: ${exrs:-0} .exr buffers compared, want 18 (3 cases of 6)" >&2
+  exit 1
+fi
+echo "$n cases and their $exrs --aov buffers, the same bytes from both back ends"
