@@ -111,12 +111,26 @@ TEST_P(AovSamples, DepthAndCoverageLineUpWithTheColourFrame) {
 
 INSTANTIATE_TEST_SUITE_P(OneAndFour, AovSamples, testing::Values(1, 4), [](const testing::TestParamInfo<int>& sample_count) { return std::to_string(sample_count.param) + "_samples"; });
 
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("rendu_test_aov_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
 // --trace-pixel finds the front-most triangle at a pixel centre by its own arithmetic (trace_3d.cpp): at 100 random
-// covered pixels away from the meshes' outlines, it names the ids' mesh and triangle, and its window depth gives the
-// depth buffer's distance.
-TEST(Aov, IdsAndDepthAgreeWithTracePixel) {
+// covered pixels away from the meshes' outlines, the EXR files name its mesh and triangle, and its window depth gives
+// the EXR's distance.
+TEST(Aov, ExrIdsAndDepthAgreeWithTracePixel) {
     const app::Scene scene = two_meshes();
-    const AovBuffers b = render(scene, all_buffers());
+    const fs::path frame = scratch("traced.png");
+    app::write_aov_files(frame, render(scene, all_buffers()), false);
+    const app::ExrImage depth = app::read_exr(app::aov_path(frame, Aov::Depth, ".exr"));
+    const app::ExrImage mesh_ids = app::read_exr(app::aov_path(frame, Aov::MeshId, ".exr"));
+    const app::ExrImage triangle_ids = app::read_exr(app::aov_path(frame, Aov::TriangleId, ".exr"));
+    fs::remove_all(frame.parent_path());
+    const auto at = [&](const auto& channel, int x, int y) { return channel[static_cast<std::size_t>(x + scene.width * y)]; };
+    const std::vector<std::uint32_t>& mesh = mesh_ids.uints.at("Y");
+    const std::vector<std::uint32_t>& triangle = triangle_ids.uints.at("Y");
     const glm::mat4 projection = app::clip_from_view(scene.camera, scene.width, scene.height);
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> px(1, scene.width - 2), py(1, scene.height - 2);
@@ -124,20 +138,20 @@ TEST(Aov, IdsAndDepthAgreeWithTracePixel) {
     while (checked < 100) {
         const int x = px(rng), y = py(rng);
         // Along a triangle's edge the two rules may pick either neighbour: take pixels whose 3x3 block is one triangle.
-        bool inner = b.covered(x, y) != 0;
+        bool inner = at(mesh, x, y) != app::kNoId;
         for (int dy = -1; dy <= 1 && inner; ++dy)
             for (int dx = -1; dx <= 1 && inner; ++dx)
-                inner = b.mesh_id(x + dx, y + dy) == b.mesh_id(x, y) && b.triangle_id(x + dx, y + dy) == b.triangle_id(x, y);
+                inner = at(mesh, x + dx, y + dy) == at(mesh, x, y) && at(triangle, x + dx, y + dy) == at(triangle, x, y);
         if (!inner) continue;
         const std::optional<app::FragmentStage> f =
             app::trace_fragment(scene, scene.camera, scene.settings, {scene.width, scene.height}, {x, y});
         ASSERT_TRUE(f) << x << "," << y;
-        EXPECT_EQ(f->mesh, b.mesh_id(x, y)) << x << "," << y;
-        EXPECT_EQ(f->triangle, b.triangle_id(x, y)) << x << "," << y;
+        EXPECT_EQ(f->mesh, at(mesh, x, y)) << x << "," << y;
+        EXPECT_EQ(f->triangle, at(triangle, x, y)) << x << "," << y;
         // View z from window depth through the projection: z_ndc = (P22 z + P32) / (-z).
         const double z_ndc = 2.0 * static_cast<double>(f->depth) - 1.0;
         const double distance = static_cast<double>(projection[3][2]) / (z_ndc + static_cast<double>(projection[2][2]));
-        EXPECT_NEAR(b.depth(x, y), distance, 1e-4 * distance) << x << "," << y;
+        EXPECT_NEAR(at(depth.floats.at("Y"), x, y), distance, 1e-4 * distance) << x << "," << y;
         ++checked;
     }
 }
@@ -216,12 +230,6 @@ TEST(AovNames, ListsParseAndUnknownNamesAreNamed) {
     EXPECT_EQ(problem, "unknown buffer 'colour'; the buffers are depth, normal, position, uv, mesh_id, triangle_id");
     EXPECT_FALSE(app::parse_aov_list("depth,", problem));
     EXPECT_FALSE(app::parse_aov_list("", problem));
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("rendu_test_aov_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
 }
 
 TEST(AovFiles, ExrFilesReadBackBitForBit) {

@@ -21,6 +21,11 @@ mkdir "$t/elsewhere"
 file "$t/elsewhere/one.png" | grep -q "PNG image data, 64 x 48" || fail "the installed rendu did not write a 64x48 PNG"
 (cd "$t/elsewhere" && env -u RENDU_DATA "$t/prefix/bin/rendu" --frames 1 --size 64x48 --out two.png -q \
    "$t/prefix/share/rendu/assets/scenes/textured_checker.json") || fail "the installed example scene did not render"
+# The screenshot-test tools from the installed rendu: exact buffers beside a frame, and compare.
+(cd "$t/elsewhere" && "$t/prefix/bin/rendu" --frames 1 --size 64x48 --out aov.png -q --aov depth,mesh_id --msaa 4) ||
+  fail "the installed rendu did not write --aov buffers"
+[ -s "$t/elsewhere/aov.depth.exr" ] && [ -s "$t/elsewhere/aov.mesh_id.exr" ] || fail "the installed rendu wrote no .exr: $(ls "$t/elsewhere")"
+(cd "$t/elsewhere" && "$t/prefix/bin/rendu" compare one.png one.png -q) || fail "the installed rendu compare did not find a frame equal to itself"
 
 (cd "$build" && cpack -G DEB -B "$t/pkg" > "$t/cpack.log" 2>&1) || { cat "$t/cpack.log" >&2; fail "cpack -G DEB failed"; }
 deb=$(ls "$t"/pkg/rendu_*.deb)
@@ -29,7 +34,7 @@ for f in ./usr/bin/rendu ./usr/share/man/man1/rendu.1.gz ./usr/share/doc/rendu/R
   grep -q " $f\$" "$t/contents" || fail "the .deb lacks $f"
 done
 depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libc6 libstdc++6 libtbb12 libspng0 libglfw3 libplplot17 plplot-driver-cairo; do
+for lib in libc6 libstdc++6 libtbb12 libspng0 libopenexr-3-1-30 libglfw3 libplplot17 plplot-driver-cairo; do
   grep -q "\b$lib\b" <<< "$depends" || fail "Depends lacks $lib: $depends"
 done
 dpkg-deb -x "$deb" "$t/root"
