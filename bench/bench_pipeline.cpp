@@ -173,18 +173,22 @@ void bm_render_frame(benchmark::State& state, int width, int height, int threads
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
-// The --aov buffers of the same frame (app::render_aovs): the visibility pass, then what each asked buffer takes from
-// the pixel's triangle. Against render_frame above, what --aov adds to a frame.
+// The --aov buffers of the same frame (app::render_aovs), its colour drawn once before: the visibility pass, then what
+// each asked buffer takes from the pixel's triangle. Against render_frame above, what --aov adds to a frame.
 void bm_render_aovs(benchmark::State& state, int width, int height, int threads, int msaa, app::AovSet set) {
     app::Scene scene = app::default_scene();
+    scene.width = width;
+    scene.height = height;
     app::RenderSettings settings = scene.settings;
     settings.threads = threads;
     settings.msaa = msaa;
+    raster::Framebuffer colour;
+    app::render_frame(scene, scene.camera, settings, colour);
     double seconds = 0.0;
     app::AovBuffers buffers;  // reused, as a program rendering frame after frame would
     for (auto _ : state) {
         const auto t0 = Clock::now();
-        app::render_aovs(scene, scene.camera, settings, width, height, set, buffers);
+        app::render_aovs(scene, scene.camera, settings, colour, set, buffers);
         const auto t1 = Clock::now();
         benchmark::DoNotOptimize(buffers.covered.data());
         const double s = std::chrono::duration<double>(t1 - t0).count();

@@ -13,7 +13,7 @@ namespace shaders {
 struct VisibilityShader : MeshShaderBase {
     // The colour bytes of 0 are what the pass clears to: no triangle. Triangle k of the frame writes k + 1.
     static constexpr std::uint32_t kNone = 0;
-    static constexpr std::uint32_t kMaxTriangles = (1u << 24) - 2;  // k + 1 fits the 24 bits of red, green and blue
+    static constexpr std::uint32_t kMaxTriangles = (1u << 24) - 1;  // numbers 1 .. 2^24 - 1 fill the 24 bits of red, green and blue
 
     template <class F> struct VaryingsOf {};
     using Varyings = VaryingsOf<float>;

@@ -39,9 +39,9 @@ std::vector<Channel> channels_of(const AovBuffers& b, Aov aov) {
 
 std::uint16_t to_16(double v) { return static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0, 1.0) * 65535.0)); }
 
-// The range of `value(i)` over the covered pixels, as (lo, 1 / (hi - lo)); a single value maps to 0.
+// What maps `value(i)` over the covered pixels onto 0..1: (lo, 1 / (hi - lo)); a single value maps to 0.
 template <class Value>
-std::pair<double, double> covered_range(const AovBuffers& b, Value value) {
+std::pair<double, double> offset_and_scale_over_covered(const AovBuffers& b, Value value) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t i = 0; i < b.covered.size(); ++i)
         if (b.covered.data()[i]) {
@@ -78,7 +78,7 @@ Image16 aov_preview(const AovBuffers& b, Aov aov) {
     std::uint16_t* s = out.samples.data();
     switch (aov) {
         case Aov::Depth: {
-            const auto [lo, scale] = covered_range(b, [&](std::size_t i) { return b.depth.data()[i]; });
+            const auto [lo, scale] = offset_and_scale_over_covered(b, [&](std::size_t i) { return b.depth.data()[i]; });
             for (std::size_t i = 0; i < n; ++i) s[i] = b.covered.data()[i] ? to_16((double(b.depth.data()[i]) - lo) * scale) : 65535;
             break;
         }
@@ -89,7 +89,7 @@ Image16 aov_preview(const AovBuffers& b, Aov aov) {
             break;
         case Aov::Position:
             for (int c = 0; c < 3; ++c) {
-                const auto [lo, scale] = covered_range(b, [&](std::size_t i) { return b.position.data()[i][c]; });
+                const auto [lo, scale] = offset_and_scale_over_covered(b, [&](std::size_t i) { return b.position.data()[i][c]; });
                 for (std::size_t i = 0; i < n; ++i)
                     if (b.covered.data()[i]) s[3 * i + c] = to_16((double(b.position.data()[i][c]) - lo) * scale);
             }
@@ -112,16 +112,26 @@ Image16 aov_preview(const AovBuffers& b, Aov aov) {
 
 std::vector<fs::path> write_aov_files(const fs::path& frame, const AovBuffers& b, bool previews, PngCompression png) {
     std::vector<fs::path> written;
-    for (const auto& [name, aov] : kAovNames) {
-        if (!b.set.has(aov)) continue;
-        const std::vector<Channel> channels = channels_of(b, aov);
-        written.push_back(aov_path(frame, aov, ".exr"));
-        write_exr(written.back(), b.covered.width(), b.covered.height(), channels);
-        if (previews) {
-            written.push_back(aov_path(frame, aov, ".png"));
-            const std::vector<std::uint8_t> bytes = encode_png16(aov_preview(b, aov), png);
-            write_file_atomically(written.back(), bytes.data(), bytes.size());
+    try {
+        for (const auto& [name, aov] : kAovNames) {
+            if (!b.set.has(aov)) continue;
+            const fs::path exr = aov_path(frame, aov, ".exr");
+            write_exr(exr, b.covered.width(), b.covered.height(), channels_of(b, aov));
+            written.push_back(exr);
+            if (previews) {
+                const fs::path preview = aov_path(frame, aov, ".png");
+                const std::vector<std::uint8_t> bytes = encode_png16(aov_preview(b, aov), png);
+                write_file_atomically(preview, bytes.data(), bytes.size());
+                written.push_back(preview);
+            }
         }
+    } catch (...) {
+        // All of a frame's buffers or none: a set with a hole would pass for a whole one.
+        for (const fs::path& p : written) {
+            std::error_code ignored;
+            fs::remove(p, ignored);
+        }
+        throw;
     }
     return written;
 }

@@ -18,6 +18,7 @@ std::filesystem::path aov_path(const std::filesystem::path& frame, Aov aov, cons
 Image16 aov_preview(const AovBuffers& buffers, Aov aov);
 
 // Writes every buffer of `buffers.set` (and its preview, with `previews`); returns the paths, in kAovNames' order.
+// When one cannot be written, those already written are removed before the InputError goes on.
 std::vector<std::filesystem::path> write_aov_files(const std::filesystem::path& frame, const AovBuffers& buffers, bool previews,
                                                    PngCompression png = PngCompression::Fast);
 

@@ -87,6 +87,7 @@ std::vector<std::string> run_headless(const Options& options) {
     if (!scene.aovs.empty() && to_stdout)
         throw UsageError(scene.name + " asks for --aov buffers, which are files beside each frame, and --out - writes none: give --out a file, folder or pattern");
     if (options.aov_png && scene.aovs.empty()) throw UsageError("--aov-png previews the --aov buffers, and none is asked for: add --aov LIST");
+    if (!scene.aovs.empty()) check_aov_scene(scene, scene.settings);
     // A folder, or a pattern's folder, exists before its first frame is written (a pattern may put frames in several).
     const auto make_folder = [&](int index) {
         const fs::path folder = output.folder_of(index);
@@ -120,16 +121,22 @@ std::vector<std::string> run_headless(const Options& options) {
         } else {
             if (output.kind() == FrameOutput::Kind::Pattern) make_folder(i);
             const fs::path path = output.path_of(i);
-            writer.push([path, image = to_rgb8(frame.color), ppm = options.ppm, png = options.png_compression] {
+            AovBuffers buffers;
+            if (!scene.aovs.empty()) render_aovs(scene, camera, scene.settings, frame, scene.aovs, buffers);
+            // A frame's files are written together: when one of them fails, the others written are removed.
+            writer.push([path, image = to_rgb8(frame.color), buffers = std::move(buffers), ppm = options.ppm, png = options.png_compression,
+                         previews = options.aov_png] {
                 write_image(path, image, ppm, png);
+                if (buffers.set.empty()) return;
+                try {
+                    write_aov_files(path, buffers, previews, png);
+                } catch (...) {
+                    std::error_code ignored;
+                    fs::remove(path, ignored);
+                    throw;
+                }
             });
             written.push_back(path.string());
-            if (!scene.aovs.empty()) {
-                AovBuffers buffers = render_aovs(scene, camera, scene.settings, frame.width(), frame.height(), scene.aovs);
-                writer.push([path, buffers = std::move(buffers), previews = options.aov_png, png = options.png_compression] {
-                    write_aov_files(path, buffers, previews, png);
-                });
-            }
         }
         if (!options.depth_out.empty() && i == first) {
             write_image(options.depth_out, depth_to_image(frame.depth, options.depth_mapping, camera, scene.settings.depth), options.ppm,

@@ -17,11 +17,11 @@ namespace app {
 // The id of a pixel that no triangle covers, in both id buffers.
 inline constexpr std::uint32_t kNoId = 0xffffffffu;
 
-// Only the buffers `set` names are sized; the others stay empty. Where no triangle covers the pixel: depth +inf, the
-// float buffers 0, the ids kNoId.
+// Only the buffers `set` names are sized; the others stay empty. Where no triangle shows: depth +inf, the float
+// buffers 0, the ids kNoId.
 struct AovBuffers {
     AovSet set;
-    raster::Image<std::uint8_t> covered;      // 1 where a triangle covers the pixel (sample 0), 0 elsewhere; always sized
+    raster::Image<std::uint8_t> covered;      // 1 where a triangle shows at the pixel (sample 0), 0 elsewhere; always sized
     raster::Image<float> depth;               // linear view depth: the distance from the eye along the view axis
     raster::Image<glm::vec3> normal;          // the view-space unit normal (OpenGL's view axes: x right, y up, z towards the eye)
     raster::Image<glm::vec3> position;        // the world position
@@ -30,16 +30,18 @@ struct AovBuffers {
     raster::Image<std::uint32_t> triangle_id; // the index in that mesh's triangles
 };
 
-// The buffers of the frame that render_frame(scene, camera, settings) draws at width x height. Ids and depth are those
-// of the pixel centre, or under multisampling of sample 0; normal, position and uv are taken at the pixel centre on
-// that triangle's plane, where the colour pass shades the pixel. `visibility`, if given, receives the visibility pass's
-// frame (its depth is the colour frame's, bit for bit). Throws InputError when the frame has more triangles than the
-// pass can number.
-AovBuffers render_aovs(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, int width, int height, AovSet set,
-                       raster::Framebuffer* visibility = nullptr);
-// The same into `out`, whose buffers are reused when their size is the frame's: a frame after frame (the benchmarks, a
-// program's loop) then allocates nothing.
-void render_aovs(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, int width, int height, AovSet set,
-                 AovBuffers& out, raster::Framebuffer* visibility = nullptr);
+// Throws, before anything is drawn, where the scene's buffers cannot be made: UsageError for a view that fills no
+// triangle or tests no depth (wireframe, overdraw), InputError for more triangles than the visibility pass can number.
+void check_aov_scene(const Scene& scene, const RenderSettings& settings);
+
+// The buffers of `colour`, the frame that render_frame(scene, camera, settings) drew. Every value is of one point:
+// the pixel centre, or under multisampling sample 0's position. A pixel shows a triangle where the visibility pass's
+// depth there is the colour frame's; where a 2D primitive, a line or a point is in front, it shows none. Buffers in
+// `out` whose size is the frame's are reused, so that frame after frame allocates nothing. `visibility`, if given,
+// receives the pass's own frame: its depth, and at one sample the triangle numbers as colour.
+void render_aovs(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, const raster::Framebuffer& colour,
+                 AovSet set, AovBuffers& out, raster::Framebuffer* visibility = nullptr);
+AovBuffers render_aovs(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, const raster::Framebuffer& colour,
+                       AovSet set);
 
 }  // namespace app

@@ -22,10 +22,6 @@
 namespace app {
 namespace {
 
-raster::MeshView view_of(const Mesh& mesh) {
-    return {mesh.positions, mesh.normals, mesh.colors, mesh.uvs, mesh.triangles};
-}
-
 struct MeshContext {
     const Mesh& mesh;
     shaders::Transforms transforms;
@@ -37,7 +33,7 @@ struct MeshContext {
 template <class S>
 S make_shader(const MeshContext& m) {
     S s;
-    s.mesh = view_of(m.mesh);
+    s.mesh = mesh_view(m.mesh);
     s.transforms = m.transforms;
     s.base_color = m.base_color;
     s.two_sided = m.two_sided;
@@ -130,6 +126,13 @@ shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, cons
     return lighting;
 }
 
+raster::MeshView mesh_view(const Mesh& mesh) { return {mesh.positions, mesh.normals, mesh.colors, mesh.uvs, mesh.triangles}; }
+
+raster::Cull mesh_cull(const Model& model, const Mesh& mesh, raster::Cull cull) {
+    // A double-sided material (glTF doubleSided) shows its back faces too.
+    return model.double_sided(mesh) ? raster::Cull::None : cull;
+}
+
 raster::DrawState draw_state(const RenderSettings& settings) {
     raster::DrawState state;
     state.cull = settings.cull_back ? raster::Cull::Back : raster::Cull::None;
@@ -201,9 +204,8 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, target);
         }
         if (mesh.triangles.empty()) continue;
-        // A double-sided material (glTF doubleSided) shows its back faces too.
         const bool double_sided = scene.model.double_sided(mesh);
-        state.cull = double_sided ? raster::Cull::None : cull;
+        state.cull = mesh_cull(scene.model, mesh, cull);
         const MeshContext m{mesh, shaders::Transforms::make(view * mesh.world_from_model, projection), scene.model.base_color_of(mesh), lighting,
                             double_sided};
         const bool has_colors = mesh.colors.size() == mesh.positions.size();

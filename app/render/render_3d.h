@@ -6,6 +6,7 @@
 #include "app/scene/scene.h"
 #include "raster/draw.h"
 #include "raster/framebuffer.h"
+#include "raster/mesh_view.h"
 #include "shaders_cpu/lighting.h"
 
 #include <glm/mat4x4.hpp>
@@ -15,6 +16,11 @@ namespace app {
 // The shaders' lighting uniforms for a frame: the settings' Phong coefficients, term mask and light, the light placed
 // in view space (the headlight at the eye).
 shaders::LightingUniforms lighting_uniforms(const RenderSettings& settings, const glm::mat4& view_from_world);
+
+// What the shaders read of a mesh.
+raster::MeshView mesh_view(const Mesh& mesh);
+// The culling a mesh's triangles get: the frame's, or none for a double-sided material.
+raster::Cull mesh_cull(const Model& model, const Mesh& mesh, raster::Cull frame_cull);
 
 // The draw state the settings give every mesh's filled triangles: culling, interpolation, threads, rasterizer, depth.
 raster::DrawState draw_state(const RenderSettings& settings);

@@ -525,7 +525,9 @@ TEST_P(AovDeterminism, SameBuffersOnEveryThreadCount) {
     for (const auto& [name, aov] : app::kAovNames) all.add(aov);
     const auto render = [&](int threads) {
         scene.settings.threads = threads;
-        return app::render_aovs(scene, scene.camera, scene.settings, scene.width, scene.height, all);
+        raster::Framebuffer colour;
+        app::render_frame(scene, scene.camera, scene.settings, colour);
+        return app::render_aovs(scene, scene.camera, scene.settings, colour, all);
     };
     const app::AovBuffers one = render(1);
     std::size_t covered = 0;

@@ -316,6 +316,13 @@ check_usage_error "add --frames N --out FILE" --aov depth tri3d.json
 check_usage_error "--out - writes none" --frames 1 --aov depth --out - tri3d.json
 check_usage_error "--out - writes none" --frames 1 --out - tri3d_aov.json
 check_usage_error "none is asked for: add --aov LIST" --frames 1 --aov-png --out unwritten.png tri3d.json
+check_usage_error "--view wireframe fills none" --frames 1 --aov depth --view wireframe --out unwritten.png tri3d.json
+check_usage_error "--view overdraw tests no depth" --frames 1 --aov mesh_id --view overdraw --out unwritten.png tri3d.json
+# A buffer that cannot be written takes the frame's other files with it: exit 1, one line, nothing left.
+mkdir -p held && mkdir held/f.mesh_id.exr
+"$rendu" --frames 1 --aov depth,mesh_id,uv --out held/f.png tri3d.json >/dev/null 2>aov.err
+[ $? -eq 1 ] && [ "$(lines aov.err)" = 1 ] && grep -q 'held/f.mesh_id.exr' aov.err || fail "an unwritable buffer: $(cat aov.err)"
+[ "$(ls held)" = f.mesh_id.exr ] || fail "an unwritable buffer left files behind: $(ls held)"
 sed 's/"aov": \["normal"\]/"aov": ["normal", "albedo"]/' tri3d_aov.json >tri3d_bad_aov.json
 "$rendu" --frames 1 --out unwritten.png tri3d_bad_aov.json >/dev/null 2>aov.err
 [ $? -eq 1 ] && [ "$(lines aov.err)" = 1 ] && grep -q 'tri3d_bad_aov.json: aov\[1\]: expected one of depth, normal' aov.err && [ ! -e unwritten.png ] ||
