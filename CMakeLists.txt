@@ -12,6 +12,7 @@ endif()
 option(RENDU_VIEWER "Build the GLFW + ImGui viewer (needs a GL driver at run time, not at build time)" ON)
 option(RENDU_TESTS "Build the test suite" ON)
 option(RENDU_BENCH "Build the benchmarks (Google Benchmark)" ON)
+option(RENDU_PYTHON "Build the Python module (pybind11-dev, python3-dev, python3-numpy)" ON)
 option(RENDU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RENDU_SANITIZE_THREAD "Build with ThreadSanitizer; the pipeline's threads are then std::threads (raster/parallel.cpp)" OFF)
 option(RENDU_WERROR "Treat warnings as errors" OFF)
@@ -75,6 +76,12 @@ add_compile_options(-fno-math-errno)
 # Contracting a * b + c into one FMA changes its rounding: the SIMD lanes and the scalar path must compute the same bits.
 add_compile_options(-ffp-contract=off)
 
+# librendu (app/api) is a shared library holding the app's static ones: they are position-independent, and calls between
+# their functions stay direct (no interposition through the PLT), as in the executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
+include(GNUInstallDirs)
 include(third_party/dependencies.cmake)   # imported targets must be visible to every folder
 add_subdirectory(raster)
 add_subdirectory(shaders_cpu)
@@ -92,7 +99,6 @@ endif()
 
 # Install and package: `cmake --install build [--prefix P]` puts bin/rendu, its man page, docs and example scenes under
 # P; `cpack -G DEB` in the build folder makes rendu_<version>_<arch>.deb (tests/scripts/package.sh checks both).
-include(GNUInstallDirs)
 install(TARGETS rendu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
@@ -124,6 +130,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from dpkg-shlibdeps (dpkg-dev)
 # The OpenGL driver the viewer needs is loaded at run time, so dpkg-shlibdeps cannot see it; nor PLplot's cairo
 # driver, which `rendu report` loads to draw error_vs_time.png (the rest of Depends comes from dpkg-shlibdeps).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+# The Python module's arrays need numpy, which the command line does not.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "plplot-driver-cairo")
 include(CPack)

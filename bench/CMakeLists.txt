@@ -21,3 +21,9 @@ if(TARGET glref)
 else()
   message(STATUS "bench: no glref target (RENDU_TESTS=OFF), bench_vs_llvmpipe is not built")
 endif()
+
+# The library's render call from C++ (bench_python.py times the Python module's against it, side by side).
+if(TARGET rendu_library)
+  add_executable(bench_library bench_library.cpp)
+  target_link_libraries(bench_library PRIVATE rendu::rendu benchmark::benchmark rendu_warnings)
+endif()

@@ -26,6 +26,15 @@ if(NOT RENDU_SANITIZE AND NOT RENDU_SANITIZE_THREAD)   # the package is the Rele
   add_test(NAME package
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")
   set_tests_properties(package PROPERTIES TIMEOUT 300)
+  # The library's package, built against by a program outside the tree (the sanitizer trees' would need their runtimes).
+  add_test(NAME cmake_package
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake_package.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:rendu>")
+  set_tests_properties(cmake_package PROPERTIES TIMEOUT 300)
+endif()
+if(TARGET rendu_python)   # the module and its examples, with the interpreter it was built for (python3-pytest)
+  add_test(NAME python COMMAND "${RENDU_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
+  set_tests_properties(python PROPERTIES TIMEOUT 180 ENVIRONMENT
+                       "PYTHONPATH=$<TARGET_FILE_DIR:rendu_python>;RENDU_BINARY=$<TARGET_FILE:rendu>;RENDU_SHARED_DIR=${RENDU_SHARED_DIR}")
 endif()
 add_test(NAME isa_agreement
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/isa_agreement.sh" "$<TARGET_FILE:rendu>" "${PROJECT_SOURCE_DIR}/assets/scenes"

@@ -75,11 +75,11 @@ for folder, (target, links) in rows.items():
         continue
     text = cmake.read_text()
     text = re.sub(r"#.*", "", text)
-    if not re.search(r"add_library\(\s*%s\b" % target, text):
+    if not re.search(r"(add_library|pybind11_add_module)\(\s*%s\b" % target, text):
         breaches.append("%s/CMakeLists.txt: does not define %s" % (folder, target))
     for call in re.finditer(r"target_link_libraries\(\s*(\w+)([^)]*)\)", text):
         linked = set(call.group(2).split()) & app_targets
-        for extra in sorted(linked - links):
+        for extra in sorted(linked - links - {target}):  # a folder's second target may build on its first
             breaches.append("%s/CMakeLists.txt: %s links %s, which docs/architecture.md does not list" % (folder, call.group(1), extra))
     if "../" in text:
         breaches.append("%s/CMakeLists.txt: names a file outside its folder" % folder)

@@ -30,7 +30,8 @@ file "$t/elsewhere/one.png" | grep -q "PNG image data, 64 x 48" || fail "the ins
 (cd "$build" && cpack -G DEB -B "$t/pkg" > "$t/cpack.log" 2>&1) || { cat "$t/cpack.log" >&2; fail "cpack -G DEB failed"; }
 deb=$(ls "$t"/pkg/rendu_*.deb)
 dpkg-deb -c "$deb" > "$t/contents"
-for f in ./usr/bin/rendu ./usr/share/man/man1/rendu.1.gz ./usr/share/doc/rendu/README.md; do
+for f in ./usr/bin/rendu ./usr/share/man/man1/rendu.1.gz ./usr/share/doc/rendu/README.md ./usr/include/rendu/rendu.h \
+         ./usr/lib/cmake/rendu/renduConfig.cmake ./usr/lib/python3/dist-packages/rendu.pyi; do
   grep -q " $f\$" "$t/contents" || fail "the .deb lacks $f"
 done
 depends=$(dpkg-deb -f "$deb" Depends)
@@ -40,4 +41,7 @@ done
 dpkg-deb -x "$deb" "$t/root"
 (cd "$t/elsewhere" && "$t/root/usr/bin/rendu" --frames 1 --size 64x48 --out three.png -q)
 cmp -s "$t/elsewhere/one.png" "$t/elsewhere/three.png" || fail "the packaged rendu drew another image than the installed one"
+grep -q "librendu.so" "$t/contents" || fail "the .deb lacks librendu.so"
+(cd "$t/elsewhere" && PYTHONPATH="$t/root/usr/lib/python3/dist-packages" /usr/bin/python3 -c 'import rendu; rendu.render(rendu.built_in(), width=8, height=8)') ||
+  fail "the packaged Python module does not render"
 echo "installed and packaged: $(basename "$deb"), Depends: $depends"
