@@ -15,7 +15,7 @@ constexpr const char* kOptions[] = {
     "--compression", "--quit-after", "--vsync", "--scale", "--window", "--view-source", "--shading", "--view",
     "--raster", "--cull", "--threads", "--camera", "--file-camera", "--fov", "--near", "--far", "--light", "--ka",
     "--kd", "--ks", "--shininess", "--fit", "--filter", "--srgb", "--msaa", "--depth", "--trace", "--sample-shading",
-    "--infinite-far", "--export-gltf",
+    "--infinite-far", "--export-gltf", "--aov", "--aov-png",
 };
 constexpr std::size_t kOptionCount = sizeof kOptions / sizeof kOptions[0];
 

@@ -22,7 +22,7 @@ if [[ ! -d $shared/models ]]; then echo "note: no $shared/models; the corpora st
 
 # ---- Seed corpora, one folder per target ----
 seeds=$work/seeds
-for t in obj gltf ppm image scene_json replay cli_values pipeline; do mkdir -p "$seeds/$t" "$work/corpus/$t"; done
+for t in obj gltf ppm image scene_json replay cli_values pipeline mesh_arrays; do mkdir -p "$seeds/$t" "$work/corpus/$t"; done
 copy_seeds() {  # TARGET FIND-ARGS...: regular files under 1 MiB, named by their path so that none overwrites another
   local target=$1
   shift
@@ -71,16 +71,22 @@ options = ['--frames', '--out', '--frame-range', '--size', '--trace-pixel', '--d
            '--compression', '--quit-after', '--vsync', '--scale', '--window', '--view-source', '--shading', '--view',
            '--raster', '--cull', '--threads', '--camera', '--file-camera', '--fov', '--near', '--far', '--light', '--ka',
            '--kd', '--ks', '--shininess', '--fit', '--filter', '--srgb', '--msaa', '--depth', '--trace', '--sample-shading',
-           '--infinite-far', '--export-gltf']
+           '--infinite-far', '--export-gltf', '--aov', '--aov-png']
 values = {'--frames': '36', '--out': 'out.png', '--frame-range': '0:10', '--size': '640x480', '--trace-pixel': '10,20',
           '--camera': '30,20,4', '--light': '1,2,3', '--window': '800x600', '--msaa': '4', '--fov': '60', '--near': '0.1',
-          '--far': '1e30', '--shading': 'phong', '--view': 'shaded+wireframe', '--depth': 'reversed', '--scale': '0.5'}
+          '--far': '1e30', '--shading': 'phong', '--view': 'shaded+wireframe', '--depth': 'reversed', '--scale': '0.5',
+          '--aov': 'depth,mesh_id'}
 for i, o in enumerate(options):
     open('%s/cli_values/%02d' % (seeds, i), 'wb').write(bytes([i]) + values.get(o, '1').encode() + b'\n')
 open(seeds + '/cli_values/several', 'wb').write(b'\x00' + b'3\n' + bytes([2]) + b'1:3\n' + bytes([3]) + b'64x48\n')
 # The pipeline: a closed sphere (flags 8) and a free draw.
 open(seeds + '/pipeline/closed', 'wb').write(bytes([8, 2, 90, 70, 0, 3, 4, 128, 128, 200] + list(range(0, 250, 3))))
 open(seeds + '/pipeline/free', 'wb').write(bytes([0, 1, 120, 100, 0, 5] + list(range(64, 256)) * 2))
+# Mesh arrays: a unit triangle with every stream (lengths that fit, then the floats and indices), and one of wrong lengths.
+import struct
+tri = struct.pack('<9f', 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack('<9f', 0, 0, 1, 0, 0, 1, 0, 0, 1) + struct.pack('<6f', 0, 0, 1, 0, 0, 1)
+open(seeds + '/mesh_arrays/triangle', 'wb').write(bytes([3, 0, 0, 1, 1, 0, 1, 0, 1, 0, 0]) + tri + struct.pack('<9f', *[0.5] * 9) + struct.pack('<3I', 0, 1, 2))
+open(seeds + '/mesh_arrays/lengths', 'wb').write(bytes([4, 201, 202, 1, 1, 203, 1, 204, 0, 0, 1]) + bytes(range(256)))
 PY
 
 # ---- Executions per target: about 3 minutes in all on a 2-core machine (docs/reliability.md) ----
@@ -120,5 +126,6 @@ image 100000 65536
 scene_json 60000 16384
 ppm 200000 16384
 replay 200000 4096
+mesh_arrays 100000 4096
 TARGETS
 exit $status
