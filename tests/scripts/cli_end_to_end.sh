@@ -90,7 +90,9 @@ grep -q "needs_data.json: meshes\[0\].file: 'tri.obj' not found beside the scene
 mkdir -p crash_tmp
 TMPDIR="$PWD/crash_tmp" "$rendu" -q --frames 5000 --out crash_frames sphere.json 2>crash.err &
 crash_pid=$!
-sleep 0.5
+# Once its first frame is written, rendu is past start-up (a sanitizer tree's start-up takes seconds under load) and
+# its handler is in place.
+for _ in $(seq 200); do [ -e crash_frames/frame_0000.png ] && break; sleep 0.1; done
 kill -SEGV "$crash_pid" 2>/dev/null
 wait "$crash_pid"
 rc=$?
