@@ -65,6 +65,9 @@ const raster::Image<raster::Rgba8>& draw_visibility(const Scene& scene, const Re
     }
     batch.submit();
     if (!multisample) return frame.color;
+    // The samples are kept from frame to frame and begin() loads only the tiles a triangle reaches: the others still
+    // hold an earlier frame's numbers until they are loaded from the cleared frame.
+    multisampled.load_all(base.threads);
     multisampled.resolve(frame, base.threads);  // sample 0's depth into `frame`, as the colour pass's resolve does
     return multisampled.plane(0).color;
 }
@@ -194,8 +197,10 @@ void render_aovs(const Scene& scene, const CameraSettings& camera, const RenderS
         const double y_ndc = 1.0 - 2.0 * (y + sample.y) / height;
         for (int x = 0; x < width; ++x) {
             const std::uint32_t number = VisibilityShader::decode(numbers[x]);
-            // A 2D primitive, a line or a point in front of the triangle left the colour frame another depth.
-            const bool shows = number != VisibilityShader::kNone && std::bit_cast<std::uint32_t>(pass_depth[x]) == std::bit_cast<std::uint32_t>(colour_depth[x]);
+            // A 2D primitive, a line or a point in front of the triangle left the colour frame another depth. A number
+            // past the frame's triangles cannot come from this pass; it is refused rather than trusted.
+            const bool shows = number != VisibilityShader::kNone && number <= first.back() &&
+                               std::bit_cast<std::uint32_t>(pass_depth[x]) == std::bit_cast<std::uint32_t>(colour_depth[x]);
             covered[x] = shows;
             if (!shows) {
                 if (depth) depth[x] = kFar;

@@ -186,6 +186,29 @@ TEST_P(AovSamples, DepthIsThePositionsDistanceAlongTheViewAxis) {
         }
 }
 
+// A frame after another in the same thread: the samples kept from frame to frame hold nothing of the one before, even
+// in tiles that the second frame's triangles do not reach.
+TEST_P(AovSamples, AFrameAfterABiggerOneHoldsOnlyItsOwnIds) {
+    app::Scene big = two_meshes(GetParam());
+    big.camera.distance = 1.5f;  // the floor fills the frame
+    const AovBuffers first = render(big).buffers;
+    app::Scene small = two_meshes(GetParam());
+    small.model.meshes.resize(1);
+    small.model.meshes[0] = app::make_uv_sphere(6, 12, 0.1f);
+    const AovBuffers second = render(small).buffers;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < second.covered.size(); ++i) {
+        shown += second.covered.data()[i];
+        ASSERT_TRUE(second.mesh_id.data()[i] == 0 || second.mesh_id.data()[i] == app::kNoId) << i;
+        ASSERT_TRUE(second.triangle_id.data()[i] == app::kNoId || second.triangle_id.data()[i] < small.model.meshes[0].triangles.size()) << i;
+    }
+    EXPECT_GT(shown, 10u);   // a sphere of radius 0.1 four units away: about 20 pixels
+    EXPECT_LT(shown, 100u);
+    std::size_t first_shown = 0;
+    for (std::size_t i = 0; i < first.covered.size(); ++i) first_shown += first.covered.data()[i];
+    EXPECT_GT(first_shown, first.covered.size() / 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(OneAndFour, AovSamples, testing::Values(1, 4),
                          [](const testing::TestParamInfo<int>& sample_count) { return std::to_string(sample_count.param) + "_samples"; });
 
