@@ -6,8 +6,10 @@
 #include <cmath>
 #include <string>
 
-namespace rendu {
+namespace app {
 namespace {
+
+using rendu::Error;
 
 std::vector<glm::vec3> vec3s(const std::vector<float>& v) {
     std::vector<glm::vec3> out(v.size() / 3);
@@ -17,7 +19,7 @@ std::vector<glm::vec3> vec3s(const std::vector<float>& v) {
 
 }  // namespace
 
-app::Mesh mesh_from_arrays(const Mesh& m, std::size_t index) {
+Mesh mesh_from_arrays(const rendu::Mesh& m, std::size_t index) {
     const std::string name = "mesh " + std::to_string(index);
     if (m.positions.size() % 3 != 0)
         throw Error(name + ": positions hold " + std::to_string(m.positions.size()) + " floats, not 3 a vertex");
@@ -35,7 +37,7 @@ app::Mesh mesh_from_arrays(const Mesh& m, std::size_t index) {
     for (const std::vector<float>* v : {&m.positions, &m.normals, &m.uvs, &m.colors})
         for (std::size_t i = 0; i < v->size(); ++i)
             if (!std::isfinite((*v)[i])) throw Error(name + ": value " + std::to_string(i) + " is not a finite number");
-    app::Mesh mesh;
+    Mesh mesh;
     mesh.name = name;
     mesh.positions = vec3s(m.positions);
     mesh.triangles.reserve(m.triangles.size() / 3);
@@ -48,9 +50,9 @@ app::Mesh mesh_from_arrays(const Mesh& m, std::size_t index) {
     }
     mesh.colors = vec3s(m.colors);
     for (std::size_t i = 0; i + 1 < m.uvs.size(); i += 2) mesh.uvs.emplace_back(m.uvs[i], m.uvs[i + 1]);
-    if (m.normals.empty()) app::compute_normals(mesh);
+    if (m.normals.empty()) compute_normals(mesh);
     else mesh.normals = vec3s(m.normals);
     return mesh;
 }
 
-}  // namespace rendu
+}  // namespace app

@@ -7,9 +7,9 @@
 
 #include <cstddef>
 
-namespace rendu {
+namespace app {
 
-// Throws Error naming "mesh `index`" and the array at fault. Missing normals are computed from the faces.
-app::Mesh mesh_from_arrays(const Mesh& arrays, std::size_t index);
+// Throws rendu::Error naming "mesh `index`" and the array at fault. Missing normals are computed from the faces.
+Mesh mesh_from_arrays(const rendu::Mesh& arrays, std::size_t index);
 
-}  // namespace rendu
+}  // namespace app

@@ -1,25 +1,22 @@
-// The library's interface (include/rendu/rendu.h) over the app's own layers: the command line's loader, render_frame
-// and the --aov buffers. Every error of theirs becomes rendu::Error with the same message.
+// The library's interface (include/rendu/rendu.h) over the app's own layers: the command line's loader, its render
+// options' parser and checks, render_frame and the --aov buffers. Their errors become rendu::Error with the same
+// message, so that a program or a Python script is told what the command line would tell.
 #include "rendu/rendu.h"
 
 #include "app/api/mesh_arrays.h"
 #include "app/cli/cli.h"
 #include "app/cli/input.h"
-#include "app/io/camera_poses.h"
-#include "app/io/scene_3d_json.h"
-#include "app/io/scene_json.h"
+#include "app/cli/render_overrides.h"
 #include "app/render/aov.h"
 #include "app/render/renderer.h"
-#include "app/scene/camera.h"
 #include "app/scene/default_scene.h"
 #include "app/scene/error.h"
 #include "app/scene/mesh_bounds.h"
 #include "raster/error.h"
-#include "raster/multisample.h"
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
+#include <CLI/CLI.hpp>
+
+#include <charconv>
 #include <string>
 #include <utility>
 
@@ -29,9 +26,15 @@ struct Scene::Content {
     app::Scene scene;
 };
 
+struct SceneAccess {
+    static Scene make(app::Scene scene) { return Scene(std::make_shared<const Scene::Content>(Scene::Content{std::move(scene)})); }
+    static const app::Scene& of(const Scene& s) { return s.content_->scene; }
+};
+
 namespace {
 
-// Runs `body`, turning the app's errors into rendu::Error with their message.
+// Runs `body`, turning the app's refusals into rendu::Error with their message. A broken contract is rendu's own bug,
+// reported as such; running out of memory stays std::bad_alloc.
 template <class Body>
 auto translating_errors(Body&& body) -> decltype(body()) {
     try {
@@ -43,61 +46,52 @@ auto translating_errors(Body&& body) -> decltype(body()) {
     } catch (const app::UsageError& e) {
         throw Error(e.what());
     } catch (const raster::ContractError& e) {
-        throw Error(e.what());
+        throw std::logic_error(std::string("rendu: internal error: ") + e.what());
     } catch (const std::bad_alloc&) {
-        throw Error("out of memory");
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(e.what());
     }
 }
 
-Scene make_scene(app::Scene scene) { return Scene(std::make_shared<const Scene::Content>(Scene::Content{std::move(scene)})); }
-
-// The frame's camera and settings: the scene's, with what the options give.
-void apply(const RenderOptions& o, const app::Scene& scene, app::CameraSettings& camera, app::RenderSettings& settings, int& width, int& height) {
-    width = o.width > 0 ? o.width : scene.width;
-    height = o.height > 0 ? o.height : scene.height;
-    if (o.width < 0 || o.height < 0 || width > app::kMaxImageSide || height > app::kMaxImageSide)
-        throw Error("size " + std::to_string(o.width) + "x" + std::to_string(o.height) + ": each side must be 1.." +
-                    std::to_string(app::kMaxImageSide) + " (0: the scene's)");
-    if (!raster::is_valid_sample_count(o.msaa)) throw Error("msaa " + std::to_string(o.msaa) + ": must be 1, 2, 4, 8 or 16");
-    settings.msaa = o.msaa;
-    if (o.threads < 0) throw Error("threads " + std::to_string(o.threads) + ": must be 0 (one per core) or more");
-    settings.threads = o.threads;
-    if (!o.shading.empty()) {
-        const auto& names = app::shading_names();
-        const auto it = names.find(o.shading);
-        if (it == names.end()) throw Error("shading '" + o.shading + "': expected unlit, flat, gouraud, phong or blinn");
-        settings.shading = it->second;
-    }
-    if (o.orbit) {
-        const auto [azimuth, elevation, distance] = *o.orbit;
-        if (!(elevation >= -90.0f && elevation <= 90.0f) || !(distance > 0.0f) || !std::isfinite(azimuth))
-            throw Error("orbit: elevation must be in -90..90 and distance > 0");
-        camera.look_at_eye.reset();
-        camera.azimuth_deg = azimuth;
-        camera.elevation_deg = elevation;
-        camera.distance = distance;
-    }
-    if (o.pose) {
-        glm::mat4 pose;
-        if (const std::string problem = app::pose_from_numbers(std::vector<float>(o.pose->begin(), o.pose->end()), pose); !problem.empty())
-            throw Error("pose: " + problem);
-        app::set_pose(camera, pose);
-    }
-    if (o.intrinsics) {
-        const Intrinsics& k = *o.intrinsics;
-        if (!(k.fx > 0.0f) || !(k.fy > 0.0f) || !std::isfinite(k.fx) || !std::isfinite(k.fy))
-            throw Error("intrinsics: the focal lengths fx and fy must be positive");
-        if (!std::isfinite(k.cx) || !std::isfinite(k.cy)) throw Error("intrinsics: the principal point cx, cy must be finite numbers");
-        camera.perspective = true;
-        camera.intrinsics = app::Intrinsics{k.fx, k.fy, k.cx, k.cy};
-    }
-    if (o.near_plane) camera.near_plane = *o.near_plane;
-    if (o.far_plane) camera.far_plane = *o.far_plane;
-    if (!(camera.near_plane > 0.0f) || !(camera.far_plane > camera.near_plane))
-        throw Error("near and far: need 0 < near < far");
+// The shortest text that reads back as the same float: the option's value exactly as given.
+std::string text_of(float value) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
 }
 
-// Rows of RGBA into rows of RGB: the one copy of the colour.
+template <std::size_t N>
+std::string joined(const std::array<float, N>& values, char separator) {
+    std::string s;
+    for (std::size_t i = 0; i < N; ++i) (s += i ? std::string(1, separator) : "") += text_of(values[i]);
+    return s;
+}
+
+// The options as the command line's arguments, so that its parser checks them and words its messages.
+std::vector<std::string> command_line_of(const RenderOptions& o) {
+    std::vector<std::string> args;
+    const auto add = [&](const char* option, std::string value) {
+        args.emplace_back(option);
+        args.push_back(std::move(value));
+    };
+    if (o.orbit) add("--camera", joined(*o.orbit, ','));
+    if (o.pose) add("--pose", joined(*o.pose, ' '));
+    if (o.intrinsics) add("--intrinsics", joined(std::array{o.intrinsics->fx, o.intrinsics->fy, o.intrinsics->cx, o.intrinsics->cy}, ','));
+    if (o.near_plane) add("--near", text_of(*o.near_plane));
+    if (o.far_plane) add("--far", text_of(*o.far_plane));
+    if (!o.shading.empty()) add("--shading", o.shading);
+    add("--msaa", std::to_string(o.msaa));
+    add("--threads", std::to_string(o.threads));
+    if (!o.aovs.empty()) {
+        std::string list;
+        for (const std::string& a : o.aovs) (list += list.empty() ? "" : ",") += a;
+        add("--aov", list);
+    }
+    return args;
+}
+
+// Rows of RGBA as rows of RGB: the one copy of the colour.
 std::vector<std::uint8_t> rgb_of(const raster::Image<raster::Rgba8>& image) {
     std::vector<std::uint8_t> rgb(image.size() * 3);
     const raster::Rgba8* p = image.data();
@@ -122,12 +116,13 @@ Scene::Scene(std::shared_ptr<const Content> content) : content_(std::move(conten
 
 Scene Scene::load(const std::string& path, bool fit) {
     return translating_errors([&] {
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
+        std::string checked = path;
+        // The command line's own check of its scene argument, and its words.
+        if (const std::string problem = CLI::ExistingFile(checked); !problem.empty()) throw Error("scene: " + problem);
         app::Options options;
         options.input = path;
         options.render.fit = fit;
-        return make_scene(app::load_input(options));
+        return SceneAccess::make(app::load_input(options));
     });
 }
 
@@ -135,14 +130,14 @@ Scene Scene::from_meshes(const std::vector<Mesh>& meshes, bool fit) {
     return translating_errors([&] {
         app::Scene scene;
         scene.name = "arrays";
-        for (std::size_t i = 0; i < meshes.size(); ++i) scene.model.meshes.push_back(mesh_from_arrays(meshes[i], i));
+        for (std::size_t i = 0; i < meshes.size(); ++i) scene.model.meshes.push_back(app::mesh_from_arrays(meshes[i], i));
         if (fit) app::auto_fit(scene.model);
-        return make_scene(std::move(scene));
+        return SceneAccess::make(std::move(scene));
     });
 }
 
 Scene Scene::built_in() {
-    return translating_errors([] { return make_scene(app::default_scene()); });
+    return translating_errors([] { return SceneAccess::make(app::default_scene()); });
 }
 
 int Scene::width() const { return content_->scene.width; }
@@ -154,38 +149,37 @@ std::size_t Scene::triangle_count() const {
     return n;
 }
 const std::string& Scene::name() const { return content_->scene.name; }
+const std::vector<std::string>& Scene::warnings() const { return content_->scene.model.warnings; }
 
-Frame render(const Scene& scene_in, const RenderOptions& options) {
+Frame render(const Scene& drawn, const RenderOptions& options) {
     return translating_errors([&] {
-        const app::Scene& scene = scene_in.content().scene;
-        app::CameraSettings camera = scene.camera;
-        app::RenderSettings settings = scene.settings;
-        int width = 0, height = 0;
-        apply(options, scene, camera, settings, width, height);
-        app::AovSet set;
-        for (const std::string& name : options.aovs) {
-            const std::optional<app::Aov> aov = app::aov_from_name(name);
-            if (!aov) throw Error("unknown buffer '" + name + "'; the buffers are " + app::aov_name_list());
-            set.add(*aov);
-        }
-        if (!set.empty()) app::check_aov_scene(scene, settings);
-        // render_frame sizes the frame from the scene: a copy with the frame's size, sharing its meshes' memory would
-        // be better, but a Scene's fields are values; the size alone is what changes.
-        raster::Framebuffer frame(width, height);
-        const app::FrameStats s = app::render_frame(scene, camera, settings, frame, true);
+        const app::Scene& scene = SceneAccess::of(drawn);
+        // The options go through the command line's parser onto a shell of the scene: its camera, settings and size,
+        // not its meshes, which are only read.
+        app::Scene shell;
+        shell.name = scene.name;
+        shell.camera = scene.camera;
+        shell.settings = scene.settings;
+        shell.trajectory = scene.trajectory;
+        app::apply_overrides(app::parse_render_overrides(command_line_of(options)), shell);
+        const int width = options.width != 0 ? options.width : scene.width, height = options.height != 0 ? options.height : scene.height;
+        const auto [w, h] = app::parse_size(std::to_string(width) + "x" + std::to_string(height));
+        if (!shell.aovs.empty()) app::check_aov_scene(scene, shell.settings);
+        raster::Framebuffer frame(w, h);
+        const app::FrameStats s = app::render_frame(scene, shell.camera, shell.settings, frame, true);
         Frame out;
-        out.width = width;
-        out.height = height;
+        out.width = w;
+        out.height = h;
         out.color = rgb_of(frame.color);
         out.stats = {s.ms, s.triangles_in, s.triangles_clipped, s.triangles_culled, s.triangles_drawn, s.fragments_shaded};
-        if (set.empty()) return out;
-        const app::AovBuffers b = app::render_aovs(scene, camera, settings, frame, set);
-        if (set.has(app::Aov::Depth)) out.depth = floats_of(b.depth);
-        if (set.has(app::Aov::Normal)) out.normal = floats_of(b.normal);
-        if (set.has(app::Aov::Position)) out.position = floats_of(b.position);
-        if (set.has(app::Aov::Uv)) out.uv = floats_of(b.uv);
-        if (set.has(app::Aov::MeshId)) out.mesh_id.assign(b.mesh_id.data(), b.mesh_id.data() + b.mesh_id.size());
-        if (set.has(app::Aov::TriangleId)) out.triangle_id.assign(b.triangle_id.data(), b.triangle_id.data() + b.triangle_id.size());
+        if (shell.aovs.empty()) return out;
+        const app::AovBuffers b = app::render_aovs(scene, shell.camera, shell.settings, frame, shell.aovs);
+        if (b.set.has(app::Aov::Depth)) out.depth = floats_of(b.depth);
+        if (b.set.has(app::Aov::Normal)) out.normal = floats_of(b.normal);
+        if (b.set.has(app::Aov::Position)) out.position = floats_of(b.position);
+        if (b.set.has(app::Aov::Uv)) out.uv = floats_of(b.uv);
+        if (b.set.has(app::Aov::MeshId)) out.mesh_id.assign(b.mesh_id.data(), b.mesh_id.data() + b.mesh_id.size());
+        if (b.set.has(app::Aov::TriangleId)) out.triangle_id.assign(b.triangle_id.data(), b.triangle_id.data() + b.triangle_id.size());
         return out;
     });
 }

@@ -98,6 +98,21 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
         ->group(group);
 }
 
+RenderOverrides parse_render_overrides(const std::vector<std::string>& args) {
+    RenderOverrides o;
+    CLI::App cli("rendu's render options", "rendu");
+    add_render_options(cli, o);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    try {
+        cli.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        std::string message = e.what();
+        for (char& ch : message) if (ch == '\n') ch = ' ';  // one line, as parse_cli gives it
+        throw UsageError(message);
+    }
+    return o;
+}
+
 void apply_overrides(const RenderOverrides& o, Scene& scene) {
     RenderSettings& s = scene.settings;
     CameraSettings& c = scene.camera;

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace CLI { class App; }
 
@@ -39,6 +40,9 @@ struct RenderOverrides {
 };
 
 void add_render_options(CLI::App& cli, RenderOverrides& o);
+// The render options alone, parsed as the command line parses them ({"--msaa", "4", ...}), with its checks and its
+// one-line messages: what the library's callers get for the same mistakes. Throws UsageError.
+RenderOverrides parse_render_overrides(const std::vector<std::string>& args);
 // Throws UsageError for a malformed value (e.g. --camera 1,2).
 void apply_overrides(const RenderOverrides& o, Scene& scene);
 

@@ -1,5 +1,5 @@
 // The Python module `rendu` over librendu's interface (include/rendu/rendu.h): numpy arrays in and out, the GIL
-// released while a frame renders, rendu::Error raised as rendu.Error with the command line's message (docs/python.md).
+// released while a frame renders, rendu::Error raised as rendu.Error with the command line's message (docs/library.md).
 #include "rendu/rendu.h"
 
 #include <pybind11/numpy.h>
@@ -25,13 +25,18 @@ std::string shape_of(const py::array& a) {
 
 std::string describe(const py::array& a) { return "shape " + shape_of(a) + " " + py::str(a.dtype()).cast<std::string>(); }
 
-// An (N, width) array of a floating dtype as floats, row after row; None gives an empty vector.
+bool is_real(const py::array& a) {
+    const char kind = a.dtype().kind();
+    return kind == 'f' || kind == 'i' || kind == 'u';
+}
+
+// An (N, width) array of real numbers as floats, row after row; None gives an empty vector.
 std::vector<float> float_rows(const py::object& value, py::ssize_t width, const char* name) {
     if (value.is_none()) return {};
     const py::array a = py::array::ensure(value);
     if (!a) throw py::type_error(std::string(name) + ": expected a numpy array (or a nested sequence) of shape (N, " + std::to_string(width) + ")");
-    if (a.ndim() != 2 || a.shape(1) != width || !(a.dtype().kind() == 'f'))
-        throw py::value_error(std::string(name) + ": expected an (N, " + std::to_string(width) + ") float array, got " + describe(a));
+    if (a.ndim() != 2 || a.shape(1) != width || !is_real(a))
+        throw py::value_error(std::string(name) + ": expected an (N, " + std::to_string(width) + ") array of numbers, got " + describe(a));
     const auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a);
     return {floats.data(), floats.data() + floats.size()};
 }
@@ -39,15 +44,21 @@ std::vector<float> float_rows(const py::object& value, py::ssize_t width, const 
 std::vector<std::uint32_t> index_rows(const py::object& value) {
     const py::array a = py::array::ensure(value);
     if (!a) throw py::type_error("triangles: expected a numpy array (or a nested sequence) of shape (M, 3)");
-    if (a.ndim() != 2 || a.shape(1) != 3 || !(a.dtype().kind() == 'i' || a.dtype().kind() == 'u'))
+    if (a.size() == 0) return {};  // no triangle, however the empty array is shaped
+    const char kind = a.dtype().kind();
+    if (a.ndim() != 2 || a.shape(1) != 3 || !(kind == 'i' || kind == 'u'))
         throw py::value_error("triangles: expected an (M, 3) integer array, got " + describe(a));
-    const auto wide = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
-    std::vector<std::uint32_t> out(static_cast<std::size_t>(wide.size()));
-    for (py::ssize_t i = 0; i < wide.size(); ++i) {
-        const std::int64_t v = wide.data()[i];
-        if (v < 0 || v > 0xfffffffeLL) throw py::value_error("triangles: index " + std::to_string(v) + " at " + std::to_string(i / 3) + " is not a vertex index");
-        out[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(v);
-    }
+    std::vector<std::uint32_t> out(static_cast<std::size_t>(a.size()));
+    const auto take = [&](auto typed) {
+        for (py::ssize_t i = 0; i < typed.size(); ++i) {
+            const auto v = typed.data()[i];
+            if (v < 0 || static_cast<std::uint64_t>(v) > 0xfffffffeull)
+                throw py::value_error("triangles: index " + std::to_string(v) + " of triangle " + std::to_string(i / 3) + " is not a vertex index");
+            out[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(v);
+        }
+    };
+    if (kind == 'u') take(py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(a));
+    else take(py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a));
     return out;
 }
 
@@ -59,14 +70,22 @@ py::array adopt(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
     return py::array_t<T>(shape, owned->data(), free_when_done);
 }
 
+// A flat sequence of N numbers, as a tuple, a list or a 1-D array gives them.
 template <std::size_t N>
-std::array<float, N> numbers(const py::object& value, const char* name, const char* what) {
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-    if (!a || a.size() != static_cast<py::ssize_t>(N))
-        throw py::value_error(std::string(name) + ": expected " + what);
+std::array<float, N> n_numbers(const py::object& value, const char* name, const char* what) {
+    const py::array a = py::array::ensure(value);
+    if (!a || a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(N) || !is_real(a))
+        throw py::value_error(std::string(name) + ": expected " + what + (a ? ", got " + describe(a) : std::string()));
+    const auto numbers = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
     std::array<float, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(a.data()[i]);
+    for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(numbers.data()[i]);
     return out;
+}
+
+float one_number(const py::object& value, const char* name) {
+    if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value) && !py::array::check_(value))
+        throw py::type_error(std::string(name) + ": expected a number, got " + py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+    return n_numbers<1>(py::array::ensure(value).reshape({1}), name, "a number")[0];
 }
 
 py::dict render(const rendu::Scene& scene, int width, int height, const py::object& intrinsics, const py::object& pose, const py::object& orbit,
@@ -76,18 +95,18 @@ py::dict render(const rendu::Scene& scene, int width, int height, const py::obje
     o.width = width;
     o.height = height;
     if (!intrinsics.is_none()) {
-        const auto k = numbers<4>(intrinsics, "intrinsics", "4 numbers (fx, fy, cx, cy) in pixels");
+        const auto k = n_numbers<4>(intrinsics, "intrinsics", "4 numbers (fx, fy, cx, cy) in pixels");
         o.intrinsics = rendu::Intrinsics{k[0], k[1], k[2], k[3]};
     }
     if (!pose.is_none()) {
         const py::array a = py::array::ensure(pose);
-        if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-            throw py::value_error("pose: expected a 4x4 camera-to-world matrix" + (a ? ", got shape " + shape_of(a) : std::string()));
-        o.pose = numbers<16>(pose, "pose", "a 4x4 camera-to-world matrix");
+        if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4 || !is_real(a))
+            throw py::value_error("pose: expected a 4x4 camera-to-world matrix" + (a ? ", got " + describe(a) : std::string()));
+        o.pose = n_numbers<16>(a.attr("reshape")(16), "pose", "a 4x4 camera-to-world matrix");
     }
-    if (!orbit.is_none()) o.orbit = numbers<3>(orbit, "orbit", "3 numbers (azimuth and elevation in degrees, distance)");
-    if (!near_plane.is_none()) o.near_plane = near_plane.cast<float>();
-    if (!far_plane.is_none()) o.far_plane = far_plane.cast<float>();
+    if (!orbit.is_none()) o.orbit = n_numbers<3>(orbit, "orbit", "3 numbers (azimuth and elevation in degrees, distance)");
+    if (!near_plane.is_none()) o.near_plane = one_number(near_plane, "near");
+    if (!far_plane.is_none()) o.far_plane = one_number(far_plane, "far");
     o.shading = shading;
     o.msaa = msaa;
     o.threads = threads;
@@ -145,7 +164,10 @@ PYBIND11_MODULE(rendu, m) {
         .def_property_readonly("triangle_count", [](const rendu::Mesh& mesh) { return mesh.triangles.size() / 3; });
 
     py::class_<rendu::Scene>(m, "Scene", "What render() draws: a file's content, or meshes. Safe to render from several threads.")
-        .def(py::init([](const std::vector<rendu::Mesh>& meshes, bool fit) { return rendu::Scene::from_meshes(meshes, fit); }),
+        .def(py::init([](const std::vector<rendu::Mesh>& meshes, bool fit) {
+                 py::gil_scoped_release released;  // normals computed for big meshes take a while
+                 return rendu::Scene::from_meshes(meshes, fit);
+             }),
              py::arg("meshes"), py::arg("fit") = false,
              "A scene of meshes (a list of Mesh). fit: move and scale them to a radius-1 sphere at the origin.")
         .def_property_readonly("width", &rendu::Scene::width, "The scene's own image width, used when render() gives none.")
@@ -153,6 +175,7 @@ PYBIND11_MODULE(rendu, m) {
         .def_property_readonly("mesh_count", &rendu::Scene::mesh_count)
         .def_property_readonly("triangle_count", &rendu::Scene::triangle_count)
         .def_property_readonly("name", &rendu::Scene::name)
+        .def_property_readonly("warnings", &rendu::Scene::warnings, "What the loader left out or changed, one line each.")
         .def("__repr__", [](const rendu::Scene& s) {
             return "<rendu.Scene '" + s.name() + "': " + std::to_string(s.mesh_count()) + " meshes, " + std::to_string(s.triangle_count()) + " triangles>";
         });
@@ -187,5 +210,7 @@ Arguments (keywords):
   msaa           samples per pixel: 1, 2, 4, 8 or 16; ids and depth are then sample 0's, the colour resolved
   threads        0: one per core
   aovs           buffers beside the colour: any of "depth", "normal", "position", "uv", "mesh_id", "triangle_id"
-The GIL is released while the frame renders. Raises rendu.Error for a bad value, with the command line's message.)");
+The GIL is released while the frame renders. A bad value raises rendu.Error with the message the command line gives
+for it (its option names included: --camera for orbit, --near, --msaa, ...); an array of the wrong shape or type
+raises ValueError naming the argument.)");
 }

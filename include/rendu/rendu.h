@@ -14,7 +14,8 @@
 
 namespace rendu {
 
-// What the library throws for bad input: the one-line message the command line gives for the same mistake.
+// What the library throws for bad input: the one-line message the command line gives for the same mistake (its
+// option names included). A bug of rendu's own is a std::logic_error; running out of memory, std::bad_alloc.
 class Error : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -49,16 +50,18 @@ public:
     std::size_t mesh_count() const;
     std::size_t triangle_count() const;
     const std::string& name() const;  // the file, or "arrays", or "built-in"
-
-    struct Content;  // the library's own
-    explicit Scene(std::shared_ptr<const Content> content);
-    const Content& content() const { return *content_; }
+    // What the loader left out or changed, one line each, as the command line prints them after "rendu: warning: ".
+    const std::vector<std::string>& warnings() const;
 
 private:
+    struct Content;
+    friend struct SceneAccess;  // the library's own way in
+    explicit Scene(std::shared_ptr<const Content> content);
     std::shared_ptr<const Content> content_;
 };
 
 // OpenCV's pinhole camera: focal lengths and principal point in pixels, (0, 0) the centre of the top-left pixel.
+// The structs here may gain fields between minor versions (the package's compatibility is SameMinorVersion).
 struct Intrinsics {
     float fx = 0.0f, fy = 0.0f, cx = 0.0f, cy = 0.0f;
 };
@@ -97,7 +100,9 @@ struct Frame {
 inline constexpr std::uint32_t kNoId = 0xffffffffu;
 
 // Renders one frame. Throws Error for a bad option (an unknown buffer or shading, a sample count, intrinsics that are
-// not positive, a pose that is not rigid), with the command line's message.
+// not positive, a pose that is not rigid, a camera or clip plane out of range), with the command line's message: the
+// options are checked by the command line's own parser, as --size, --camera, --pose, --intrinsics, --near, --far,
+// --shading, --msaa, --threads and --aov.
 Frame render(const Scene& scene, const RenderOptions& options = {});
 
 }  // namespace rendu

@@ -81,27 +81,63 @@ def test_several_python_threads_draw_what_one_does():
     assert not np.array_equal(alone[0][0], alone[1][0])  # the views differ, so the comparison means something
 
 
+# Arrays of the wrong shape or type: ValueError naming the argument, what it expects and what it got.
 @pytest.mark.parametrize("call, message", [
-    (lambda: rendu.Mesh(np.zeros((3, 2), np.float32), [[0, 1, 2]]), "positions: expected an (N, 3) float array, got shape (3, 2) float32"),
-    (lambda: rendu.Mesh(np.zeros((3, 3), np.int64), [[0, 1, 2]]), "positions: expected an (N, 3) float array, got shape (3, 3) int64"),
+    (lambda: rendu.Mesh(np.zeros((3, 2), np.float32), [[0, 1, 2]]), "positions: expected an (N, 3) array of numbers, got shape (3, 2) float32"),
+    (lambda: rendu.Mesh(np.array([["a"] * 3] * 3), [[0, 1, 2]]), "positions: expected an (N, 3) array of numbers, got shape (3, 3) <U1"),
     (lambda: rendu.Mesh(np.zeros((3, 3), np.float32), [[0.0, 1.0, 2.0]]), "triangles: expected an (M, 3) integer array, got shape (1, 3) float64"),
-    (lambda: rendu.Mesh(np.zeros((3, 3), np.float32), [[0, 1, -2]]), "triangles: index -2 at 0 is not a vertex index"),
+    (lambda: rendu.Mesh(np.zeros((3, 3), np.float32), [[0, 1, -2]]), "triangles: index -2 of triangle 0 is not a vertex index"),
+    (lambda: rendu.Mesh(np.zeros((3, 3), np.float32), np.array([[0, 1, 2**63 + 5]], np.uint64)),
+     "triangles: index 9223372036854775813 of triangle 0 is not a vertex index"),
     (lambda: rendu.Scene([rendu.Mesh(np.zeros((3, 3), np.float32), [[0, 1, 3]])]), "mesh 0: triangle 0 has index 3, past the last of 3 vertices"),
     (lambda: rendu.Scene([rendu.Mesh(np.full((3, 3), np.nan, np.float32), [[0, 1, 2]])]), "mesh 0: value 0 is not a finite number"),
-    (lambda: rendu.load("/nonexistent/model.glb"), "/nonexistent/model.glb: no such file"),
-    (lambda: rendu.render(rendu.built_in(), aovs=["colour"]), "unknown buffer 'colour'; the buffers are depth, normal, position, uv, mesh_id, triangle_id"),
-    (lambda: rendu.render(rendu.built_in(), intrinsics=(0, 80, 32, 24)), "intrinsics: the focal lengths fx and fy must be positive"),
-    (lambda: rendu.render(rendu.built_in(), intrinsics=(80, 80, 32)), "intrinsics: expected 4 numbers (fx, fy, cx, cy) in pixels"),
-    (lambda: rendu.render(rendu.built_in(), pose=np.diag([2.0, 1, 1, 1])), "pose: not a rigid camera-to-world transform: axis 0 has length 2"),
-    (lambda: rendu.render(rendu.built_in(), pose=np.eye(3)), "pose: expected a 4x4 camera-to-world matrix, got shape (3, 3)"),
-    (lambda: rendu.render(rendu.built_in(), msaa=3), "msaa 3: must be 1, 2, 4, 8 or 16"),
-    (lambda: rendu.render(rendu.built_in(), shading="toon"), "shading 'toon': expected unlit, flat, gouraud, phong or blinn"),
+    (lambda: rendu.render(rendu.built_in(), intrinsics=(80, 80, 32)), "intrinsics: expected 4 numbers (fx, fy, cx, cy) in pixels, got shape (3,) int64"),
+    (lambda: rendu.render(rendu.built_in(), intrinsics=[[80, 80], [32, 24]]), "intrinsics: expected 4 numbers (fx, fy, cx, cy) in pixels, got shape (2, 2) int64"),
+    (lambda: rendu.render(rendu.built_in(), pose=np.eye(3)), "pose: expected a 4x4 camera-to-world matrix, got shape (3, 3) float64"),
 ])
-def test_bad_arguments_raise_one_line_messages(call, message):
+def test_bad_arrays_raise_one_line_messages(call, message):
     with pytest.raises(ValueError) as raised:
         call()
-    assert str(raised.value).startswith(message), str(raised.value)
-    assert "\n" not in str(raised.value)
+    assert str(raised.value) == message
+
+
+def test_a_number_that_is_not_one_is_a_type_error():
+    with pytest.raises(TypeError, match="^near: expected a number, got str$"):
+        rendu.render(rendu.built_in(), near="x")
+
+
+# Bad values: rendu.Error with the very message the command line prints for the same mistake (less its "rendu: "
+# and "(see rendu --help)").
+@pytest.mark.parametrize("call, args", [
+    (lambda: rendu.load("/nonexistent/model.glb"), ["/nonexistent/model.glb"]),
+    (lambda: rendu.render(rendu.built_in(), aovs=["colour"]), ["--aov", "colour"]),
+    (lambda: rendu.render(rendu.built_in(), intrinsics=(0, 80, 32, 24)), ["--intrinsics", "0,80,32,24"]),
+    (lambda: rendu.render(rendu.built_in(), pose=np.diag([2.0, 1, 1, 1])), ["--pose", "2 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"]),
+    (lambda: rendu.render(rendu.built_in(), msaa=3), ["--msaa", "3"]),
+    (lambda: rendu.render(rendu.built_in(), shading="toon"), ["--shading", "toon"]),
+    (lambda: rendu.render(rendu.built_in(), orbit=(0, 0, float("inf"))), ["--camera", "0,0,inf"]),
+    (lambda: rendu.render(rendu.built_in(), near=1e-30), ["--near", "1e-30"]),
+    (lambda: rendu.render(rendu.built_in(), threads=100000), ["--threads", "100000"]),
+    (lambda: rendu.render(rendu.built_in(), width=-4, height=10), ["--size", "-4x10"]),
+    (lambda: rendu.render(rendu.built_in(), near=5, far=2), ["--near", "5", "--far", "2"]),
+])
+def test_bad_values_raise_the_command_lines_message(call, args):
+    with pytest.raises(rendu.Error) as raised:
+        call()
+    cli = subprocess.run([RENDU, "--frames", "1", "--out", "unwritten.png", *args], capture_output=True, text=True)
+    assert cli.returncode in (1, 2)
+    want = cli.stderr.strip()
+    want = want.removeprefix("rendu: ").removesuffix(" (see rendu --help)")
+    assert str(raised.value) == want
+
+
+def test_odd_but_valid_arrays_are_taken():
+    positions = np.asfortranarray(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], ">f8"))  # big-endian, column-major
+    mesh = rendu.Mesh(positions[:, :], [[0, 1, 2]], uvs=np.zeros((3, 2), np.float16))
+    assert (mesh.vertex_count, mesh.triangle_count) == (3, 1)
+    assert rendu.Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], []).triangle_count == 0  # integers, and no triangle
+    empty = rendu.render(rendu.Scene([]), width=8, height=8, aovs=["mesh_id"])
+    assert np.all(empty["mesh_id"] == rendu.NO_ID)
 
 
 def test_errors_of_the_library_are_rendu_errors():
@@ -122,3 +158,17 @@ def test_help_documents_every_argument_and_the_stub_matches():
     assert names == {"Error", "Mesh", "Scene", "load", "built_in", "render"}
     for name in names:
         assert hasattr(rendu, name), name
+
+
+@pytest.mark.parametrize("msaa", [1, 4])
+def test_a_frame_after_a_bigger_one_holds_only_its_own_ids(msaa):
+    rendu.render(rendu.built_in(), width=256, height=192, msaa=msaa, aovs=["mesh_id"])
+    tiny = rendu.Scene([quad(0.0, 0.1)])
+    out = rendu.render(tiny, width=256, height=192, orbit=(0, 0, 3), msaa=msaa, aovs=["mesh_id", "triangle_id", "normal"])
+    assert set(np.unique(out["mesh_id"])) == {0, rendu.NO_ID}
+    assert set(np.unique(out["triangle_id"])) <= {0, 1, rendu.NO_ID}
+    assert 20 < np.count_nonzero(out["mesh_id"] == 0) < 400
+
+
+def test_loader_warnings_are_the_scenes():
+    assert rendu.built_in().warnings == []

@@ -28,7 +28,7 @@ out=$(cd "$t/elsewhere" && "$t/consumer/depth_and_ids" consumer.ppm) || fail "th
 (cd "$t/elsewhere" && "$rendu" -q --frames 1 --size 64x48 --ppm binary --out cli.ppm)
 cmp -s "$t/elsewhere/consumer.ppm" "$t/elsewhere/cli.ppm" || fail "the library drew another frame than the command line"
 (cd "$t/elsewhere" && ! "$t/consumer/depth_and_ids" /nonexistent.glb x.ppm 2> err.txt) || fail "a missing model did not fail"
-grep -qx "depth_and_ids: /nonexistent.glb: no such file" "$t/elsewhere/err.txt" || fail "a missing model: $(cat "$t/elsewhere/err.txt")"
+grep -qx "depth_and_ids: scene: File does not exist: /nonexistent.glb" "$t/elsewhere/err.txt" || fail "a missing model: $(cat "$t/elsewhere/err.txt")"
 # The Python module from the same prefix, from a folder with nothing of the tree, through the interpreter it was built for.
 python=${RENDU_PYTHON:-/usr/bin/python3}
 if [ -e "$t/prefix/lib/python3/dist-packages/rendu.pyi" ]; then
