@@ -165,7 +165,10 @@ Frame render(const Scene& drawn, const RenderOptions& options) {
         const int width = options.width != 0 ? options.width : scene.width, height = options.height != 0 ? options.height : scene.height;
         const auto [w, h] = app::parse_size(std::to_string(width) + "x" + std::to_string(height));
         if (!shell.aovs.empty()) app::check_aov_scene(scene, shell.settings);
-        raster::Framebuffer frame(w, h);
+        // Kept from call to call on each thread, as render_3d keeps its samples: a fresh frame's pages cost more than
+        // drawing it (the first touch of each page is a fault).
+        thread_local raster::Framebuffer frame;
+        frame.resize(w, h);
         const app::FrameStats s = app::render_frame(scene, shell.camera, shell.settings, frame, true);
         Frame out;
         out.width = w;
@@ -173,7 +176,8 @@ Frame render(const Scene& drawn, const RenderOptions& options) {
         out.color = rgb_of(frame.color);
         out.stats = {s.ms, s.triangles_in, s.triangles_clipped, s.triangles_culled, s.triangles_drawn, s.fragments_shaded};
         if (shell.aovs.empty()) return out;
-        const app::AovBuffers b = app::render_aovs(scene, shell.camera, shell.settings, frame, shell.aovs);
+        thread_local app::AovBuffers b;
+        app::render_aovs(scene, shell.camera, shell.settings, frame, shell.aovs, b);
         if (b.set.has(app::Aov::Depth)) out.depth = floats_of(b.depth);
         if (b.set.has(app::Aov::Normal)) out.normal = floats_of(b.normal);
         if (b.set.has(app::Aov::Position)) out.position = floats_of(b.position);
