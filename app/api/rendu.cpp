@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -91,6 +92,20 @@ std::vector<std::string> command_line_of(const RenderOptions& o) {
     return args;
 }
 
+// A look-at camera, which the command line gives through a scene's camera.eye, target and up: checked as the scene
+// key is, and alone (an orbit or a pose places the camera too).
+void look_from(const LookAt& l, const RenderOptions& o, app::CameraSettings& camera) {
+    if (o.orbit || o.pose) throw Error("look_at: give one of orbit, look_at and pose");
+    const glm::vec3 eye(l.eye[0], l.eye[1], l.eye[2]), target(l.target[0], l.target[1], l.target[2]), up(l.up[0], l.up[1], l.up[2]);
+    for (const glm::vec3& v : {eye, target, up})
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throw Error("look_at: eye, target and up must be finite numbers");
+    if (eye == target) throw Error("look_at: eye and target must differ");
+    if (up == glm::vec3(0.0f)) throw Error("look_at: up must not be zero");
+    camera.look_at_eye = eye;
+    camera.target = target;
+    camera.up = up;
+}
+
 // Rows of RGBA as rows of RGB: the one copy of the colour.
 std::vector<std::uint8_t> rgb_of(const raster::Image<raster::Rgba8>& image) {
     std::vector<std::uint8_t> rgb(image.size() * 3);
@@ -162,6 +177,7 @@ Frame render(const Scene& drawn, const RenderOptions& options) {
         shell.settings = scene.settings;
         shell.trajectory = scene.trajectory;
         app::apply_overrides(app::parse_render_overrides(command_line_of(options)), shell);
+        if (options.look_at) look_from(*options.look_at, options, shell.camera);
         const int width = options.width != 0 ? options.width : scene.width, height = options.height != 0 ? options.height : scene.height;
         const auto [w, h] = app::parse_size(std::to_string(width) + "x" + std::to_string(height));
         if (!shell.aovs.empty()) app::check_aov_scene(scene, shell.settings);

@@ -89,6 +89,7 @@ float one_number(const py::object& value, const char* name) {
 }
 
 py::dict render(const rendu::Scene& scene, int width, int height, const py::object& intrinsics, const py::object& pose, const py::object& orbit,
+                const py::object& look_at,
                 const py::object& near_plane, const py::object& far_plane, const std::string& shading, int msaa, int threads,
                 const std::vector<std::string>& aovs) {
     rendu::RenderOptions o;
@@ -105,6 +106,19 @@ py::dict render(const rendu::Scene& scene, int width, int height, const py::obje
         o.pose = n_numbers<16>(a.attr("reshape")(16), "pose", "a 4x4 camera-to-world matrix");
     }
     if (!orbit.is_none()) o.orbit = n_numbers<3>(orbit, "orbit", "3 numbers (azimuth and elevation in degrees, distance)");
+    if (!look_at.is_none()) {
+        const py::array a = py::array::ensure(look_at);
+        if (!a || a.ndim() != 2 || (a.shape(0) != 2 && a.shape(0) != 3) || a.shape(1) != 3 || !is_real(a))
+            throw py::value_error("look_at: expected (eye, target) or (eye, target, up), each 3 numbers" + (a ? ", got " + describe(a) : std::string()));
+        const auto rows = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+        rendu::LookAt l;
+        for (int i = 0; i < 3; ++i) {
+            l.eye[i] = static_cast<float>(rows.at(0, i));
+            l.target[i] = static_cast<float>(rows.at(1, i));
+            if (a.shape(0) == 3) l.up[i] = static_cast<float>(rows.at(2, i));
+        }
+        o.look_at = l;
+    }
     if (!near_plane.is_none()) o.near_plane = one_number(near_plane, "near");
     if (!far_plane.is_none()) o.far_plane = one_number(far_plane, "far");
     o.shading = shading;
@@ -186,7 +200,7 @@ PYBIND11_MODULE(rendu, m) {
           "given in them. Raises rendu.Error naming the file.");
     m.def("built_in", &rendu::Scene::built_in, "The built-in scene that the rendu command shows when given no file.");
     m.def("render", &render, py::arg("scene"), py::kw_only(), py::arg("width") = 0, py::arg("height") = 0,
-          py::arg("intrinsics") = py::none(), py::arg("pose") = py::none(), py::arg("orbit") = py::none(),
+          py::arg("intrinsics") = py::none(), py::arg("pose") = py::none(), py::arg("orbit") = py::none(), py::arg("look_at") = py::none(),
           py::arg("near") = py::none(), py::arg("far") = py::none(), py::arg("shading") = "", py::arg("msaa") = 1,
           py::arg("threads") = 0, py::arg("aovs") = std::vector<std::string>{},
           R"(Renders one frame of `scene` and returns a dict of numpy arrays, row 0 at the top:
@@ -205,6 +219,8 @@ Arguments (keywords):
   intrinsics     (fx, fy, cx, cy) in pixels, OpenCV's pinhole camera, (0, 0) the centre of the top-left pixel
   pose           4x4 camera-to-world matrix in OpenCV's axes (x right, y down, looking along +z), rigid
   orbit          (azimuth, elevation, distance): degrees, degrees, scene units, around the scene's target
+  look_at        (eye, target) or (eye, target, up), each 3 numbers: a camera at eye looking at target, up (0, 1, 0)
+                 by default; at most one of orbit, look_at and pose
   near, far      the clip planes' distances
   shading        "unlit", "flat", "gouraud", "phong" or "blinn"; "": the scene's
   msaa           samples per pixel: 1, 2, 4, 8 or 16; ids and depth are then sample 0's, the colour resolved

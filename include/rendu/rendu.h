@@ -66,11 +66,18 @@ struct Intrinsics {
     float fx = 0.0f, fy = 0.0f, cx = 0.0f, cy = 0.0f;
 };
 
+// A camera at `eye` looking at `target`, `up` towards the top of the image (OpenGL's gluLookAt).
+struct LookAt {
+    std::array<float, 3> eye{0.0f, 0.0f, 3.0f}, target{0.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f};
+};
+
 struct RenderOptions {
     int width = 0, height = 0;  // 0: the scene's own size
-    // The camera: the scene's unless one of these is given. orbit: azimuth and elevation in degrees, distance; pose:
-    // camera-to-world, 16 numbers row by row, in OpenCV's axes (x right, y down, looking along +z), rigid.
+    // The camera: the scene's unless one of these is given, and at most one. orbit: azimuth and elevation in degrees,
+    // distance, around the scene's target; pose: camera-to-world, 16 numbers row by row, in OpenCV's axes (x right,
+    // y down, looking along +z), rigid.
     std::optional<std::array<float, 3>> orbit;
+    std::optional<LookAt> look_at;
     std::optional<std::array<float, 16>> pose;
     std::optional<Intrinsics> intrinsics;  // unset: the scene's projection (its field of view)
     std::optional<float> near_plane, far_plane;

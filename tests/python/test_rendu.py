@@ -59,6 +59,22 @@ def test_intrinsics_and_pose_put_a_known_point_at_its_pixel():
     assert np.allclose(out["position"][ys, xs, 2], 0.0, atol=1e-6)
 
 
+def test_look_at_sees_what_the_same_orbit_sees():
+    scene = rendu.Scene([quad(0.0, 1.0)])
+    looked = rendu.render(scene, width=48, height=36, look_at=[(0, 0, 3), (0, 0, 0)], aovs=["depth"])
+    orbited = rendu.render(scene, width=48, height=36, orbit=(0, 0, 3), aovs=["depth"])
+    assert np.array_equal(looked["color"], orbited["color"])
+    assert np.allclose(looked["depth"][18, 24], 3.0, rtol=1e-5)
+    upside_down = rendu.render(scene, width=48, height=36, look_at=[(0, 0, 3), (0, 0, 0), (0, -1, 0)])
+    assert np.array_equal(upside_down["color"], looked["color"][::-1, ::-1])
+    with pytest.raises(rendu.Error, match="^look_at: eye and target must differ$"):
+        rendu.render(scene, look_at=[(1, 2, 3), (1, 2, 3)])
+    with pytest.raises(rendu.Error, match="^look_at: give one of orbit, look_at and pose$"):
+        rendu.render(scene, look_at=[(0, 0, 3), (0, 0, 0)], orbit=(0, 0, 3))
+    with pytest.raises(ValueError, match=r"^look_at: expected \(eye, target\) or \(eye, target, up\), each 3 numbers, got shape \(3,\) int64$"):
+        rendu.render(scene, look_at=(0, 0, 3))
+
+
 def test_arrays_come_back_without_a_copy():
     out = rendu.render(rendu.built_in(), width=32, height=24, aovs=["depth"])
     for name in ("color", "depth"):
@@ -149,7 +165,7 @@ def test_errors_of_the_library_are_rendu_errors():
 def test_help_documents_every_argument_and_the_stub_matches():
     doc = rendu.render.__doc__
     returns, arguments = doc.split("Arguments (keywords):")
-    for name in ("width", "height", "intrinsics", "pose", "orbit", "near", "far", "shading", "msaa", "threads", "aovs"):
+    for name in ("width", "height", "intrinsics", "pose", "orbit", "look_at", "near", "far", "shading", "msaa", "threads", "aovs"):
         assert re.search(rf"^  .*\b{name}\b", arguments, re.MULTILINE), name
     for buffer in ("color", "depth", "normal", "position", "uv", "mesh_id", "triangle_id", "stats"):
         assert re.search(rf"^  {buffer} ", returns, re.MULTILINE), buffer
