@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     try {
         app::Model model;
-        model.meshes.push_back(rendu::mesh_from_arrays(m, 0));
+        model.meshes.push_back(app::mesh_from_arrays(m, 0));
         if (fit) app::auto_fit(model);
     } catch (const rendu::Error&) {
     }
