@@ -82,6 +82,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-fno-semantic-interposition)
 
 include(GNUInstallDirs)
+# Three packages from one install: rendu (the program, its data and librendu.so.0), rendu-dev (the header, the
+# CMake package and the librendu.so link) and python3-rendu (the module). An install() that names no component is
+# the program's.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME rendu)
 include(third_party/dependencies.cmake)   # imported targets must be visible to every folder
 add_subdirectory(raster)
 add_subdirectory(shaders_cpu)
@@ -101,7 +105,7 @@ endif()
 # P; `cpack -G DEB` in the build folder makes rendu_<version>_<arch>.deb (tests/scripts/package.sh checks both).
 install(TARGETS rendu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md" PATTERN "*.py" PATTERN "*.png")
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rendu/assets)
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
@@ -125,12 +129,33 @@ set(CPACK_PACKAGE_DESCRIPTION "rendu runs the OpenGL pipeline on the CPU: lines,
  step by step; a headless mode writes frames, frame ranges of an orbit, or a PPM stream.")
 set(CPACK_GENERATOR DEB)
 set(CPACK_STRIP_FILES ON)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_ENABLE_COMPONENT_DEPENDS ON)  # rendu-dev Depends on rendu, of the same version
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from dpkg-shlibdeps (dpkg-dev)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from dpkg-shlibdeps (dpkg-dev), for each package
+set(CPACK_DEBIAN_RENDU_PACKAGE_NAME rendu)
 # The OpenGL driver the viewer needs is loaded at run time, so dpkg-shlibdeps cannot see it; nor PLplot's cairo
 # driver, which `rendu report` loads to draw error_vs_time.png (the rest of Depends comes from dpkg-shlibdeps).
-# The Python module's arrays need numpy, which the command line does not.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, python3-numpy")
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "plplot-driver-cairo")
+set(CPACK_DEBIAN_RENDU_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+set(CPACK_DEBIAN_RENDU_PACKAGE_DEPENDS "plplot-driver-cairo")
+set(CPACK_COMPONENT_RENDU_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME rendu-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_COMPONENT_DEV_DEPENDS rendu)
+set(CPACK_COMPONENT_DEV_DESCRIPTION "CPU projective renderer: the C++ library's header and CMake package
+ include/rendu/rendu.h and find_package(rendu CONFIG REQUIRED), linking rendu::rendu (librendu.so).")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rendu)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+# The module is built for one interpreter's ABI (its file name says which), and its arrays are numpy's.
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "${RENDU_PYTHON_DEPENDS}")
+set(CPACK_COMPONENT_PYTHON_DESCRIPTION "CPU projective renderer: the Python module
+ rendu.load, rendu.Mesh and rendu.render, which returns the colour and the exact buffers as numpy arrays.")
+set(CPACK_COMPONENTS_ALL rendu)
+if(TARGET rendu_library)
+  list(APPEND CPACK_COMPONENTS_ALL dev)
+endif()
+if(TARGET rendu_python)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+endif()
 include(CPack)

@@ -24,7 +24,7 @@ add_test(NAME compare_end_to_end
 set_tests_properties(compare_end_to_end PROPERTIES TIMEOUT 60)
 if(NOT RENDU_SANITIZE AND NOT RENDU_SANITIZE_THREAD)   # the package is the Release tree's, with the viewer
   add_test(NAME package
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}")
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/package.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(package PROPERTIES TIMEOUT 300)
   # The library's package, built against by a program outside the tree (the sanitizer trees' would need their runtimes).
   add_test(NAME cmake_package

@@ -26,12 +26,12 @@ set_target_properties(rendu_library PROPERTIES OUTPUT_NAME rendu EXPORT_NAME ren
 # The CMake package: find_package(rendu CONFIG REQUIRED) and target_link_libraries(app PRIVATE rendu::rendu).
 include(CMakePackageConfigHelpers)
 install(TARGETS rendu_library EXPORT renduTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rendu
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rendu NAMELINK_COMPONENT dev
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/include/rendu/rendu.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rendu)
-install(EXPORT renduTargets NAMESPACE rendu:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rendu)
+install(FILES ${PROJECT_SOURCE_DIR}/include/rendu/rendu.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rendu COMPONENT dev)
+install(EXPORT renduTargets NAMESPACE rendu:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rendu COMPONENT dev)
 configure_package_config_file(renduConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/renduConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rendu)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/renduConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/renduConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/renduConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rendu)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rendu COMPONENT dev)

@@ -31,13 +31,14 @@ cmp -s "$t/elsewhere/consumer.ppm" "$t/elsewhere/cli.ppm" || fail "the library d
 grep -qx "depth_and_ids: scene: File does not exist: /nonexistent.glb" "$t/elsewhere/err.txt" || fail "a missing model: $(cat "$t/elsewhere/err.txt")"
 # The Python module from the same prefix, from a folder with nothing of the tree, through the interpreter it was built for.
 python=${RENDU_PYTHON:-/usr/bin/python3}
-if [ -e "$t/prefix/lib/python3/dist-packages/rendu.pyi" ]; then
-  py_out=$(cd "$t/elsewhere" && PYTHONPATH="$t/prefix/lib/python3/dist-packages" "$python" -c '
+module_dir=$(dirname "$(ls "$t"/prefix/lib/python3*/*-packages/rendu.pyi 2> /dev/null | head -1)")
+[ -e "$module_dir/rendu.pyi" ] || fail "cmake --install did not install the Python module (rendu.pyi) in lib/python3.X/: $(ls -R "$t/prefix/lib")"
+# Under the default prefix, /usr/local, the interpreter reads that folder with no PYTHONPATH.
+"$python" -c "import sys; sys.exit('/usr/local${module_dir#$t/prefix}' not in sys.path)" ||
+  fail "$python does not read /usr/local${module_dir#$t/prefix} (sys.path: $("$python" -c 'import sys; print(sys.path)'))"
+py_out=$(cd "$t/elsewhere" && PYTHONPATH="$module_dir" "$python" -c '
 import rendu, numpy as np
 out = rendu.render(rendu.built_in(), width=64, height=48, aovs=["mesh_id"])
 print(rendu.__file__.startswith("'"$t/prefix"'"), out["color"].shape, len(np.unique(out["mesh_id"])))') || fail "the installed module: $py_out"
-  [ "$py_out" = "True (48, 64, 3) 5" ] || fail "the installed module printed: $py_out"
-else
-  fail "cmake --install did not install the Python module (rendu.pyi) in lib/python3/dist-packages"
-fi
+[ "$py_out" = "True (48, 64, 3) 5" ] || fail "the installed module printed: $py_out"
 echo "the installed package builds a consumer in $ms ms; it draws the command line's frame"
