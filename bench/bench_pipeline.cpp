@@ -143,59 +143,59 @@ void register_draw(const std::string& shader_name, bool colored, DrawModes modes
 
 // The whole frame as the viewer asks for it: clear, shader choice per mesh, four meshes (about 15k triangles).
 // msaa > 1: that many samples per pixel, shaded once per pixel, or at every sample with sample_shading.
-void bm_render_frame(benchmark::State& state, int width, int height, int threads, int msaa, bool sample_shading) {
+// The built-in scene at width x height, drawn with Phong, these threads and these samples.
+struct BuiltInFrame {
     app::Scene scene = app::default_scene();
-    scene.width = width;
-    scene.height = height;
-    app::RenderSettings settings = scene.settings;
-    settings.shading = app::Shading::Phong;
-    settings.threads = threads;
-    settings.msaa = msaa;
-    settings.sample_shading = sample_shading;
-    raster::Framebuffer frame;
+    app::RenderSettings settings;
+    BuiltInFrame(int width, int height, int threads, int msaa) {
+        scene.width = width;
+        scene.height = height;
+        settings = scene.settings;
+        settings.shading = app::Shading::Phong;
+        settings.threads = threads;
+        settings.msaa = msaa;
+    }
+};
+
+// Runs `body` once per iteration, timed by hand (UseManualTime), and sets the ms_per_frame counter.
+template <class Body>
+void time_frames(benchmark::State& state, Body&& body) {
     double seconds = 0.0;
-    unsigned long long fragments = 0, triangles = 0;
     for (auto _ : state) {
         const auto t0 = Clock::now();
-        const app::FrameStats stats = app::render_frame(scene, scene.camera, settings, frame);
-        const auto t1 = Clock::now();
-        benchmark::DoNotOptimize(frame.color.data());
-        const double s = std::chrono::duration<double>(t1 - t0).count();
+        body();
+        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         state.SetIterationTime(s);
         seconds += s;
-        fragments += stats.fragments_shaded;
-        triangles = stats.triangles_in;
     }
-    const double iterations = static_cast<double>(state.iterations());
-    state.counters["ms_per_frame"] = seconds * 1e3 / iterations;
-    state.counters["fps"] = iterations / seconds;
-    state.counters["fragments"] = static_cast<double>(fragments) / iterations;
-    state.counters["triangles"] = static_cast<double>(triangles);
+    state.counters["ms_per_frame"] = seconds * 1e3 / static_cast<double>(state.iterations());
+}
+
+void bm_render_frame(benchmark::State& state, int width, int height, int threads, int msaa, bool sample_shading) {
+    BuiltInFrame f(width, height, threads, msaa);
+    f.settings.sample_shading = sample_shading;
+    raster::Framebuffer frame;
+    app::FrameStats stats;
+    time_frames(state, [&] {
+        stats = app::render_frame(f.scene, f.scene.camera, f.settings, frame);
+        benchmark::DoNotOptimize(frame.color.data());
+    });
+    state.counters["fps"] = 1e3 / state.counters["ms_per_frame"];
+    state.counters["fragments"] = static_cast<double>(stats.fragments_shaded);
+    state.counters["triangles"] = static_cast<double>(stats.triangles_in);
 }
 
 // The --aov buffers of the same frame (app::render_aovs), its colour drawn once before: the visibility pass, then what
 // each asked buffer takes from the pixel's triangle. Against render_frame above, what --aov adds to a frame.
 void bm_render_aovs(benchmark::State& state, int width, int height, int threads, int msaa, app::AovSet set) {
-    app::Scene scene = app::default_scene();
-    scene.width = width;
-    scene.height = height;
-    app::RenderSettings settings = scene.settings;
-    settings.threads = threads;
-    settings.msaa = msaa;
+    BuiltInFrame f(width, height, threads, msaa);
     raster::Framebuffer colour;
-    app::render_frame(scene, scene.camera, settings, colour);
-    double seconds = 0.0;
+    app::render_frame(f.scene, f.scene.camera, f.settings, colour);
     app::AovBuffers buffers;  // reused, as a program rendering frame after frame would
-    for (auto _ : state) {
-        const auto t0 = Clock::now();
-        app::render_aovs(scene, scene.camera, settings, colour, set, buffers);
-        const auto t1 = Clock::now();
+    time_frames(state, [&] {
+        app::render_aovs(f.scene, f.scene.camera, f.settings, colour, set, buffers);
         benchmark::DoNotOptimize(buffers.covered.data());
-        const double s = std::chrono::duration<double>(t1 - t0).count();
-        state.SetIterationTime(s);
-        seconds += s;
-    }
-    state.counters["ms_per_frame"] = seconds * 1e3 / static_cast<double>(state.iterations());
+    });
 }
 
 using FramePhong = shaders::PhongShader<shaders::Albedo::VertexColor>;

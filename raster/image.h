@@ -23,7 +23,11 @@ public:
             throw ContractError("image size " + std::to_string(width) + " x " + std::to_string(height) + " is negative");
         width_ = width;
         height_ = height;
-        pixels_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
+        // Buffers kept from frame to frame (a thread's samples, the library's frames) give their memory back when a
+        // frame needs under a quarter of it, so a large frame once does not hold its size for good.
+        const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        if (count < pixels_.capacity() / 4) std::vector<T>().swap(pixels_);
+        pixels_.assign(count, fill);
     }
     void fill(const T& value) { std::fill(pixels_.begin(), pixels_.end(), value); }
 
@@ -41,6 +45,7 @@ public:
     T* data() { return pixels_.data(); }
     const T* data() const { return pixels_.data(); }
     std::size_t size() const { return pixels_.size(); }
+    std::size_t capacity() const { return pixels_.capacity(); }  // pixels held, for the memory tests
 
     friend bool operator==(const Image&, const Image&) = default;
 

@@ -7,6 +7,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/input.h"
 #include "app/cli/render_overrides.h"
+#include "app/io/image_io.h"
 #include "app/render/aov.h"
 #include "app/render/renderer.h"
 #include "app/scene/default_scene.h"
@@ -106,18 +107,6 @@ void look_from(const LookAt& l, const RenderOptions& o, app::CameraSettings& cam
     camera.up = up;
 }
 
-// Rows of RGBA as rows of RGB: the one copy of the colour.
-std::vector<std::uint8_t> rgb_of(const raster::Image<raster::Rgba8>& image) {
-    std::vector<std::uint8_t> rgb(image.size() * 3);
-    const raster::Rgba8* p = image.data();
-    for (std::size_t i = 0; i < image.size(); ++i) {
-        rgb[3 * i] = p[i].r;
-        rgb[3 * i + 1] = p[i].g;
-        rgb[3 * i + 2] = p[i].b;
-    }
-    return rgb;
-}
-
 template <class V>
 std::vector<float> floats_of(const raster::Image<V>& image) {
     std::vector<float> out(image.size() * sizeof(V) / sizeof(float));
@@ -189,7 +178,7 @@ Frame render(const Scene& drawn, const RenderOptions& options) {
         Frame out;
         out.width = w;
         out.height = h;
-        out.color = rgb_of(frame.color);
+        out.color = app::to_rgb8(frame.color).rgb;  // the one copy of the colour: RGBA rows as RGB rows
         out.stats = {s.ms, s.triangles_in, s.triangles_clipped, s.triangles_culled, s.triangles_drawn, s.fragments_shaded};
         if (shell.aovs.empty()) return out;
         thread_local app::AovBuffers b;

@@ -85,16 +85,18 @@ void add_render_options(CLI::App& cli, RenderOverrides& o) {
         ->group(group);
     cli.add_flag("--stats", o.stats, "Print one JSON line: ms per frame (median, min), triangles in/clipped/culled/drawn, fragments")
         ->group(group);
-    cli.add_option("--aov", o.aov,
-                   "With --frames: also write these buffers of each frame, from the same rasterization, as OpenEXR files "
-                   "beside it (frame.depth.exr, ...): a comma list of depth (linear view depth), normal (view space), "
-                   "position (world), uv, mesh_id and triangle_id (exact 32-bit ids; under --msaa, sample 0's). docs/aov.md")
-        ->check(CLI::Validator(
-            [](const std::string& text) {
-                std::string problem;
-                return parse_aov_list(text, problem) ? std::string() : problem;
-            },
-            "LIST"))
+    cli.add_option_function<std::string>(
+           "--aov",
+           [&o](const std::string& text) {
+               std::string problem;
+               const std::optional<AovSet> set = parse_aov_list(text, problem);
+               if (!set) throw CLI::ValidationError("--aov", problem);
+               o.aov = *set;
+           },
+           "With --frames: also write these buffers of each frame, from the same rasterization, as OpenEXR files "
+           "beside it (frame.depth.exr, ...): a comma list of depth (linear view depth), normal (view space), "
+           "position (world), uv, mesh_id and triangle_id (exact 32-bit ids; under --msaa, sample 0's). docs/aov.md")
+        ->type_name("LIST")
         ->group(group);
 }
 
@@ -116,12 +118,7 @@ RenderOverrides parse_render_overrides(const std::vector<std::string>& args) {
 void apply_overrides(const RenderOverrides& o, Scene& scene) {
     RenderSettings& s = scene.settings;
     CameraSettings& c = scene.camera;
-    if (!o.aov.empty()) {
-        std::string problem;
-        const std::optional<AovSet> set = parse_aov_list(o.aov, problem);
-        if (!set) throw UsageError("--aov: " + problem);
-        scene.aovs = *set;
-    }
+    if (!o.aov.empty()) scene.aovs = o.aov;
     if (o.shading) s.shading = *o.shading;
     if (o.view) s.view = *o.view;
     if (o.rasterizer) s.rasterizer = *o.rasterizer;

@@ -2,6 +2,7 @@
 // line, it wins over the scene.
 #pragma once
 
+#include "app/scene/aov_set.h"
 #include "app/scene/render_settings.h"
 
 #include <optional>
@@ -36,7 +37,7 @@ struct RenderOverrides {
     std::optional<DepthMode> depth;
     bool infinite_far = false;
     bool stats = false;
-    std::string aov;  // "depth,normal,...": the buffers written beside each headless frame
+    AovSet aov;  // --aov depth,normal,...: the buffers written beside each headless frame
 };
 
 void add_render_options(CLI::App& cli, RenderOverrides& o);

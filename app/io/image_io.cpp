@@ -41,11 +41,12 @@ Rgb8Image to_rgb8(const raster::ColorImage& image) {
 }
 
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image) {
-    Rgb8Image out{image.width(), image.height(), {}};
-    out.rgb.reserve(image.size() * 3);
+    Rgb8Image out{image.width(), image.height(), std::vector<std::uint8_t>(image.size() * 3)};
+    const raster::Rgba8* p = image.data();
     for (std::size_t i = 0; i < image.size(); ++i) {
-        const raster::Rgba8& p = image.data()[i];
-        out.rgb.insert(out.rgb.end(), {p.r, p.g, p.b});
+        out.rgb[3 * i] = p[i].r;
+        out.rgb[3 * i + 1] = p[i].g;
+        out.rgb[3 * i + 2] = p[i].b;
     }
     return out;
 }

@@ -43,14 +43,8 @@ const raster::Image<raster::Rgba8>& draw_visibility(const Scene& scene, const Re
                                                     const std::vector<std::uint32_t>& first, raster::Framebuffer& frame) {
     const raster::DrawState base = draw_state(settings);
     frame.clear(raster::Color(0.0f), base.threads, base.depth_mode);  // bytes 0: VisibilityShader::kNone
-    thread_local raster::MultisampleFramebuffer multisampled;
-    const bool multisample = settings.msaa > 1;
-    if (multisample) {
-        multisampled.resize(frame.width(), frame.height(), settings.msaa);
-        multisampled.begin(frame);
-    }
     // Sample shading changes where colour is evaluated, not which triangle each sample holds.
-    const raster::RenderTarget target = multisample ? multisampled.target(false) : raster::RenderTarget(frame);
+    const auto [multisampled, target] = begin_frame_target(frame, settings.msaa, false);
     raster::DrawBatch batch(target, base.threads);
     for (std::size_t m = 0; m < scene.model.meshes.size(); ++m) {
         const Mesh& mesh = scene.model.meshes[m];
@@ -64,12 +58,12 @@ const raster::Image<raster::Rgba8>& draw_visibility(const Scene& scene, const Re
         batch.add(shader, static_cast<std::uint32_t>(mesh.positions.size()), mesh.triangles, state);
     }
     batch.submit();
-    if (!multisample) return frame.color;
+    if (!multisampled) return frame.color;
     // The samples are kept from frame to frame and begin() loads only the tiles a triangle reaches: the others still
     // hold an earlier frame's numbers until they are loaded from the cleared frame.
-    multisampled.load_all(base.threads);
-    multisampled.resolve(frame, base.threads);  // sample 0's depth into `frame`, as the colour pass's resolve does
-    return multisampled.plane(0).color;
+    multisampled->load_all(base.threads);
+    multisampled->resolve(frame, base.threads);  // sample 0's depth into `frame`, as the colour pass's resolve does
+    return multisampled->plane(0).color;
 }
 
 // One triangle's corners, ready to be interpolated anywhere: the perspective-correct weights of the point seen through

@@ -143,6 +143,14 @@ raster::DrawState draw_state(const RenderSettings& settings) {
     return state;
 }
 
+FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading) {
+    if (msaa <= 1) return {nullptr, raster::RenderTarget(frame)};
+    thread_local raster::MultisampleFramebuffer samples;
+    samples.resize(frame.width(), frame.height(), msaa);
+    samples.begin(frame);
+    return {&samples, samples.target(sample_shading)};
+}
+
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
     FrameStats stats;
     if (frame.width() == 0 || frame.height() == 0) return stats;
@@ -182,16 +190,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     // Every mesh's triangles go into one batch: one binning pass and three barriers for the whole frame.
     raster::DrawStats total;
-    // Multisampling draws into the samples, which start from what the frame holds (the background, the 2D
-    // primitives), and resolves them into the frame, tile by tile as the batch finishes each. The samples are kept
-    // from frame to frame.
-    thread_local raster::MultisampleFramebuffer multisampled;
-    const bool multisample = settings.msaa > 1;
-    if (multisample) {
-        multisampled.resize(frame.width(), frame.height(), settings.msaa);
-        multisampled.begin(frame);
-    }
-    const raster::RenderTarget target = multisample ? multisampled.target(settings.sample_shading) : raster::RenderTarget(frame);
+    const auto [multisampled, target] = begin_frame_target(frame, settings.msaa, settings.sample_shading);
     raster::DrawBatch batch(target, state.threads);
     std::vector<std::shared_ptr<const raster::Texture2D>> bound;  // the batch's textures, alive until it is submitted
     const raster::Cull cull = state.cull;
@@ -200,7 +199,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     for (const Mesh& mesh : scene.model.meshes) {
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
             total += batch.submit();  // the lines go on top of what came before them, as in submission order
-            if (multisample) multisampled.load_all(state.threads);  // lines reach the samples outside the tiles' hooks
+            if (multisampled) multisampled->load_all(state.threads);  // lines reach the samples outside the tiles' hooks
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, target);
         }
         if (mesh.triangles.empty()) continue;
@@ -240,7 +239,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         }
     }
     total += batch.submit();
-    if (multisample) multisampled.resolve(frame, state.threads);
+    if (multisampled) multisampled->resolve(frame, state.threads);
     cache->end_frame();
     stats.triangles_in = total.triangles_in;
     stats.triangles_clipped = total.triangles_clipped;

@@ -7,6 +7,7 @@
 #include "raster/draw.h"
 #include "raster/framebuffer.h"
 #include "raster/mesh_view.h"
+#include "raster/multisample.h"
 #include "shaders_cpu/lighting.h"
 
 #include <glm/mat4x4.hpp>
@@ -24,6 +25,15 @@ raster::Cull mesh_cull(const Model& model, const Mesh& mesh, raster::Cull frame_
 
 // The draw state the settings give every mesh's filled triangles: culling, interpolation, threads, rasterizer, depth.
 raster::DrawState draw_state(const RenderSettings& settings);
+
+// Where a frame's triangles are drawn: `frame` itself, or for msaa > 1 the samples, begun on `frame` (they start from
+// what it holds, and are resolved into it by samples->resolve). The samples are this thread's, kept from frame to frame
+// and shared by every pass it draws, so each pass must be resolved before the next begins.
+struct FrameTarget {
+    raster::MultisampleFramebuffer* samples = nullptr;  // null at one sample
+    raster::RenderTarget target;
+};
+FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading);
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame);
 

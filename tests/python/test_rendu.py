@@ -188,3 +188,22 @@ def test_a_frame_after_a_bigger_one_holds_only_its_own_ids(msaa):
 
 def test_loader_warnings_are_the_scenes():
     assert rendu.built_in().warnings == []
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def test_a_small_frame_after_a_large_one_gives_the_memory_back():
+    """Each thread keeps its frame and samples for the next frame, but not at a size 4 times what that frame needs."""
+    scene = rendu.built_in()
+    rendu.render(scene, width=64, height=64, threads=1)
+    small = resident_bytes()
+    rendu.render(scene, width=3000, height=3000, msaa=4, aovs=["depth", "mesh_id"], threads=1)
+    large = resident_bytes()
+    rendu.render(scene, width=64, height=64, msaa=4, aovs=["depth", "mesh_id"], threads=1)
+    after = resident_bytes()
+    # 3000 x 3000 at 4 samples holds 5 framebuffers of 8 bytes a pixel (360 MB) and the buffers.
+    assert large - small > 300e6
+    assert after - small < 0.1 * (large - small), (small, large, after)

@@ -35,6 +35,22 @@ TEST(Image, CheckedAccessNamesThePixelAndTheSize) {
     EXPECT_EQ(access_error(image, 0, 0), "no error");
 }
 
+TEST(Image, ResizingKeepsItsMemoryUnlessUnderAQuarterIsNeeded) {
+    raster::Image<float> image(1000, 1000);
+    const float* first = image.data();
+    image.resize(500, 500);  // a quarter: kept, no new allocation
+    EXPECT_EQ(image.data(), first);
+    EXPECT_EQ(image.capacity(), 1000u * 1000u);
+    image.resize(1000, 1000, 2.0f);
+    EXPECT_EQ(image.data(), first);
+    EXPECT_EQ(image(999, 999), 2.0f);
+    image.resize(499, 500, 3.0f);  // under a quarter: given back
+    EXPECT_EQ(image.capacity(), 499u * 500u);
+    EXPECT_EQ(image(498, 499), 3.0f);
+    image.resize(0, 0);
+    EXPECT_EQ(image.capacity(), 0u);
+}
+
 TEST(Image, ContractErrorCarriesAStackTrace) {
     const raster::ColorImage image(4, 4);
     try {
