@@ -191,7 +191,9 @@ struct TileJob {
     // shades just those pixels. The same triangle wins each pixel as in immediate mode (the last to pass the test),
     // at the same depth, so the image is the same; the count of fragments that passed is the same too.
     unsigned long long run_deferred(int t, const PixelRect& tile) const {
-        thread_local TileWinners winners;
+        // On the stack, not thread-local: in position-independent code a thread-local's address takes a register
+        // through the whole flattened tile function, where the stack's costs none (the fill-bound frame ran 5% slower).
+        TileWinners winners;
         thread_local ScratchBuffer won_buffer;
         winners.id.fill(TileWinners::kNone);
         CoarseDepth coarse;
