@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
 #include <new>
 #include <span>
 #include <type_traits>
@@ -168,11 +169,21 @@ struct TileJob {
 
     // More triangle area than 2.5 times the tile: enough hidden pixels that finding each pixel's winner first, and
     // shading it once, beats shading every pixel that passes the test on the way.
+    // Deferred shading pays for a second walk of the winners; it wins where immediate shading would shade pixels
+    // again and again. A triangle wholly behind all that came before it (its nearest depth at or past their
+    // farthest), once they add up to the tile, is taken to fail everywhere and to cost immediate shading nothing: a
+    // scene drawn front to back stays immediate (bench_vs_llvmpipe front_layer: 0.92 to 0.95 of its time).
     bool overdraw_expected(int t, const PixelRect& tile) const {
         const float tile_area = static_cast<float>((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
-        float sum = 0.0f;
-        for_each_item(t, [&](const Item& item) { sum += std::min(item.tri.area, tile_area); });
-        return sum > 2.5f * tile_area;
+        float drawn = 0.0f, shaded = 0.0f;
+        float farthest = -std::numeric_limits<float>::infinity();
+        for_each_item(t, [&](const Item& item) {
+            const float area = std::min(item.tri.area, tile_area);
+            if (!(drawn >= tile_area && item.tri.z.lo >= farthest)) shaded += area;
+            drawn += area;
+            farthest = std::max(farthest, item.tri.z.hi);
+        });
+        return shaded > 2.5f * tile_area;
     }
 
     unsigned long long run_immediate(int t, const PixelRect& tile) const {

@@ -113,6 +113,17 @@ TEST(TiledBackEnd, DeepStackOfQuadsAsThePlainPipeline) {
     expect_same_as_reference(scene, 301, 203, 301u * 203u);
 }
 
+TEST(TiledBackEnd, FrontToBackStackAsThePlainPipeline) {
+    // Eight screen-filling quads from near to far, each tilted: every tile is deep, but each quad lies behind the
+    // ones before it, so the tiles stay immediate (overdraw_expected). Two small quads nearer than all come last.
+    Scene scene;
+    const float depths[] = {1.5f, 2.0f, 3.0f, 4.0f, 6.0f, 7.0f, 8.0f, 9.0f};
+    for (int k = 0; k < 8; ++k) add_quad(scene, depths[k], 2.0f * depths[k], {0.1f * k, 1.0f - 0.1f * k, 0.5f}, 0.03f * (k - 4));
+    add_quad(scene, 1.0f, 0.3f, {1.0f, 0.2f, 0.2f}, 0.2f);
+    add_quad(scene, 0.9f, 0.1f, {0.2f, 0.2f, 1.0f}, -0.3f);
+    expect_same_as_reference(scene, 301, 203, 301u * 203u);
+}
+
 TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) {
     // Triangles of every size at random depths: some tiles deep, others not, small and large triangles mixed.
     Scene scene;
