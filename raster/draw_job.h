@@ -167,18 +167,27 @@ struct TileJob {
         return shaded;
     }
 
-    // More triangle area than 2.5 times the tile: enough hidden pixels that finding each pixel's winner first, and
-    // shading it once, beats shading every pixel that passes the test on the way.
-    // Deferred shading pays for a second walk of the winners; it wins where immediate shading would shade pixels
-    // again and again. A triangle wholly behind all that came before it (its nearest depth at or past their
-    // farthest), once they add up to the tile, is taken to fail everywhere and to cost immediate shading nothing: a
-    // scene drawn front to back stays immediate (bench_vs_llvmpipe front_layer: 0.92 to 0.95 of its time).
+    // Deferred shading (a depth pass, then a second walk of the winners) beats shading every pixel that passes the
+    // test on the way once immediate shading would shade more than 2.5 times the tile. Each triangle counts for the
+    // part of its box inside the tile, at most its own area: counted whole, the large triangles that only graze a tile
+    // sent the viewer's scene deferred, 8% slower. A triangle wholly behind all that came before it (its nearest depth
+    // at or past their farthest), once they add up to the tile, is taken to fail everywhere and counts for nothing, so
+    // a scene drawn front to back stays immediate (bench_vs_llvmpipe front_layer: 0.92 to 0.95 of its time).
     bool overdraw_expected(int t, const PixelRect& tile) const {
+        constexpr float kSmallArea = 32.0f;  // pixels
         const float tile_area = static_cast<float>((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
         float drawn = 0.0f, shaded = 0.0f;
         float farthest = -std::numeric_limits<float>::infinity();
         for_each_item(t, [&](const Item& item) {
-            const float area = std::min(item.tri.area, tile_area);
+            // A small triangle counts its own area: the rest would cost a tile of 50,000 of them more than it saves.
+            if (item.tri.area <= kSmallArea) {
+                shaded += item.tri.area;
+                return;
+            }
+            const PixelRect& b = item.tri.bounds;
+            const float overlap = static_cast<float>(std::max(0, std::min(b.x1, tile.x1) - std::max(b.x0, tile.x0)) *
+                                                     std::max(0, std::min(b.y1, tile.y1) - std::max(b.y0, tile.y0)));
+            const float area = std::min(item.tri.area, overlap);
             if (!(drawn >= tile_area && item.tri.z.lo >= farthest)) shaded += area;
             drawn += area;
             farthest = std::max(farthest, item.tri.z.hi);

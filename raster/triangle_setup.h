@@ -69,6 +69,8 @@ struct TriangleSetup {
     std::array<std::int32_t, 3> edge_a, edge_b;          // E(X, Y) = a X + b Y + c in fixed point, >= 0 inside
     std::array<std::int64_t, 3> edge_c;
     PixelRect bounds;                                    // pixels whose centre may be covered
+    float area = 0.0f;  // in pixels: how much shading the triangle may cost a tile (beside bounds and z, which the
+                        // back end's choice of deferred shading reads with it, in the same cache lines)
     DepthPlane z;
     Plane inv_w;
     std::array<Plane, N> v;                              // v or v / w (perspective), per varying float
@@ -76,7 +78,6 @@ struct TriangleSetup {
     // |a| + |b| < 2^20 on every edge: an edge crossing an 8x8 block then takes values within +-2^31 there, so the
     // block rasterizer may step it in 32-bit lanes (triangles up to 4096 pixels across; larger ones step in 64 bits).
     bool narrow = true;
-    float area = 0.0f;  // in pixels: how much shading the triangle may cost a tile
 };
 
 // A triangle's edges as the wireframe draws them. With the halfspace rasterizer, OpenGL's lines (raster/gl_line.h)
