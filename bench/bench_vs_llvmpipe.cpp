@@ -259,10 +259,12 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
     const glref::GlScene gl_scene = gl_scene_of(scene, r, mode, samples);
     const auto vertex_count = static_cast<std::uint32_t>(scene.mesh.positions.size());
     auto rendu_frame = [&] {
-        fb.clear(raster::Color(0.0f), threads);
-        if (samples == 1) return raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
-        multisampled.resize(r.width, r.height, samples);
-        multisampled.begin(fb);
+        if (samples == 1) {
+            fb.clear(raster::Color(0.0f), threads);
+            return raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+        }
+        // One draw, no lines: as render_3d draws such a frame, its samples live tile by tile and start cleared.
+        multisampled.begin_tiles(fb, samples, raster::ClearedFrame{raster::to_rgba8(raster::Color(0.0f)), 1.0f});
         const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, multisampled.target(false));
         multisampled.resolve(fb, threads);
         return stats;

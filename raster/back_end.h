@@ -263,8 +263,8 @@ struct CoarseDepth {
 
 // The coarse-depth bookkeeping of a walk over one tile's blocks, shared by the passes that test depth.
 struct CoarseDepthWalk {
-    CoarseDepthWalk(Framebuffer& f, const PixelRect& t, CoarseDepth& c) : fb(f), tile(t), coarse(c) {}
-    Framebuffer& fb;
+    CoarseDepthWalk(const PlaneView& f, const PixelRect& t, CoarseDepth& c) : fb(f), tile(t), coarse(c) {}
+    PlaneView fb;
     const PixelRect& tile;
     CoarseDepth& coarse;
     // The block being walked: its coarse-depth slot, whether it is covered whole, and what it wrote.
@@ -278,11 +278,11 @@ struct CoarseDepthWalk {
         float& zmax = coarse.zmax[static_cast<std::size_t>(slot)];
         if (zmax == CoarseDepth::kUnknown) {
             const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
-            const int x1 = std::min(x0 + kBlockSize, fb.width()), y1 = std::min(y0 + kBlockSize, fb.height());
+            const int x1 = std::min(x0 + kBlockSize, fb.width), y1 = std::min(y0 + kBlockSize, fb.height);
             // Lane-wise max over the rows, then across the lanes. NaN is never passed: leaving it out keeps the bound.
             Float8 m = Float8{} - std::numeric_limits<float>::infinity();
             for (int y = y0; y < y1; ++y) {
-                const float* row = fb.depth.row(y).data() + x0;
+                const float* row = fb.depth_at(x0, y);
                 const Float8 v = x1 - x0 == kLanes ? load8(row) : load_partial8(row, x1 - x0, -std::numeric_limits<float>::infinity());
                 m = select(m < v, v, m);
             }
@@ -308,8 +308,8 @@ struct CoarseDepthWalk {
         const float magnitude = std::abs(z.f0) + std::abs(z.dx) * std::max(ox0, ox1) + std::abs(z.dy) * std::max(oy0, oy1);
         if (zmin - 1e-6f * magnitude >= zmax) return false;
         const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
-        whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width()) &&
-                b.y1 == std::min(y0 + kBlockSize, fb.height());
+        whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width) &&
+                b.y1 == std::min(y0 + kBlockSize, fb.height);
         written = 0;
         written_max = Float8{} - std::numeric_limits<float>::infinity();
         return true;
@@ -333,7 +333,7 @@ struct CoarseDepthWalk {
 
     int area_of_slot() const {
         const int bx = tile.x0 + (slot % CoarseDepth::kBlocks) * kBlockSize, by = tile.y0 + (slot / CoarseDepth::kBlocks) * kBlockSize;
-        return (std::min(bx + kBlockSize, fb.width()) - bx) * (std::min(by + kBlockSize, fb.height()) - by);
+        return (std::min(bx + kBlockSize, fb.width) - bx) * (std::min(by + kBlockSize, fb.height) - by);
     }
 };
 
@@ -348,7 +348,7 @@ struct TileWinners {
 // would have left there (the last one to pass the less-than test), so shading it alone gives the same colour.
 template <class Item>
 struct DepthPass : CoarseDepthWalk {
-    DepthPass(Framebuffer& f, const PixelRect& t, CoarseDepth& c, TileWinners& w) : CoarseDepthWalk(f, t, c), winners(w) {}
+    DepthPass(const PlaneView& f, const PixelRect& t, CoarseDepth& c, TileWinners& w) : CoarseDepthWalk(f, t, c), winners(w) {}
     TileWinners& winners;
     const Item* item = nullptr;
     std::uint32_t id = 0;
@@ -360,8 +360,8 @@ struct DepthPass : CoarseDepthWalk {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
-        float* depth = fb.depth.row(y).data() + x;
-        const int lanes = fb.width() - x;
+        float* depth = fb.depth_at(x, y);
+        const int lanes = fb.width - x;
         const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
         const unsigned pass = mask & sign_bits(z < stored);
         if (!pass) return;
@@ -398,7 +398,7 @@ struct TileFill : CoarseDepthWalk {
     // Batches across triangles (FragmentQueue): depth is written when a fragment passes, its colour when its batch is
     // shaded, in the order the fragments passed, so a later triangle's fragment still lands over an earlier one's.
     static constexpr bool kAcrossTriangles = LaneShader<S> && !HasFace<S> && !WantsDerivatives<S>;
-    TileFill(const S& s, Sw switches, Framebuffer& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s), sw(switches) {}
+    TileFill(const S& s, Sw switches, const PlaneView& f, const PixelRect& t, CoarseDepth& c) : CoarseDepthWalk(f, t, c), shader(s), sw(switches) {}
     const S& shader;
     [[no_unique_address]] Sw sw;
     const Item* item = nullptr;
@@ -424,8 +424,8 @@ struct TileFill : CoarseDepthWalk {
         unsigned pass = mask;
         if (sw.depth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
-            float* depth = fb.depth.row(y).data() + x;
-            const int lanes = fb.width() - x;
+            float* depth = fb.depth_at(x, y);
+            const int lanes = fb.width - x;
             const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
             pass &= sign_bits(z < stored);
             if (!pass) return;
@@ -460,8 +460,8 @@ struct TileFill : CoarseDepthWalk {
         } else {
             for (unsigned m = pass; m; m &= m - 1) {
                 const int i = std::countr_zero(m);
-                write_color<S>(fb.color.row(y)[static_cast<std::size_t>(x + i)], shade_pixel(shader, sw, *item, x + i, y, z[i]));
-                if (sw.depth) fb.depth.row(y)[static_cast<std::size_t>(x + i)] = z[i];
+                write_color<S>(*fb.color_at(x + i, y), shade_pixel(shader, sw, *item, x + i, y, z[i]));
+                if (sw.depth) *fb.depth_at(x + i, y) = z[i];
             }
         }
     }
@@ -499,9 +499,9 @@ struct TileFill : CoarseDepthWalk {
         const Int8 words = shade_lanes8(shader, sw, *item, px, py, z);
         store_colors(px, py, words, count);
         if (!sw.depth || !write_depth) return;
-        if (count == kLanes && one_row(px, py)) std::memcpy(fb.depth.row(py[0]).data() + px[0], &z, sizeof z);
+        if (count == kLanes && one_row(px, py)) std::memcpy(fb.depth_at(px[0], py[0]), &z, sizeof z);
         else
-            for (int i = 0; i < count; ++i) fb.depth.row(py[i])[static_cast<std::size_t>(px[i])] = z[i];
+            for (int i = 0; i < count; ++i) *fb.depth_at(px[i], py[i]) = z[i];
     }
 
 private:
@@ -510,11 +510,11 @@ private:
     // Lane i's colour to (px[i], py[i]), lane by lane in order, or in one wide store for 8 pixels side by side.
     void store_colors(Int8 px, Int8 py, Int8 words, int count) {
         if (count == kLanes && one_row(px, py)) {
-            std::memcpy(static_cast<void*>(fb.color.row(py[0]).data() + px[0]), &words, sizeof words);
+            std::memcpy(static_cast<void*>(fb.color_at(px[0], py[0])), &words, sizeof words);
             return;
         }
         for (int i = 0; i < count; ++i)
-            std::memcpy(static_cast<void*>(fb.color.row(py[i]).data() + px[i]), reinterpret_cast<const char*>(&words) + 4 * i, 4);
+            std::memcpy(static_cast<void*>(fb.color_at(px[i], py[i])), reinterpret_cast<const char*>(&words) + 4 * i, 4);
     }
 };
 
@@ -523,13 +523,15 @@ private:
 // passed is shaded once, at its centre (OpenGL without centroid sampling), and its colour goes to those samples.
 template <class S, class Sw, class Item>
 struct MultisampleFill {
-    MultisampleFill(const S& s, Sw switches, const RenderTarget& t, const PixelRect& r, std::span<CoarseDepth> coarse)
-        : shader(s), sw(switches), target(t), tile(r), samples(t.samples()) {
-        for (int k = 0; k < samples; ++k) walks[k].emplace(target.planes[k], tile, coarse[k]);
+    // planes: the tile's samples, as the target gives them for it (RenderTarget::tile_planes).
+    MultisampleFill(const S& s, Sw switches, std::span<const PlaneView> p, const SamplePattern& sp, const PixelRect& r, std::span<CoarseDepth> coarse)
+        : shader(s), sw(switches), planes(p), pattern(sp), tile(r), samples(static_cast<int>(p.size())) {
+        for (int k = 0; k < samples; ++k) walks[k].emplace(planes[k], tile, coarse[k]);
     }
     const S& shader;
     [[no_unique_address]] Sw sw;
-    const RenderTarget& target;
+    std::span<const PlaneView> planes;
+    const SamplePattern& pattern;
     const PixelRect& tile;
     int samples;
     std::array<std::optional<CoarseDepthWalk>, kMaxSamples> walks;
@@ -544,7 +546,7 @@ struct MultisampleFill {
     void begin(const Item& i) {
         item = &i;
         for (int k = 0; k < samples; ++k)
-            z[k] = plane_at_offset(i.tri.z, glm::vec2(subpixel_offset(*target.pattern, k)) / static_cast<float>(kSubpixelScale));
+            z[k] = plane_at_offset(i.tri.z, glm::vec2(subpixel_offset(pattern, k)) / static_cast<float>(kSubpixelScale));
     }
     bool enter(const PixelRect& b, bool covered) {
         if (!sw.depth) return true;
@@ -561,7 +563,7 @@ struct MultisampleFill {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
-        const int lanes = target.first().width() - x;
+        const int lanes = planes[0].width - x;
         std::array<unsigned, kMaxSamples> won;
         Int8 lane_samples{};  // bit k of lane i: sample k of pixel x + i passed
         unsigned pixels = 0;
@@ -571,7 +573,7 @@ struct MultisampleFill {
                 pass &= live >> k & 1u ? 0xffu : 0u;
                 if (pass) {
                     const Float8 zk = z[k].at(ox, oy);
-                    float* depth = target.planes[k].depth.row(y).data() + x;
+                    float* depth = planes[k].depth_at(x, y);
                     const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
                     pass &= sign_bits(zk < stored);
                     if (pass) {
@@ -648,11 +650,11 @@ struct MultisampleFill {
 
 private:
     void write_samples(int x, int y, unsigned bits, Rgba8 c) const {
-        for (; bits; bits &= bits - 1) target.planes[std::countr_zero(bits)].color.row(y)[static_cast<std::size_t>(x)] = c;
+        for (; bits; bits &= bits - 1) *planes[std::countr_zero(bits)].color_at(x, y) = c;
     }
     // A full row of 8 (the pixels the row's walk covered): every one of them is in the tile.
     void write_row(int k, int x, int y, unsigned pass, Int8 words) const {
-        auto* color = reinterpret_cast<std::uint32_t*>(target.planes[k].color.row(y).data() + x);
+        auto* color = reinterpret_cast<std::uint32_t*>(planes[k].color_at(x, y));
         if (pass == 0xffu) std::memcpy(color, &words, sizeof words);
         else if (pass) store_selected(color, words, pass);
     }

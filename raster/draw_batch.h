@@ -36,7 +36,7 @@ public:
         run_together(&Draw::vertex_tasks, &Draw::vertex_task);
         run_together(&Draw::front_tasks, &Draw::front_task);
         // Every draw has the same tiles, those of fb: a tile goes through the draws in order.
-        const int tiles = draws_.empty() ? 0 : TileGrid(target_.first().width(), target_.first().height()).count();
+        const int tiles = draws_.empty() ? 0 : TileGrid(target_.width, target_.height).count();
         parallel_for(tiles, threads_, [&](int t) {
             bool reached = false;
             for (const auto& d : draws_) reached = reached || (t < d->tile_tasks() && d->reaches_tile(t));

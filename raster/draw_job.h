@@ -5,6 +5,7 @@
 
 #include "raster/back_end.h"
 #include "raster/draw.h"
+#include "raster/error.h"
 #include "raster/front_end.h"
 #include "raster/isa.h"
 #include "raster/multisample.h"
@@ -71,7 +72,7 @@ struct TileJob {
     const S& shader;
     [[no_unique_address]] Sw sw;
     const RenderTarget& target;
-    Framebuffer& fb;  // the target's first sample: the whole target when it has one
+    Framebuffer* fb;  // the target's first sample, the whole target when it has one; null when the samples live by tile
     DepthMode depth_mode;
     const TileGrid& grid;
     const ChunkOutput<Item>* outputs;
@@ -106,7 +107,7 @@ struct TileJob {
                 for (Framebuffer& plane : target.planes) {
                     unsigned long long n = 0;
                     for_each_item(t, [&](const Item& item) { n += fill_scanline(shader, sw, item, tile, plane); });
-                    if (&plane == &fb) shaded = n;
+                    if (&plane == fb) shaded = n;
                 }
             }
         }
@@ -136,7 +137,8 @@ struct TileJob {
     unsigned long long run_multisample(int t, const PixelRect& tile) const {
         if (target.sample_shading || color_write_of<S>() != ColorWrite::Replace) return run_sample_shading(t, tile);
         std::array<CoarseDepth, kMaxSamples> coarse;
-        MultisampleFill<S, Sw, Item> visit(shader, sw, target, tile, coarse);
+        std::array<PlaneView, kMaxSamples> storage;
+        MultisampleFill<S, Sw, Item> visit(shader, sw, target.tile_planes(t, storage), *target.pattern, tile, coarse);
         for_each_item(t, [&](const Item& item) {
             visit.begin(item);
             rasterize_sample_blocks(item.tri, sample_edge_offsets(item.tri, *target.pattern), tile, visit);
@@ -150,6 +152,8 @@ struct TileJob {
     // every plane moved there. Flattened into the multisample copy with the rest (out of line it ran as baseline code,
     // 2.8 times slower, for 3 s more on the slowest pipeline file).
     unsigned long long run_sample_shading(int t, const PixelRect& tile) const {
+        std::array<PlaneView, kMaxSamples> storage;
+        const std::span<const PlaneView> planes = target.tile_planes(t, storage);
         const int samples = target.samples();
         std::array<CoarseDepth, kMaxSamples> coarse;
         unsigned long long shaded = 0;
@@ -157,7 +161,7 @@ struct TileJob {
             for (int s = 0; s < samples; ++s) {
                 Item at = item;
                 at.tri = setup_at_sample(item.tri, *target.pattern, s);
-                TileFill<S, Sw, Item> visit(shader, sw, target.planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
+                TileFill<S, Sw, Item> visit(shader, sw, planes[static_cast<std::size_t>(s)], tile, coarse[static_cast<std::size_t>(s)]);
                 visit.item = &at;
                 rasterize_blocks(at.tri, tile, visit);
                 visit.flush();
@@ -197,7 +201,7 @@ struct TileJob {
 
     unsigned long long run_immediate(int t, const PixelRect& tile) const {
         CoarseDepth coarse;
-        TileFill<S, Sw, Item> visit(shader, sw, fb, tile, coarse);
+        TileFill<S, Sw, Item> visit(shader, sw, PlaneView(*fb), tile, coarse);
         for_each_item(t, [&](const Item& item) {
             visit.item = &item;
             rasterize_blocks(item.tri, tile, visit);
@@ -217,7 +221,7 @@ struct TileJob {
         thread_local ScratchBuffer won_buffer;
         winners.id.fill(TileWinners::kNone);
         CoarseDepth coarse;
-        DepthPass<Item> depth(fb, tile, coarse, winners);
+        DepthPass<Item> depth(PlaneView(*fb), tile, coarse, winners);
         std::uint32_t count = 0;
         for_each_item(t, [&](const Item& item) {
             depth.item = &item;
@@ -228,7 +232,7 @@ struct TileJob {
         std::fill(won, won + count, std::uint8_t{0});
         for (const std::uint32_t id : winners.id)
             if (id != TileWinners::kNone) won[id] = 1;
-        TileFill<S, decltype(sw.without_depth()), Item, true> shade(shader, sw.without_depth(), fb, tile, coarse);
+        TileFill<S, decltype(sw.without_depth()), Item, true> shade(shader, sw.without_depth(), PlaneView(*fb), tile, coarse);
         shade.winners = &winners;
         std::uint32_t id = 0;
         for_each_item(t, [&](const Item& item) {
@@ -309,13 +313,16 @@ public:
           triangles_(triangles),
           state_(state),
           target_(target),
-          fb_(target.first()),
+          fb_(target.has_whole_planes() ? &target.first() : nullptr),
           sw_(switches_of<Sw>(state.depth_test, state.perspective_correct)),
           scratch_(scratch),
-          viewport_{0, 0, fb_.width(), fb_.height()},
-          grid_(fb_.width(), fb_.height()),
-          empty_(fb_.width() == 0 || fb_.height() == 0 || triangles.empty()),
+          viewport_{0, 0, target.width, target.height},
+          grid_(target.width, target.height),
+          empty_(target.width == 0 || target.height == 0 || triangles.empty()),
           chunk_count_(empty_ ? 0 : chunk_count_for(triangles.size(), threads)) {
+        // Lines and the handout's rasterizer draw into whole planes (MultisampleFramebuffer::begin_tiles).
+        if (!target.has_whole_planes() && (R == Rasterizer::Scanline || lines()))
+            throw ContractError("lines and the scanline rasterizer need a multisampled frame's whole planes: begin() it, not begin_tiles()");
         if (empty_) return;
         projected_ = scratch.projected.reserve<ProjectedVertex<N>>(vertex_count);
         if (scratch.chunks.size() < static_cast<std::size_t>(chunk_count_)) scratch.chunks.resize(static_cast<std::size_t>(chunk_count_));
@@ -396,7 +403,7 @@ private:
     std::span<const glm::uvec3> triangles_;
     DrawState state_;
     RenderTarget target_;
-    Framebuffer& fb_;
+    Framebuffer* fb_;  // null when the samples live tile by tile
     [[no_unique_address]] Sw sw_;
     DrawScratch& scratch_;
     PixelRect viewport_;

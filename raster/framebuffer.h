@@ -7,6 +7,8 @@
 #include "raster/image.h"
 #include "raster/pipeline_state.h"
 
+#include <cstddef>
+
 namespace raster {
 
 struct Framebuffer {
@@ -24,6 +26,28 @@ struct Framebuffer {
     }
     // Colour to the background and depth to the far plane, in bands of rows on up to `threads` threads.
     void clear(const Color& background, int threads = 1, DepthMode depth_mode = DepthMode::Standard);
+};
+
+// One sample's colour and depth as the tile back end reaches them, in the frame's coordinates: a whole framebuffer,
+// or a buffer that holds one tile of it (a multisampled frame's samples kept in cache, multisample.h).
+struct PlaneView {
+    Rgba8* color = nullptr;
+    float* depth = nullptr;
+    std::ptrdiff_t stride = 0;  // pixels from one row to the next
+    std::ptrdiff_t origin = 0;  // y0 * stride + x0, where (x0, y0) is the frame's pixel at color[0] and depth[0]
+    int width = 0, height = 0;  // the frame's
+
+    PlaneView() = default;
+    explicit PlaneView(Framebuffer& fb)
+        : color(fb.color.data()), depth(fb.depth.data()), stride(fb.width()), width(fb.width()), height(fb.height()) {}
+    // A buffer of rows `row_stride` pixels apart whose first pixel is the frame's (x0, y0), in a width x height frame.
+    PlaneView(Rgba8* c, float* d, int row_stride, int x0, int y0, int frame_width, int frame_height)
+        : color(c), depth(d), stride(row_stride), origin(std::ptrdiff_t{y0} * row_stride + x0), width(frame_width), height(frame_height) {}
+    Rgba8* color_at(int x, int y) const { return color + offset(x, y); }
+    float* depth_at(int x, int y) const { return depth + offset(x, y); }
+
+private:
+    std::ptrdiff_t offset(int x, int y) const { return y * stride + x - origin; }
 };
 
 }  // namespace raster

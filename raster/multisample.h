@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,24 +35,48 @@ struct SamplePattern {
 const SamplePattern& standard_pattern(int count);
 bool is_valid_sample_count(int count);
 
-// Where a draw writes: one framebuffer per sample. A single framebuffer is a one-sample target.
+// Where a draw writes: one framebuffer per sample, or samples that live tile by tile in the hooks' buffers
+// (MultisampleFramebuffer::begin_tiles). A single framebuffer is a one-sample target.
 struct RenderTarget {
-    std::span<Framebuffer> planes;
+    std::span<Framebuffer> planes;  // each sample's whole frame; empty when the samples live tile by tile
+    int width = 0, height = 0;
+    int sample_count = 1;
     const SamplePattern* pattern = &standard_pattern(1);
     bool sample_shading = false;
     TileHooks* hooks = nullptr;  // what the back end does around each tile it draws in (tile_hooks.h), if anything
 
-    RenderTarget(Framebuffer& fb, TileHooks* tile_hooks = nullptr) : planes(&fb, 1), hooks(tile_hooks) {}  // NOLINT: a framebuffer is the common target
+    RenderTarget(Framebuffer& fb, TileHooks* tile_hooks = nullptr)  // NOLINT: a framebuffer is the common target
+        : planes(&fb, 1), width(fb.width()), height(fb.height()), hooks(tile_hooks) {}
     RenderTarget(std::span<Framebuffer> p, const SamplePattern& sp, bool per_sample, TileHooks* tile_hooks = nullptr)
-        : planes(p), pattern(&sp), sample_shading(per_sample), hooks(tile_hooks) {}
-    int samples() const { return static_cast<int>(planes.size()); }
-    Framebuffer& first() const { return planes[0]; }
+        : planes(p), width(p[0].width()), height(p[0].height()), sample_count(static_cast<int>(p.size())), pattern(&sp),
+          sample_shading(per_sample), hooks(tile_hooks) {}
+    // Samples that only the hooks hold, a tile at a time (tile_planes).
+    RenderTarget(int w, int h, const SamplePattern& sp, bool per_sample, TileHooks& tile_hooks)
+        : width(w), height(h), sample_count(sp.count), pattern(&sp), sample_shading(per_sample), hooks(&tile_hooks) {}
+
+    int samples() const { return sample_count; }
+    bool has_whole_planes() const { return !planes.empty(); }
+    Framebuffer& first() const { return planes[0]; }  // has_whole_planes()
     void begin_tile(int tile) const {
         if (hooks) hooks->begin_tile(tile);
     }
     void end_tile(int tile) const {
         if (hooks) hooks->end_tile(tile);
     }
+    // Tile `tile`'s samples as its back end reaches them, between begin_tile and end_tile; `storage` holds the views
+    // of whole planes.
+    std::span<const PlaneView> tile_planes(int tile, std::array<PlaneView, kMaxSamples>& storage) const {
+        const std::size_t n = static_cast<std::size_t>(sample_count);
+        if (const PlaneView* held = hooks ? hooks->tile_planes(tile) : nullptr) return {held, n};
+        for (std::size_t k = 0; k < n; ++k) storage[k] = PlaneView(planes[k]);
+        return {storage.data(), n};
+    }
+};
+
+// A frame's start as Framebuffer::clear leaves it.
+struct ClearedFrame {
+    Rgba8 color;
+    float depth = 1.0f;
 };
 
 // The samples of a multisampled frame, and its resolve. Either all at once: load(), draws, resolve(); or tile by tile:
@@ -59,37 +84,52 @@ struct RenderTarget {
 // is done with it, so that a frame reads and writes its samples once, in cache, and a tile no draw reaches costs
 // nothing. Between begin() and resolve(), the single framebuffer is not to be changed but by resolve, and only the
 // tiles drawn hold their samples (load_all() loads the rest).
+//
+// begin_tiles() goes further, for a frame of one submission of filled triangles whose samples nothing reads
+// afterwards: a tile's samples live only while the submission draws it, in a buffer of one tile per thread that stays
+// in cache, and the frame-sized planes are neither allocated nor touched.
 class MultisampleFramebuffer final : public TileHooks {
 public:
     // count: 1, 2, 4, 8 or 16 (is_valid_sample_count).
     void resize(int width, int height, int count);
-    int samples() const { return static_cast<int>(planes_.size()); }
+    int samples() const { return tile_local_ ? count_ : static_cast<int>(planes_.size()); }
     // Every sample takes the pixel's colour and depth from `single` (what was drawn before multisampling began).
     void load(const Framebuffer& single, int threads);
     // The same, tile by tile as draws reach the tiles, and each tile resolved into `single` when a submission is done
     // with it (its TileHooks).
     void begin(Framebuffer& single);
+    // Samples tile by tile, as above, that exist only while the submission draws each tile (resize() is not needed).
+    // A tile reached again after its resolve, a line or point, or the scanline rasterizer is a ContractError: they
+    // need begin()'s whole planes. With `cleared`, the frame starts as Framebuffer::clear would leave it: `single` is
+    // neither cleared nor read, the samples start from that colour and depth, and resolve() clears the tiles no draw
+    // reached. Each pixel of `single` is then written once, by its tile's resolve.
+    void begin_tiles(Framebuffer& single, int count, std::optional<ClearedFrame> cleared = std::nullopt);
     // Loads every tile not loaded yet: before drawing what reaches the samples other than through a submission's
     // tiles (lines and points), or reading every plane.
     void load_all(int threads);
     // The box filter: each pixel's colour is the mean of its samples (rounded); its depth is sample 0's. After begin(),
     // `single` must be begin's, and only the tiles drawn since their last resolve are resolved.
     void resolve(Framebuffer& single, int threads);
-    RenderTarget target(bool sample_shading) { return {planes_, standard_pattern(samples()), sample_shading, this}; }
-    const Framebuffer& plane(int s) const { return planes_[static_cast<std::size_t>(s)]; }
+    RenderTarget target(bool sample_shading);
+    const Framebuffer& plane(int s) const;
 
     void begin_tile(int tile) override;
     void end_tile(int tile) override;
+    const PlaneView* tile_planes(int tile) const override;
 
 private:
     enum class TileState : std::uint8_t { Unloaded, Drawn, Resolved };
-    void load_rect(const PixelRect& r, const Framebuffer& from);
-    void resolve_rect(const PixelRect& r, Framebuffer& single) const;
+    std::array<PlaneView, kMaxSamples> plane_views();
+    void start(Framebuffer& single, int width, int height);
 
     std::vector<Framebuffer> planes_;
     Framebuffer* single_ = nullptr;  // begin()'s, until resolve()
     TileGrid grid_{0, 0};            // single_'s tiles
     std::vector<TileState> tiles_;
+    bool tile_local_ = false;               // begin_tiles()'s
+    int count_ = 1;                         // begin_tiles()'s samples
+    std::vector<const PlaneView*> held_;    // begin_tiles(): each tile's samples while it is drawn
+    std::optional<ClearedFrame> cleared_;   // begin_tiles()'s
 };
 
 // A sample's offset from the pixel centre in sub-pixel steps.

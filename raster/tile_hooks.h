@@ -4,12 +4,17 @@
 // this way.
 #pragma once
 
+#include "raster/framebuffer.h"
+
 namespace raster {
 
 class TileHooks {
 public:
     virtual void begin_tile(int tile) = 0;  // tile: an index of the target's TileGrid
     virtual void end_tile(int tile) = 0;
+    // Between begin_tile and end_tile: the tile's samples where the hooks hold them apart from the target's planes (a
+    // buffer of one tile), one view per sample; null where they are the planes themselves.
+    virtual const PlaneView* tile_planes(int /*tile*/) const { return nullptr; }
 
 protected:
     ~TileHooks() = default;

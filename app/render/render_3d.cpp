@@ -143,15 +143,21 @@ raster::DrawState draw_state(const RenderSettings& settings) {
     return state;
 }
 
-FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading) {
+FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading, SampleStorage storage,
+                               std::optional<raster::ClearedFrame> cleared) {
     if (msaa <= 1) return {nullptr, raster::RenderTarget(frame)};
     thread_local raster::MultisampleFramebuffer samples;
-    samples.resize(frame.width(), frame.height(), msaa);
-    samples.begin(frame);
+    if (storage == SampleStorage::Tiles) {
+        samples.begin_tiles(frame, msaa, cleared);
+    } else {
+        samples.resize(frame.width(), frame.height(), msaa);
+        samples.begin(frame);
+    }
     return {&samples, samples.target(sample_shading)};
 }
 
-FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame) {
+FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame,
+                     std::optional<raster::Color> clear) {
     FrameStats stats;
     if (frame.width() == 0 || frame.height() == 0) return stats;
     const glm::mat4 view = view_from_world(camera);
@@ -190,12 +196,25 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     std::shared_ptr<TextureCache> cache = scene.textures ? scene.textures : std::make_shared<TextureCache>();
     // Every mesh's triangles go into one batch: one binning pass and three barriers for the whole frame.
     raster::DrawStats total;
-    const auto [multisampled, target] = begin_frame_target(frame, settings.msaa, settings.sample_shading);
+    const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
+                             settings.view == ViewMode::ShadedWireframe;
+    // A frame of filled triangles alone is one submission whose samples only its resolve reads: they can live tile by
+    // tile. Lines and points go between submissions and into every sample, and edges into whole planes.
+    const bool has_lines = shows_lines && std::any_of(scene.model.meshes.begin(), scene.model.meshes.end(), [](const Mesh& mesh) {
+        return !mesh.lines.empty() || !mesh.points.empty();
+    });
+    const bool by_tiles = !has_lines && state.polygon_mode == raster::PolygonMode::Fill && state.rasterizer == raster::Rasterizer::Halfspace;
+    // Samples held by tiles start from the cleared colour and depth, and resolve writes each pixel once: the frame's
+    // clear, and the loads' reads of it, are skipped.
+    const bool clear_by_tiles = clear && by_tiles && settings.msaa > 1;
+    if (clear && !clear_by_tiles) frame.clear(*clear, state.threads, state.depth_mode);
+    const std::optional<raster::ClearedFrame> cleared =
+        clear_by_tiles ? std::optional(raster::ClearedFrame{raster::to_rgba8(*clear), raster::far_depth(state.depth_mode)}) : std::nullopt;
+    const auto [multisampled, target] = begin_frame_target(frame, settings.msaa, settings.sample_shading,
+                                                           by_tiles ? SampleStorage::Tiles : SampleStorage::WholeFrame, cleared);
     raster::DrawBatch batch(target, state.threads);
     std::vector<std::shared_ptr<const raster::Texture2D>> bound;  // the batch's textures, alive until it is submitted
     const raster::Cull cull = state.cull;
-    const bool shows_lines = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe ||
-                             settings.view == ViewMode::ShadedWireframe;
     for (const Mesh& mesh : scene.model.meshes) {
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
             total += batch.submit();  // the lines go on top of what came before them, as in submission order

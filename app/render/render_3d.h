@@ -12,6 +12,8 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <optional>
+
 namespace app {
 
 // The shaders' lighting uniforms for a frame: the settings' Phong coefficients, term mask and light, the light placed
@@ -29,12 +31,20 @@ raster::DrawState draw_state(const RenderSettings& settings);
 // Where a frame's triangles are drawn: `frame` itself, or for msaa > 1 the samples, begun on `frame` (they start from
 // what it holds, and are resolved into it by samples->resolve). The samples are this thread's, kept from frame to frame
 // and shared by every pass it draws, so each pass must be resolved before the next begins.
+// SampleStorage::Tiles is for a pass of one submission of filled triangles by the halfspace rasterizer whose samples
+// nothing reads but the resolve: each tile's samples then live in a per-thread buffer of one tile, in cache, while it
+// is drawn (MultisampleFramebuffer::begin_tiles).
+enum class SampleStorage { WholeFrame, Tiles };
 struct FrameTarget {
     raster::MultisampleFramebuffer* samples = nullptr;  // null at one sample
     raster::RenderTarget target;
 };
-FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading);
+// `cleared`: the frame is to start cleared to that, which the samples held by tiles start from without clearing it.
+FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading, SampleStorage storage,
+                               std::optional<raster::ClearedFrame> cleared = std::nullopt);
 
-FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame);
+// The scene's meshes over `frame`; with `clear`, over the frame cleared to that colour and the far depth first.
+FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame,
+                     std::optional<raster::Color> clear = std::nullopt);
 
 }  // namespace app

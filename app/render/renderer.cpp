@@ -8,6 +8,7 @@
 
 #include <array>
 #include <chrono>
+#include <optional>
 #include <cstdint>
 
 namespace app {
@@ -35,7 +36,10 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
     if (!keep_size) frame.resize(scene.width, scene.height);
     // Overdraw counts fragments in the red channel, so it starts from black.
     const raster::DepthMode depth_mode = raster_depth_mode(settings.depth);
-    frame.clear(settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background, settings.thread_count(), depth_mode);
+    const raster::Color background = settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background;
+    // A frame of 3D alone is cleared by render_3d, which a multisampled frame lets skip the clear.
+    const bool only_3d = scene.draws.empty() && scene.has_3d();
+    if (!only_3d) frame.clear(background, settings.thread_count(), depth_mode);
     FrameStats stats;
     if (!scene.draws.empty()) {
         const Frame2D flat = render_2d(scene, frame.width(), frame.height());
@@ -46,7 +50,7 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
             frame.depth.data()[i] = depth_mode == raster::DepthMode::Reversed ? (z - 1.0f) * 0.5f : z * 0.5f + 0.5f;
         }
     }
-    if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame);
+    if (scene.has_3d()) stats = render_3d(scene, camera, settings, frame, only_3d ? std::optional(background) : std::nullopt);
     const bool shaded = settings.view == ViewMode::Shaded || settings.view == ViewMode::Wireframe || settings.view == ViewMode::ShadedWireframe;
     if (settings.srgb && shaded) encode_srgb(frame);
     stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -195,6 +195,112 @@ TEST(Multisample, TileByTileLoadAndResolveMatchTheWholeFrameOnes) {
     EXPECT_NE(tiled.color(30, 30), tiled.color(149, 0));  // something was drawn
 }
 
+// Samples that live tile by tile, in a per-thread buffer of one tile (begin_tiles), give the bytes of whole planes for
+// a frame of one submission: at every sample count, shaded once per pixel or per sample, on one thread or two.
+TEST(Multisample, SamplesHeldATileAtATimeDrawTheWholePlanesFrame) {
+    constexpr int w = 150, h = 90;  // 3 x 2 tiles, cut
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> ux(-10.0f, 160.0f), uy(-10.0f, 100.0f), uz(-0.9f, 0.9f);
+    PositionShader shader;
+    shader.width = w;
+    shader.height = h;
+    std::vector<glm::uvec3> triangles;
+    for (std::uint32_t i = 0; i < 40; ++i) {
+        for (int k = 0; k < 3; ++k) shader.clip.push_back(fixtures::clip_from_window(ux(rng), uy(rng), w, h, uz(rng)));
+        triangles.push_back({3 * i, 3 * i + 1, 3 * i + 2});
+    }
+    raster::DrawState state;
+    state.cull = raster::Cull::None;
+    for (const int samples : {2, 4, 8, 16})
+        for (const bool sample_shading : {false, true})
+            for (const int threads : {1, 2}) {
+                enum class Start { WholePlanes, Tiles, ClearedTiles };
+                auto frame = [&](Start start, bool drawn_before) {
+                    const raster::Color background(0.1f, 0.2f, 0.3f);
+                    raster::Framebuffer single(w, h);
+                    single.clear(background);
+                    if (drawn_before) single.color(2, 2) = {9, 8, 7, 255};
+                    raster::MultisampleFramebuffer ms;
+                    if (start == Start::ClearedTiles) {
+                        single.clear(raster::Color(0.9f, 0.1f, 0.5f));  // not read: the samples start cleared
+                        ms.begin_tiles(single, samples, raster::ClearedFrame{raster::to_rgba8(background), 1.0f});
+                    } else if (start == Start::Tiles) {
+                        ms.begin_tiles(single, samples);
+                    } else {
+                        ms.resize(w, h, samples);
+                        ms.begin(single);
+                    }
+                    raster::DrawBatch batch(ms.target(sample_shading), threads);
+                    batch.add(shader, static_cast<std::uint32_t>(shader.clip.size()), std::span(triangles).first(20), state);
+                    batch.add(shader, static_cast<std::uint32_t>(shader.clip.size()), std::span(triangles).subspan(20), state);
+                    const raster::DrawStats stats = batch.submit();
+                    ms.resolve(single, threads);
+                    return std::pair{single, stats.fragments_shaded};
+                };
+                SCOPED_TRACE(testing::Message() << samples << " samples, sample shading " << sample_shading << ", " << threads << " threads");
+                const auto [whole, whole_fragments] = frame(Start::WholePlanes, true);
+                const auto [tiled, tiled_fragments] = frame(Start::Tiles, true);
+                EXPECT_EQ(tiled.color, whole.color);
+                EXPECT_EQ(tiled.depth, whole.depth);
+                EXPECT_EQ(tiled_fragments, whole_fragments);
+                EXPECT_GT(tiled_fragments, 1000u);
+                const auto [whole_cleared, _] = frame(Start::WholePlanes, false);
+                const auto [cleared, cleared_fragments] = frame(Start::ClearedTiles, false);
+                EXPECT_EQ(cleared.color, whole_cleared.color);
+                EXPECT_EQ(cleared.depth, whole_cleared.depth);
+                EXPECT_EQ(cleared_fragments, whole_fragments);
+            }
+}
+
+// What needs a plane beyond its tile's draws is refused on samples held a tile at a time, rather than drawn wrong:
+// a second submission over a resolved tile, lines, and reading a plane.
+TEST(Multisample, SamplesHeldATileAtATimeRefuseWhatNeedsWholePlanes) {
+    SolidShader solid;
+    solid.clip = {fixtures::clip_from_window(0, 0, kW, kH), fixtures::clip_from_window(60, 0, kW, kH), fixtures::clip_from_window(0, 40, kW, kH)};
+    const std::vector<glm::uvec3> triangle{{0, 1, 2}};
+    raster::DrawState state;
+    state.cull = raster::Cull::None;
+    raster::Framebuffer single(kW, kH);
+    raster::MultisampleFramebuffer ms;
+    EXPECT_THROW(ms.begin_tiles(single, 1), raster::ContractError);
+    EXPECT_THROW(ms.begin_tiles(single, 3), raster::ContractError);
+    ms.begin_tiles(single, 4);
+    raster::draw(solid, 3, triangle, state, ms.target(false));
+    EXPECT_THROW(raster::draw(solid, 3, triangle, state, ms.target(false)), raster::ContractError);
+    EXPECT_THROW(ms.load_all(1), raster::ContractError);
+    EXPECT_THROW((void)ms.plane(0), raster::ContractError);
+    raster::DrawState lines = state;
+    lines.polygon_mode = raster::PolygonMode::FillAndLine;
+    EXPECT_THROW(raster::draw(solid, 3, triangle, lines, ms.target(false)), raster::ContractError);
+    raster::DrawState scanline = state;
+    scanline.rasterizer = raster::Rasterizer::Scanline;
+    EXPECT_THROW(raster::draw(solid, 3, triangle, scanline, ms.target(false)), raster::ContractError);
+    ms.resolve(single, 1);
+    EXPECT_EQ(single.color(5, 5), (raster::Rgba8{255, 255, 255, 255}));
+}
+
+// A cleared start clears at resolve the tiles that no draw reached, and only those.
+TEST(Multisample, AClearedFrameHeldByTilesIsClearedWhereNothingWasDrawn) {
+    constexpr int w = 150, h = 90;
+    SolidShader solid;
+    solid.clip = {fixtures::clip_from_window(0, 0, w, h), fixtures::clip_from_window(40, 0, w, h), fixtures::clip_from_window(0, 40, w, h)};
+    const std::vector<glm::uvec3> triangle{{0, 1, 2}};
+    raster::DrawState state;
+    state.cull = raster::Cull::None;
+    raster::Framebuffer single(w, h);
+    single.clear(raster::Color(1.0f, 0.0f, 0.0f));
+    single.depth.fill(0.5f);
+    raster::MultisampleFramebuffer ms;
+    ms.begin_tiles(single, 4, raster::ClearedFrame{{0, 0, 255, 255}, 1.0f});
+    raster::draw(solid, 3, triangle, state, ms.target(false));
+    ms.resolve(single, 2);
+    EXPECT_EQ(single.color(5, 5), (raster::Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(single.color(60, 5), (raster::Rgba8{0, 0, 255, 255}));    // the drawn tile, outside the triangle
+    EXPECT_EQ(single.color(149, 89), (raster::Rgba8{0, 0, 255, 255}));  // a tile no draw reached
+    EXPECT_EQ(single.depth(149, 89), 1.0f);
+    EXPECT_EQ(single.depth(60, 5), 1.0f);
+}
+
 // Depth is tested per sample: where two triangles cross in depth, each sample keeps the nearer one.
 TEST(Multisample, DepthIsTestedAtEachSample) {
     SolidShader back, front;
