@@ -564,6 +564,7 @@ struct MultisampleFill {
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
         const int lanes = planes[0].width - x;
+        const std::ptrdiff_t offset = planes[0].offset(x, y);  // every sample's: they share one layout
         std::array<unsigned, kMaxSamples> won;
         Int8 lane_samples{};  // bit k of lane i: sample k of pixel x + i passed
         unsigned pixels = 0;
@@ -573,7 +574,7 @@ struct MultisampleFill {
                 pass &= live >> k & 1u ? 0xffu : 0u;
                 if (pass) {
                     const Float8 zk = z[k].at(ox, oy);
-                    float* depth = planes[k].depth_at(x, y);
+                    float* depth = planes[k].depth + offset;
                     const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
                     pass &= sign_bits(zk < stored);
                     if (pass) {
@@ -596,11 +597,11 @@ struct MultisampleFill {
             }
             if (queue.older > 0) flush();  // fragments of an earlier triangle may lie under this row
             const Int8 words = shade_lanes8(shader, sw, *item, Int8{} + x + kLaneIndex, Int8{} + y, zc);
-            for (int k = 0; k < samples; ++k) write_row(k, x, y, won[k], words);
+            for (int k = 0; k < samples; ++k) write_row(k, offset, won[k], words);
         } else if constexpr (LaneShader<S>) {
             if (pixels == 0xffu && pending.count == 0) {
                 const Int8 words = shade_lanes8(shader, sw, *item, Int8{} + x + kLaneIndex, Int8{} + y, zc);
-                for (int k = 0; k < samples; ++k) write_row(k, x, y, won[k], words);
+                for (int k = 0; k < samples; ++k) write_row(k, offset, won[k], words);
                 return;
             }
             for (unsigned m = pixels; m; m &= m - 1) {
@@ -650,11 +651,12 @@ struct MultisampleFill {
 
 private:
     void write_samples(int x, int y, unsigned bits, Rgba8 c) const {
-        for (; bits; bits &= bits - 1) *planes[std::countr_zero(bits)].color_at(x, y) = c;
+        const std::ptrdiff_t offset = planes[0].offset(x, y);
+        for (; bits; bits &= bits - 1) planes[std::countr_zero(bits)].color[offset] = c;
     }
-    // A full row of 8 (the pixels the row's walk covered): every one of them is in the tile.
-    void write_row(int k, int x, int y, unsigned pass, Int8 words) const {
-        auto* color = reinterpret_cast<std::uint32_t*>(planes[k].color_at(x, y));
+    // A full row of 8 (the pixels the row's walk covered) at `offset` in the samples: every one of them is in the tile.
+    void write_row(int k, std::ptrdiff_t offset, unsigned pass, Int8 words) const {
+        auto* color = reinterpret_cast<std::uint32_t*>(planes[k].color + offset);
         if (pass == 0xffu) std::memcpy(color, &words, sizeof words);
         else if (pass) store_selected(color, words, pass);
     }

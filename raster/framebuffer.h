@@ -45,8 +45,7 @@ struct PlaneView {
         : color(c), depth(d), stride(row_stride), origin(std::ptrdiff_t{y0} * row_stride + x0), width(frame_width), height(frame_height) {}
     Rgba8* color_at(int x, int y) const { return color + offset(x, y); }
     float* depth_at(int x, int y) const { return depth + offset(x, y); }
-
-private:
+    // Where (x, y) is in color and depth: the same in every view of one layout, as a target's samples are.
     std::ptrdiff_t offset(int x, int y) const { return y * stride + x - origin; }
 };
 

@@ -63,8 +63,8 @@ struct RenderTarget {
     void end_tile(int tile) const {
         if (hooks) hooks->end_tile(tile);
     }
-    // Tile `tile`'s samples as its back end reaches them, between begin_tile and end_tile; `storage` holds the views
-    // of whole planes.
+    // Tile `tile`'s samples as its back end reaches them, between begin_tile and end_tile, all of one layout (stride
+    // and origin); `storage` holds the views of whole planes.
     std::span<const PlaneView> tile_planes(int tile, std::array<PlaneView, kMaxSamples>& storage) const {
         const std::size_t n = static_cast<std::size_t>(sample_count);
         if (const PlaneView* held = hooks ? hooks->tile_planes(tile) : nullptr) return {held, n};
