@@ -252,11 +252,17 @@ TEST(Multisample, SamplesHeldATileAtATimeDrawTheWholePlanesFrame) {
             }
 }
 
+// One white triangle with its right angle at the frame's top-left corner, legs `x` and `y` pixels long.
+SolidShader corner_triangle(float x, float y, int w, int h) {
+    SolidShader solid;
+    solid.clip = {fixtures::clip_from_window(0, 0, w, h), fixtures::clip_from_window(x, 0, w, h), fixtures::clip_from_window(0, y, w, h)};
+    return solid;
+}
+
 // What needs a plane beyond its tile's draws is refused on samples held a tile at a time, rather than drawn wrong:
 // a second submission over a resolved tile, lines, and reading a plane.
 TEST(Multisample, SamplesHeldATileAtATimeRefuseWhatNeedsWholePlanes) {
-    SolidShader solid;
-    solid.clip = {fixtures::clip_from_window(0, 0, kW, kH), fixtures::clip_from_window(60, 0, kW, kH), fixtures::clip_from_window(0, 40, kW, kH)};
+    const SolidShader solid = corner_triangle(60, 40, kW, kH);
     const std::vector<glm::uvec3> triangle{{0, 1, 2}};
     raster::DrawState state;
     state.cull = raster::Cull::None;
@@ -282,8 +288,7 @@ TEST(Multisample, SamplesHeldATileAtATimeRefuseWhatNeedsWholePlanes) {
 // A cleared start clears at resolve the tiles that no draw reached, and only those.
 TEST(Multisample, AClearedFrameHeldByTilesIsClearedWhereNothingWasDrawn) {
     constexpr int w = 150, h = 90;
-    SolidShader solid;
-    solid.clip = {fixtures::clip_from_window(0, 0, w, h), fixtures::clip_from_window(40, 0, w, h), fixtures::clip_from_window(0, 40, w, h)};
+    const SolidShader solid = corner_triangle(40, 40, w, h);
     const std::vector<glm::uvec3> triangle{{0, 1, 2}};
     raster::DrawState state;
     state.cull = raster::Cull::None;
