@@ -35,14 +35,16 @@ struct Rgba8 {
 
 inline Rgba8 to_rgba8(const Color& c) { return {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255}; }
 
-// to_byte on lanes, to the same byte: 255 c in float, then + 0.5 and truncation in double.
+// to_byte on lanes, to the same byte: 255 c in float, rounded half up, in 32-bit lanes. The scalar's + 0.5 in double
+// and truncation round half up exactly; so does this, as a float's fraction s - trunc(s) is exact: s rounds up just
+// when it is >= 0.5. Two conversions, a subtraction and a compare, where the double took four conversions and two adds.
 template <FloatVector F>
 IntOf<F> to_byte(F c) {
     using I = IntOf<F>;
-    typedef double Doubles __attribute__((vector_size(8 * kWidthOf<F>)));
     const I inside = (c > 0.0f) & (c < 1.0f);
     const F scaled = select(inside, 255.0f * c, F{});  // off the ends nothing is converted: no overflow
-    const I rounded = __builtin_convertvector(__builtin_convertvector(scaled, Doubles) + 0.5, I);
+    const I whole = to_int(scaled);
+    const I rounded = whole - ((scaled - to_float(whole)) >= 0.5f);  // a true comparison is -1
     return inside ? rounded : (c >= 1.0f ? I{} + 255 : I{});
 }
 

@@ -30,6 +30,12 @@ TEST(Lanes, ColourBytesAsTheScalarRounding) {
                                  -std::numeric_limits<float>::infinity(), 1e-30f, 0.5f / 255.0f, 1.5f / 255.0f, 254.5f / 255.0f};
     for (int k = 0; k < 255; ++k) values.push_back((k + 0.5f) / 255.0f);  // the rounding ties, and their neighbours
     for (int k = 0; k < 255; ++k) values.push_back(std::nextafter((k + 0.5f) / 255.0f, 0.0f));
+    // Every c within 8 ulps of each tie of 255 c, so that the products fall on, just under and just over k + 0.5.
+    for (int k = 0; k < 255; ++k) {
+        float c = (k + 0.5f) / 255.0f;
+        for (int step = 0; step < 8; ++step) c = std::nextafter(c, 0.0f);
+        for (int step = 0; step < 17; ++step, c = std::nextafter(c, 1.0f)) values.push_back(c);
+    }
     for (int k = 0; k < 20000; ++k) values.push_back(any(rng));
     while (values.size() % kLanes) values.push_back(0.25f);
     for (std::size_t i = 0; i < values.size(); i += kLanes) {
