@@ -52,32 +52,57 @@ bool shade_and_write(const S& shader, Sw sw, Framebuffer& fb, int x, int y, floa
     return true;
 }
 
-// The varyings of 8 fragments of one triangle, at offsets (ox, oy) from its bounds' first pixel; w is each one's clip
-// w (1 for affine varyings). One function for every caller, so a fragment's varyings are the same bits however it
-// reaches the fragment stage.
-template <class S, class Sw, class Item>
-std::array<Float8, kFloatCount<typename S::Varyings>> varying_lanes8(Sw sw, const Item& item, Float8 ox, Float8 oy, Float8& w) {
+// A triangle's planes at 8 pixels of one column offset ox (Plane::along_column), which the rows of a block share: a
+// row then adds only dy oy to each, and each value is still Plane::at's, bit for bit. The varyings' are found when
+// a row of the column first needs them, so a hidden block never interpolates them.
+template <int N>
+struct ColumnPlanes {
+    Float8 ox{}, z{}, inv_w{};
+    std::array<Float8, N> v{};
+    bool varyings = false;
+
+    template <class Tri>
+    void start(const Tri& s, Float8 column_ox) {
+        ox = column_ox;
+        z = s.z.along_column(ox);
+        varyings = false;
+    }
+    template <class Tri>
+    const ColumnPlanes& with_varyings(const Tri& s) {
+        if (!varyings) {
+            inv_w = s.inv_w.along_column(ox);
+            for (int k = 0; k < N; ++k) v[k] = s.v[k].along_column(ox);
+            varyings = true;
+        }
+        return *this;
+    }
+};
+
+// The varyings of 8 fragments of one triangle, at offsets oy (one or per lane) down the columns of c from its bounds'
+// first pixel; w is each one's clip w (1 for affine varyings). One function for every caller, so a fragment's
+// varyings are the same bits however it reaches the fragment stage.
+template <class S, class Sw, class Tri, class Y>
+std::array<Float8, kFloatCount<typename S::Varyings>> varying_lanes8(Sw sw, const Tri& s, const ColumnPlanes<kFloatCount<typename S::Varyings>>& c,
+                                                                     Y oy, Float8& w) {
     constexpr int N = kFloatCount<typename S::Varyings>;
-    const auto& s = item.tri;
     std::array<Float8, N> f;
     w = Float8{} + 1.0f;
     if (sw.perspective && N > 0) {
-        w = 1.0f / s.inv_w.at(ox, oy);
-        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy) * w;
+        w = 1.0f / s.inv_w.along_row(c.inv_w, oy);
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].along_row(c.v[k], oy) * w;
     } else {
-        for (int k = 0; k < N; ++k) f[k] = s.v[k].at(ox, oy);
+        for (int k = 0; k < N; ++k) f[k] = s.v[k].along_row(c.v[k], oy);
     }
     return f;
 }
 
-// The fragment stage on 8 fragments (px, py) of one triangle at once: their colours as RGBA8 words.
+// The fragment stage on 8 fragments of one triangle at once, their varyings f interpolated (varying_lanes8, with its
+// w): their colours as RGBA8 words.
 template <class S, class Sw, class Item>
-Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Float8 z) {
+Int8 shade_varyings8(const S& shader, Sw sw, const Item& item, const std::array<Float8, kFloatCount<typename S::Varyings>>& f, Float8 w,
+                     Float8 z) {
     constexpr int N = kFloatCount<typename S::Varyings>;
     const auto& s = item.tri;
-    Float8 w;
-    const std::array<Float8, N> f =
-        varying_lanes8<S>(sw, item, to_float8(px - s.bounds.x0), to_float8(py - s.bounds.y0), w);
     LaneVaryings<S> v;
     if constexpr (N > 0) std::memcpy(&v, f.data(), sizeof v);
     const FragmentOf<Float8> fragment{z, s.front_facing};
@@ -95,6 +120,17 @@ Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Fl
     } else {
         return to_rgba8_words(shade_lanes(shader, v, fragment, item.face));
     }
+}
+
+// The fragment stage on 8 fragments (px, py) of one triangle at once, anywhere in its bounds.
+template <class S, class Sw, class Item>
+Int8 shade_lanes8(const S& shader, Sw sw, const Item& item, Int8 px, Int8 py, Float8 z) {
+    const auto& s = item.tri;
+    ColumnPlanes<kFloatCount<typename S::Varyings>> column;
+    column.ox = to_float8(px - s.bounds.x0);
+    Float8 w;
+    const auto f = varying_lanes8<S>(sw, s, column.with_varyings(s), to_float8(py - s.bounds.y0), w);
+    return shade_varyings8(shader, sw, item, f, w, z);
 }
 
 // The fragment stage on one fragment, for shaders without lanes.
@@ -229,14 +265,14 @@ Int8 shade_first_batch(const S& shader, Queue& queue) {
 // Queues a row's pixels that passed (`pass`, at x .. x + 7 of row y) for a fill that batches across triangles
 // (TileFill, MultisampleFill): what waits is shaded first when the facing changes, and a batch once 8 wait. `won`: each
 // pixel's samples, with multisampling.
-template <class S, class Fill>
-void queue_row(Fill& fill, unsigned pass, int x, int y, Float8 ox, float oy, Float8 z, Int8 won = Int8{}) {
+// f: the row's varyings (varying_lanes8).
+template <class Fill, class Varyings>
+void queue_row(Fill& fill, unsigned pass, int x, int y, const Varyings& f, Float8 z, Int8 won = Int8{}) {
     auto& queue = fill.queue;
     const bool front = fill.item->tri.front_facing;
     if (queue.count > 0 && queue.front_facing != front) fill.flush();
     queue.front_facing = front;
-    Float8 w;
-    queue.append(pass, Int8{} + x + kLaneIndex, Int8{} + y, z, varying_lanes8<S>(fill.sw, *fill.item, ox, Float8{} + oy, w), won);
+    queue.append(pass, Int8{} + x + kLaneIndex, Int8{} + y, z, f, won);
     if (queue.count >= kLanes) fill.shade_queued();
 }
 
@@ -407,9 +443,11 @@ struct TileFill : CoarseDepthWalk {
     std::uint32_t id = 0;
     PendingFragments pending;
     FragmentQueue<N> queue;
+    ColumnPlanes<N> column;  // the block's
 
     bool enter(const PixelRect& b, bool covered) {
-        if (sw.depth) return enter_block(item->tri, b, covered);
+        if (sw.depth && !enter_block(item->tri, b, covered)) return false;
+        column.start(item->tri, to_float8(Int8{} + (block_floor(b.x0) - item->tri.bounds.x0) + kLaneIndex));
         return true;
     }
     void leave() {
@@ -418,9 +456,8 @@ struct TileFill : CoarseDepthWalk {
 
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
-        const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
-        const Float8 z = s.z.at(ox, oy);
+        const Float8 z = s.z.along_row(column.z, oy);
         unsigned pass = mask;
         if (sw.depth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
@@ -444,13 +481,14 @@ struct TileFill : CoarseDepthWalk {
                 // A full row is shaded at once, from its own lanes. Waiting fragments of an earlier triangle may lie
                 // under it, and are written first.
                 if (queue.older > 0) flush();
-                shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes, false);
+                shade_row8(x, y, oy, z, false);
                 return;
             }
-            queue_row<S>(*this, pass, x, y, ox, oy, z);
+            Float8 w;
+            queue_row(*this, pass, x, y, varying_lanes8<S>(sw, s, column.with_varyings(s), oy, w), z);
         } else if constexpr (LaneShader<S>) {
             if (pass == 0xffu && pending.count == 0) {
-                shade_and_store8(Int8{} + x + kLaneIndex, Int8{} + y, z, kLanes);
+                shade_row8(x, y, oy, z, true);
                 return;
             }
             for (unsigned m = pass; m; m &= m - 1) {
@@ -493,12 +531,22 @@ struct TileFill : CoarseDepthWalk {
         queue.drop_batch();
     }
 
-    // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written, with their depth unless
-    // it is written already.
-    void shade_and_store8(Int8 px, Int8 py, Float8 z, int count, bool write_depth = true) {
+    // The fragment stage on the 8 pixels of the block's row y from x, and their colour writes, with their depth
+    // unless it is written already.
+    void shade_row8(int x, int y, float oy, Float8 z, bool write_depth) {
+        const auto& s = item->tri;
+        Float8 w;
+        const auto f = varying_lanes8<S>(sw, s, column.with_varyings(s), oy, w);
+        const Int8 words = shade_varyings8(shader, sw, *item, f, w, z);
+        std::memcpy(static_cast<void*>(fb.color_at(x, y)), &words, sizeof words);
+        if (sw.depth && write_depth) std::memcpy(fb.depth_at(x, y), &z, sizeof z);
+    }
+
+    // The fragment stage on 8 pixels (x, y) at once, of which the first `count` are written, with their depth.
+    void shade_and_store8(Int8 px, Int8 py, Float8 z, int count) {
         const Int8 words = shade_lanes8(shader, sw, *item, px, py, z);
         store_colors(px, py, words, count);
-        if (!sw.depth || !write_depth) return;
+        if (!sw.depth) return;
         if (count == kLanes && one_row(px, py)) std::memcpy(fb.depth_at(px[0], py[0]), &z, sizeof z);
         else
             for (int i = 0; i < count; ++i) *fb.depth_at(px[i], py[i]) = z[i];
@@ -592,7 +640,10 @@ struct MultisampleFill {
         const Float8 zc = s.z.at(ox, oy);
         if constexpr (kAcrossTriangles) {
             if (pixels != 0xffu) {
-                queue_row<S>(*this, pixels, x, y, ox, oy, zc, lane_samples);
+                ColumnPlanes<kFloatCount<typename S::Varyings>> column;
+                column.ox = ox;
+                Float8 w;
+                queue_row(*this, pixels, x, y, varying_lanes8<S>(sw, s, column.with_varyings(s), oy, w), zc, lane_samples);
                 return;
             }
             if (queue.older > 0) flush();  // fragments of an earlier triangle may lie under this row

@@ -34,8 +34,14 @@ struct Plane {
     template <class X, class Y>
     auto at(X ox, Y oy) const {
         static_assert(!std::is_same_v<X, double> && !std::is_same_v<Y, double>, "float arithmetic, as the lanes do");
-        return f0 + dx * ox + dy * oy;
+        return along_row(along_column(ox), oy);
     }
+    // at() in its two steps, for the rows of a block that share their columns: f0 + dx ox once per column, then + dy oy
+    // per row. The same operations in the same order, so the same bits.
+    template <class X>
+    auto along_column(X ox) const { return f0 + dx * ox; }
+    template <class C, class Y>
+    auto along_row(C column, Y oy) const { return column + dy * oy; }
 };
 
 // Window depth: the plane held within the triangle's vertex depths. Every pixel centre (or sample) drawn is inside the
@@ -44,11 +50,11 @@ struct Plane {
 struct DepthPlane : Plane {
     float lo = 0.0f, hi = 1.0f;
     template <class X, class Y>
-    auto at(X ox, Y oy) const {
-        const auto z = Plane::at(ox, oy);
-        using Z = std::remove_const_t<decltype(z)>;
-        return z < lo ? Z{} + lo : (z > hi ? Z{} + hi : z);
-    }
+    auto at(X ox, Y oy) const { return clamped(Plane::at(ox, oy)); }
+    template <class C, class Y>
+    auto along_row(C column, Y oy) const { return clamped(Plane::along_row(column, oy)); }
+    template <class Z>
+    Z clamped(Z z) const { return z < lo ? Z{} + lo : (z > hi ? Z{} + hi : z); }
 };
 
 struct PixelRect {
