@@ -7,9 +7,20 @@
 #include "raster/image.h"
 #include "raster/pipeline_state.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstring>
 
 namespace raster {
+
+// Rows y0 .. y1 of a rectangle w pixels wide take one value, row(y) giving each row's first pixel. The first row is
+// filled pixel by pixel and copied to the others: memcpy stores whole vectors, where a loop over 4-byte pixels stores
+// them byte by byte.
+template <class T, class Row>
+void fill_rows(int y0, int y1, std::size_t w, const T& value, Row row) {
+    std::fill_n(row(y0), w, value);
+    for (int y = y0 + 1; y < y1; ++y) std::memcpy(static_cast<void*>(row(y)), row(y0), w * sizeof(T));
+}
 
 struct Framebuffer {
     Image<Rgba8> color;

@@ -86,14 +86,6 @@ void load_rect(const PixelRect& r, const Framebuffer& from, std::span<const Plan
         }
 }
 
-// Rows y0 .. y1 of a rectangle w pixels wide take one value, row(y) giving each row's first pixel. The first row is
-// filled pixel by pixel and copied to the others, as Framebuffer::clear does: memcpy stores whole vectors.
-template <class T, class Row>
-void fill_rows(int y0, int y1, std::size_t w, const T& value, Row row) {
-    std::fill_n(row(y0), w, value);
-    for (int y = y0 + 1; y < y1; ++y) std::memcpy(static_cast<void*>(row(y)), row(y0), w * sizeof(T));
-}
-
 // Every sample of rectangle r takes the cleared colour and depth.
 void fill_rect(const PixelRect& r, const ClearedFrame& c, std::span<const PlaneView> to) {
     const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);

@@ -8,8 +8,8 @@
 
 #include <array>
 #include <chrono>
-#include <optional>
 #include <cstdint>
+#include <optional>
 
 namespace app {
 namespace {
