@@ -198,56 +198,59 @@ private:
 // hold the fragments of several triangles, so that small triangles fill whole batches instead of a part-empty one
 // each: for shaders that get nothing else of a triangle (no face, no derivatives), and one facing per batch.
 // With multisampling, each fragment carries the samples it won (kSampleMasks).
+// Each attribute is two whole vectors: the batch filling ([0]) and the one after it ([1]). They are only ever written
+// and read whole: a load that spans narrower or unaligned stores waits for them to retire (no store-to-load
+// forwarding), and the batch's loads right after a row's stores stalled so.
 template <int N, bool kSampleMasks = false>
 struct FragmentQueue {
-    static constexpr int kSlots = 2 * kLanes;  // a row of 8 lands after up to 7 waiting
-    alignas(32) std::int32_t x[kSlots], y[kSlots];
-    alignas(32) float z[kSlots];
-    alignas(32) float v[N > 0 ? N : 1][kSlots];
-    alignas(32) std::int32_t samples[kSampleMasks ? kSlots : 1];
-    int count = 0;
+    Int8 x[2]{}, y[2]{};
+    Float8 z[2]{};
+    Float8 v[N > 0 ? N : 1][2]{};
+    Int8 samples[kSampleMasks ? 2 : 1]{};
+    int count = 0;  // below kLanes between rows: a full batch is shaded at once
     int older = 0;  // how many of the first fragments are of triangles before the current one
     bool front_facing = true;
 
-    // The lanes of `pass`, packed after those waiting.
+    // The lanes of `pass`, packed after those waiting: packed (compact) and turned by `count` lanes, so that lanes
+    // count.. of the filling batch take the first of them and lanes 0.. of the next the rest.
     void append(unsigned pass, Int8 px, Int8 py, Float8 pz, const std::array<Float8, N>& f, Int8 won = Int8{}) {
-        if constexpr (kSampleMasks) store(samples + count, compact(won, pass));
-        store(x + count, compact(px, pass));
-        store(y + count, compact(py, pass));
-        store(z + count, compact(pz, pass));
-        for (int k = 0; k < N; ++k) store(v[k] + count, compact(f[k], pass));
+        Int8 packed;
+        std::memcpy(&packed, kCompactIndex[pass].data(), sizeof packed);
+        const Int8 index = __builtin_shuffle(packed, (kLaneIndex - count) & (kLanes - 1));
+        const Int8 waiting = kLaneIndex < count;
+        if constexpr (kSampleMasks) put(samples, won, index, waiting);
+        put(x, px, index, waiting);
+        put(y, py, index, waiting);
+        put(z, pz, index, waiting);
+        for (int k = 0; k < N; ++k) put(v[k], f[k], index, waiting);
         count += std::popcount(pass);
-    }
-    // The first 8 of an array: the batch to shade.
-    template <class L, class T>
-    static L first(const T* p) {
-        L lanes;
-        std::memcpy(&lanes, p, sizeof lanes);
-        return lanes;
     }
     // Idle lanes, past `count`, repeat the first fragment, so that they compute nothing unusual; they are not written.
     void fill_idle_lanes() {
-        for (int i = count; i < kLanes; ++i) {
-            x[i] = x[0];
-            y[i] = y[0];
-            z[i] = z[0];
-            for (int k = 0; k < N; ++k) v[k][i] = v[k][0];
-        }
+        const Int8 idle = kLaneIndex >= count;
+        x[0] = select(idle, Int8{} + x[0][0], x[0]);
+        y[0] = select(idle, Int8{} + y[0][0], y[0]);
+        z[0] = select(idle, Float8{} + z[0][0], z[0]);
+        for (int k = 0; k < N; ++k) v[k][0] = select(idle, Float8{} + v[k][0][0], v[k][0]);
     }
-    // After the first batch is shaded: the rest move to the front.
+    // After the first batch is shaded: the next one moves to the front.
     void drop_batch() {
         count = std::max(0, count - kLanes);
         older = std::max(0, older - kLanes);
-        std::memcpy(x, x + kLanes, sizeof(Int8));
-        std::memcpy(y, y + kLanes, sizeof(Int8));
-        std::memcpy(z, z + kLanes, sizeof(Float8));
-        for (int k = 0; k < N; ++k) std::memcpy(v[k], v[k] + kLanes, sizeof(Float8));
-        if constexpr (kSampleMasks) std::memcpy(samples, samples + kLanes, sizeof(Int8));
+        x[0] = x[1];
+        y[0] = y[1];
+        z[0] = z[1];
+        for (int k = 0; k < N; ++k) v[k][0] = v[k][1];
+        if constexpr (kSampleMasks) samples[0] = samples[1];
     }
 
 private:
-    template <class T, class L>
-    static void store(T* p, L lanes) { std::memcpy(p, &lanes, sizeof lanes); }
+    template <class L>
+    static void put(L (&lanes)[2], L row, Int8 index, Int8 waiting) {
+        const L turned = __builtin_shuffle(row, index);
+        lanes[0] = select(waiting, lanes[0], turned);
+        lanes[1] = turned;
+    }
 };
 
 // The fragment stage on a queue's first 8 fragments: their colours as RGBA8 words, lane i for fragment i.
@@ -256,10 +259,12 @@ Int8 shade_first_batch(const S& shader, Queue& queue) {
     constexpr int N = kFloatCount<typename S::Varyings>;
     if (queue.count < kLanes) queue.fill_idle_lanes();
     LaneVaryings<S> v;
-    if constexpr (N > 0)
-        for (int k = 0; k < N; ++k) std::memcpy(reinterpret_cast<char*>(&v) + k * sizeof(Float8), queue.v[k], sizeof(Float8));
-    const Float8 z = Queue::template first<Float8>(queue.z);
-    return to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{z, queue.front_facing}, typename FaceOf<S>::type{}));
+    if constexpr (N > 0) {
+        std::array<Float8, N> f;
+        for (int k = 0; k < N; ++k) f[k] = queue.v[k][0];
+        std::memcpy(&v, f.data(), sizeof v);
+    }
+    return to_rgba8_words(shade_lanes(shader, v, FragmentOf<Float8>{queue.z[0], queue.front_facing}, typename FaceOf<S>::type{}));
 }
 
 // Queues a row's pixels that passed (`pass`, at x .. x + 7 of row y) for a fill that batches across triangles
@@ -526,8 +531,7 @@ struct TileFill : CoarseDepthWalk {
     void shade_queued() {
         const int count = std::min(queue.count, kLanes);
         const Int8 words = shade_first_batch(shader, queue);
-        const Int8 px = queue.template first<Int8>(queue.x), py = queue.template first<Int8>(queue.y);
-        store_colors(px, py, words, count);
+        store_colors(queue.x[0], queue.y[0], words, count);
         queue.drop_batch();
     }
 
@@ -695,7 +699,7 @@ struct MultisampleFill {
         for (int i = 0; i < count; ++i) {
             Rgba8 c;
             std::memcpy(&c, reinterpret_cast<const char*>(&words) + 4 * i, 4);
-            write_samples(queue.x[i], queue.y[i], static_cast<unsigned>(queue.samples[i]), c);
+            write_samples(queue.x[0][i], queue.y[0][i], static_cast<unsigned>(queue.samples[0][i]), c);
         }
         queue.drop_batch();
     }
