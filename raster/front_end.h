@@ -215,7 +215,7 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
             if constexpr (R == Rasterizer::Halfspace) {
                 const std::array<std::array<float, N>, 3> v3 = {vary[id[0]], vary[id[1]], vary[id[2]]};
                 // One that covers no pixel centre fills nothing, but its edges are still drawn.
-                if (!setup_triangle<N>(w3, v3, viewport, item.tri, state.multisample)) {
+                if (!setup_snapped_triangle<N>(w3, X, Y, v3, viewport, item.tri, state.multisample)) {
                     if (!wireframe) continue;
                     item.tri = {};
                 }

@@ -110,25 +110,30 @@ inline std::int64_t doubled_area(const std::array<std::int64_t, 3>& X, const std
     return (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
 }
 
-// Plane through three (x, y, f) points given relative to the anchor; det is the doubled area in the same units.
+// Plane through three (x, y, f) points given relative to the anchor, in double: f at the anchor, d/dx and d/dy; det is
+// the doubled area in the same units.
+struct PlaneTerms {
+    double f0, dx, dy;
+};
+inline PlaneTerms plane_terms(const std::array<double, 3>& x, const std::array<double, 3>& y, double f0, double f1, double f2, double det) {
+    const double a = ((f1 - f0) * (y[2] - y[0]) - (f2 - f0) * (y[1] - y[0])) / det;
+    const double b = ((x[1] - x[0]) * (f2 - f0) - (x[2] - x[0]) * (f1 - f0)) / det;
+    return {f0 - a * x[0] - b * y[0], a, b};
+}
+inline Plane to_plane(const PlaneTerms& t) { return {static_cast<float>(t.f0), static_cast<float>(t.dx), static_cast<float>(t.dy)}; }
 inline Plane make_plane(const std::array<double, 3>& x, const std::array<double, 3>& y, const std::array<double, 3>& f, double det) {
-    const double a = ((f[1] - f[0]) * (y[2] - y[0]) - (f[2] - f[0]) * (y[1] - y[0])) / det;
-    const double b = ((x[1] - x[0]) * (f[2] - f[0]) - (x[2] - x[0]) * (f[1] - f[0])) / det;
-    return {static_cast<float>(f[0] - a * x[0] - b * y[0]), static_cast<float>(a), static_cast<float>(b)};
+    return to_plane(plane_terms(x, y, f[0], f[1], f[2], det));
 }
 
 // Builds the setup of a triangle whose vertices run clockwise on screen (positive doubled area), or returns false when
 // it covers no pixel centre of `viewport`. `vary` holds the three vertices' interpolated values (v/w when perspective).
 // multisample: the bounds hold every pixel whose square the triangle's box meets, as a sample anywhere in the pixel
 // may be covered (multisample.h); the edge functions stay those of the pixel centre.
+// X, Y: the vertices snapped (snap()), which the front end has already found to tell the triangle's facing.
 template <int N>
-bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::array<float, N>, 3>& vary,
-                    const PixelRect& viewport, TriangleSetup<N>& s, bool multisample = false) {
-    std::array<std::int64_t, 3> X, Y;
-    for (int i = 0; i < 3; ++i) {
-        X[i] = snap(w[i].x);
-        Y[i] = snap(w[i].y);
-    }
+bool setup_snapped_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::int64_t, 3>& X, const std::array<std::int64_t, 3>& Y,
+                            const std::array<std::array<float, N>, 3>& vary, const PixelRect& viewport, TriangleSetup<N>& s,
+                            bool multisample = false) {
     const std::int64_t area = doubled_area(X, Y);
     if (area <= 0) return false;
 
@@ -176,10 +181,32 @@ bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::
         py[i] = static_cast<double>(Y[i]) / kSubpixelScale - oy;
     }
     const double det = static_cast<double>(area) / (double(kSubpixelScale) * kSubpixelScale);
-    s.z = {make_plane(px, py, {w[0].z, w[1].z, w[2].z}, det), std::min({w[0].z, w[1].z, w[2].z}), std::max({w[0].z, w[1].z, w[2].z})};
-    s.inv_w = make_plane(px, py, {w[0].inv_w, w[1].inv_w, w[2].inv_w}, det);
-    for (int k = 0; k < N; ++k) s.v[k] = make_plane(px, py, {vary[0][k], vary[1][k], vary[2][k]}, det);
+    // The planes of z, 1 / w and the varyings, value by value so that the compiler finds two or four of them at once in
+    // vector lanes: their divisions were most of a small triangle's setup.
+    constexpr int M = N + 2;
+    std::array<std::array<double, M>, 3> f;
+    for (int i = 0; i < 3; ++i) {
+        f[i][0] = w[i].z;
+        f[i][1] = w[i].inv_w;
+        for (int k = 0; k < N; ++k) f[i][k + 2] = vary[i][k];
+    }
+    std::array<PlaneTerms, M> planes;
+    for (int m = 0; m < M; ++m) planes[m] = plane_terms(px, py, f[0][m], f[1][m], f[2][m], det);
+    s.z = {to_plane(planes[0]), std::min({w[0].z, w[1].z, w[2].z}), std::max({w[0].z, w[1].z, w[2].z})};
+    s.inv_w = to_plane(planes[1]);
+    for (int k = 0; k < N; ++k) s.v[k] = to_plane(planes[k + 2]);
     return true;
+}
+
+template <int N>
+bool setup_triangle(const std::array<WindowVertex, 3>& w, const std::array<std::array<float, N>, 3>& vary,
+                    const PixelRect& viewport, TriangleSetup<N>& s, bool multisample = false) {
+    std::array<std::int64_t, 3> X, Y;
+    for (int i = 0; i < 3; ++i) {
+        X[i] = snap(w[i].x);
+        Y[i] = snap(w[i].y);
+    }
+    return setup_snapped_triangle<N>(w, X, Y, vary, viewport, s, multisample);
 }
 
 }  // namespace raster
