@@ -347,10 +347,18 @@ public:
     }
     void vertex_task_here(int c) const {
         const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
-        for (std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk; i < end; ++i) {
-            const VertexOut<V> out = shader_.vertex(i);
-            projected_[i] = sw_.perspective ? project<true>(out, viewport_, state_.depth_mode) : project<false>(out, viewport_, state_.depth_mode);
+        std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk;
+        if constexpr (LaneVertexShader<S>) {
+            // The shader on 8 vertices at once, then the divide and viewport of each (in double, one by one).
+            for (; i + kLanes <= end; i += kLanes) {
+                const auto lanes = shader_.vertex_lanes(i);
+                for (int j = 0; j < kLanes; ++j) project_into(i + static_cast<std::uint32_t>(j), vertex_of_lane<V>(lanes, j));
+            }
         }
+        for (; i < end; ++i) project_into(i, shader_.vertex(i));
+    }
+    void project_into(std::uint32_t i, const VertexOut<V>& out) const {
+        projected_[i] = sw_.perspective ? project<true>(out, viewport_, state_.depth_mode) : project<false>(out, viewport_, state_.depth_mode);
     }
 
     // Stage 2: the front end and binning of a chunk of triangles.

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <span>
 
 namespace raster {
@@ -102,6 +103,17 @@ void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width
     win = {in_guard_band((x * inv_w + 1.0) * 0.5 * width), in_guard_band((1.0 - y * inv_w) * 0.5 * height),
            static_cast<float>(window_depth(z * inv_w, depth)), static_cast<float>(inv_w)};
     for (int k = 0; k < N; ++k) vary[k] = kPerspective ? static_cast<float>(static_cast<double>(v[k]) * inv_w) : v[k];
+}
+
+// Lane j of a lane vertex stage's output (LaneVertexShader), as vertex() gives it for that vertex.
+template <class V, class L>
+VertexOut<V> vertex_of_lane(const LaneVertexOut<L>& lanes, int j) {
+    constexpr int N = kFloatCount<V>;
+    std::array<Float8, N> lane_floats;
+    std::memcpy(lane_floats.data(), &lanes.varyings, sizeof lane_floats);
+    FloatArray<V> f;
+    for (int k = 0; k < N; ++k) f[k] = lane_floats[k][j];
+    return {{lanes.pos_clip.x[j], lanes.pos_clip.y[j], lanes.pos_clip.z[j], lanes.pos_clip.w[j]}, from_floats<V>(f)};
 }
 
 template <bool kPerspective, class V>

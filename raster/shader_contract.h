@@ -96,6 +96,18 @@ concept LaneShader = requires { typename S::template VaryingsOf<Float8>; } && (c
 template <LaneShader S>
 using LaneVaryings = typename S::template VaryingsOf<Float8>;
 
+// The vertex stage on 8 vertices at once (first .. first + 7), each lane the bits of vertex() on its vertex: a
+// shader that has it runs its vertex stage in lanes (DrawJob::vertex_task_here).
+template <class V>
+struct LaneVertexOut {
+    WideVec4<Float8> pos_clip;
+    V varyings;
+};
+template <class S>
+concept LaneVertexShader = LaneShader<S> && requires(const S& s, std::uint32_t first) {
+    { s.vertex_lanes(first) } -> std::same_as<LaneVertexOut<LaneVaryings<S>>>;
+};
+
 template <LaneShader S>
 WideVec3<Float8> shade_lanes(const S& s, const LaneVaryings<S>& v, const FragmentOf<Float8>& f, const typename FaceOf<S>::type& face,
                              const Derivatives<LaneVaryings<S>>* derivatives = nullptr) {

@@ -38,6 +38,12 @@ struct WideVec3 {
 template <class F>
 using Vec3 = std::conditional_t<std::is_same_v<F, float>, glm::vec3, WideVec3<F>>;
 
+// A clip-space position over lanes: only built and read lane by lane, so no arithmetic of its own.
+template <class F>
+struct WideVec4 {
+    F x, y, z, w;
+};
+
 // Texture coordinates over lanes: only stored and read lane by lane, so no arithmetic of its own. The constructors
 // keep it trivial and let `{}` zero it (GCC rejects that for an aggregate of vector-typed members).
 template <class F>

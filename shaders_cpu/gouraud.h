@@ -15,6 +15,10 @@ struct GouraudShader : MeshShaderBase {
         const glm::vec3 p = pos_view(i);
         return {pos_clip(p), {phong(towards_eye(normal_view(i), p), p, albedo<A>(i), lighting)}};
     }
+    raster::LaneVertexOut<VaryingsOf<raster::Float8>> vertex_lanes(std::uint32_t first) const {
+        const Vec3x8 p = pos_view_lanes(first);
+        return {pos_clip_lanes(p), {lit<raster::Float8>(towards_eye(normal_view_lanes(first), p), p, albedo_lanes<A>(first), lighting, Specular::Phong)}};
+    }
     template <class F>
     Vec3<F> shade(const VaryingsOf<F>& in, const raster::FragmentOf<F>&) const { return in.color; }
     glm::vec3 fragment(const Varyings& in, const raster::FragmentInput& f) const { return shade<float>(in, {f.depth, f.front_facing}); }

@@ -20,6 +20,11 @@ struct PhongShader : MeshShaderBase {
         if constexpr (A == Albedo::VertexColor) return {pos_clip(p), {normal_view(i), p, albedo<A>(i)}};
         else return {pos_clip(p), {normal_view(i), p}};
     }
+    raster::LaneVertexOut<VaryingsOf<raster::Float8>> vertex_lanes(std::uint32_t first) const {
+        const Vec3x8 p = pos_view_lanes(first);
+        if constexpr (A == Albedo::VertexColor) return {pos_clip_lanes(p), {normal_view_lanes(first), p, albedo_lanes<A>(first)}};
+        else return {pos_clip_lanes(p), {normal_view_lanes(first), p}};
+    }
     template <class F>
     Vec3<F> shade(const VaryingsOf<F>& in, const raster::FragmentOf<F>& f) const {
         const Vec3<F> n = facing(safe_normalize(in.normal_view), f.front_facing);

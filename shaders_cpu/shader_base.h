@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
+#include <span>
+
 namespace shaders {
 
 struct MeshShaderBase {
@@ -35,6 +37,37 @@ struct MeshShaderBase {
     glm::vec3 albedo(std::uint32_t i) const {
         if constexpr (A == Albedo::VertexColor || A == Albedo::TextureVertexColor) return base_color * mesh.colors[i];
         else return base_color;
+    }
+
+    // The same over vertices first .. first + 7, lane j the bits of the function above on vertex first + j.
+    using Vec3x8 = raster::WideVec3<raster::Float8>;
+    static Vec3x8 gather(std::span<const glm::vec3> stream, std::uint32_t first) {
+        Vec3x8 r(0.0f);
+        for (int j = 0; j < raster::kLanes; ++j) {
+            const glm::vec3& v = stream[first + static_cast<std::uint32_t>(j)];
+            r.x[j] = v.x;
+            r.y[j] = v.y;
+            r.z[j] = v.z;
+        }
+        return r;
+    }
+    Vec3x8 pos_view_lanes(std::uint32_t first) const {
+        const raster::WideVec4<raster::Float8> p = transform_point(transforms.view_from_model, gather(mesh.positions, first));
+        return {p.x, p.y, p.z};
+    }
+    raster::WideVec4<raster::Float8> pos_clip_lanes(const Vec3x8& view) const { return transform_point(transforms.clip_from_view, view); }
+    Vec3x8 normal_view_lanes(std::uint32_t first) const {
+        return safe_normalize(transform_vector(transforms.normal_view_from_model, gather(mesh.normals, first)));
+    }
+    Vec3x8 towards_eye(const Vec3x8& n, const Vec3x8& pos_view) const {
+        if (!two_sided) return n;
+        const Vec3x8 ray = transforms.clip_from_view[2][3] != 0.0f ? pos_view : Vec3x8(glm::vec3(0.0f, 0.0f, -1.0f));
+        return raster::select(raster::dot(n, ray) > 0.0f, -n, n);
+    }
+    template <Albedo A>
+    Vec3x8 albedo_lanes(std::uint32_t first) const {
+        if constexpr (A == Albedo::VertexColor || A == Albedo::TextureVertexColor) return Vec3x8(base_color) * gather(mesh.colors, first);
+        else return Vec3x8(base_color);
     }
 };
 

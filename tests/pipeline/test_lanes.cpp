@@ -7,7 +7,9 @@
 #include "shaders_cpu/textured.h"
 #include "shaders_cpu/unlit.h"
 #include "raster/color.h"
+#include "raster/front_end.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -15,6 +17,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -193,6 +196,67 @@ TEST(Lanes, EveryLaneShaderGivesTheScalarBits) {
     expect_lanes_match_scalar(depth, [](std::mt19937&) { return DepthShader::Varyings{}; });
     expect_lanes_match_scalar(FlatShader<Albedo::Uniform>{}, [](std::mt19937&) { return FlatShader<Albedo::Uniform>::Varyings{}; },
                               FlatShader<Albedo::Uniform>::Face{{0.1f, 0.7f, 0.3f}});
+}
+
+// The vertex stage in lanes (vertex_lanes) against vertex() on each vertex: the clip position and every varying, bit
+// for bit, for a perspective and an orthographic camera, one- and two-sided, with degenerate normals among them.
+template <class S>
+void expect_vertex_lanes_match_scalar(const S& shader, std::size_t vertex_count) {
+    using V = typename S::Varyings;
+    for (std::uint32_t first = 0; first + kLanes <= vertex_count; first += kLanes) {
+        const auto lanes = shader.vertex_lanes(first);
+        for (int j = 0; j < kLanes; ++j) {
+            const raster::VertexOut<V> want = shader.vertex(first + static_cast<std::uint32_t>(j));
+            const raster::VertexOut<V> got = raster::detail::vertex_of_lane<V>(lanes, j);
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(bits(got.pos_clip[c]), bits(want.pos_clip[c])) << "vertex " << first + j << " clip " << c;
+            const auto g = raster::to_floats(got.varyings), w = raster::to_floats(want.varyings);
+            for (std::size_t k = 0; k < g.size(); ++k) ASSERT_EQ(bits(g[k]), bits(w[k])) << "vertex " << first + j << " varying " << k;
+        }
+    }
+}
+
+TEST(Lanes, TheVertexStageInLanesGivesTheScalarBits) {
+    using namespace shaders;
+    static_assert(raster::LaneVertexShader<PhongShader<Albedo::Uniform>>);
+    static_assert(raster::LaneVertexShader<GouraudShader<Albedo::VertexColor>>);
+    static_assert(!raster::LaneVertexShader<UnlitShader<Albedo::Uniform>>);  // its vertex stage stays scalar
+    std::mt19937 rng(7);
+    std::vector<glm::vec3> positions, normals, colors;
+    for (int i = 0; i < 800; ++i) {
+        positions.push_back(random_vec3(rng, -3.0f, 3.0f));
+        normals.push_back(i % 97 == 0 ? glm::vec3(0.0f) : random_vec3(rng, -2.0f, 2.0f));  // a zero normal: safe_normalize's 0
+        colors.push_back(random_vec3(rng, 0.0f, 1.0f));
+    }
+    const glm::mat4 view = glm::lookAt(glm::vec3(1.5f, 2.0f, 6.0f), glm::vec3(0.1f, -0.2f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)) *
+                           glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0.3f, 1.0f, 0.2f)) * glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 2.5f, 0.4f));
+    for (const glm::mat4& projection : {glm::perspective(0.9f, 1.3f, 0.1f, 50.0f), glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 30.0f)}) {
+        for (const bool two_sided : {false, true}) {
+            LightingUniforms lighting;
+            lighting.light.position_view = {1.0f, 2.0f, 0.5f};
+            lighting.material.shininess = 16.0f;
+            auto place = [&](auto& shader) {
+                shader.mesh.positions = positions;
+                shader.mesh.normals = normals;
+                shader.mesh.colors = colors;
+                shader.transforms = Transforms::make(view, projection);
+                shader.base_color = {0.9f, 0.7f, 0.5f};
+                shader.two_sided = two_sided;
+                shader.lighting = lighting;
+            };
+            PhongShader<Albedo::Uniform> phong;
+            PhongShader<Albedo::VertexColor> phong_colored;
+            GouraudShader<Albedo::Uniform> gouraud;
+            GouraudShader<Albedo::VertexColor> gouraud_colored;
+            place(phong);
+            place(phong_colored);
+            place(gouraud);
+            place(gouraud_colored);
+            expect_vertex_lanes_match_scalar(phong, positions.size());
+            expect_vertex_lanes_match_scalar(phong_colored, positions.size());
+            expect_vertex_lanes_match_scalar(gouraud, positions.size());
+            expect_vertex_lanes_match_scalar(gouraud_colored, positions.size());
+        }
+    }
 }
 
 // Coordinates that stress the wrap and the floor: integers and halves on texel edges, far repeats, signed zeros,
