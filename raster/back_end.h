@@ -216,7 +216,7 @@ struct FragmentQueue {
     void append(unsigned pass, Int8 px, Int8 py, Float8 pz, const std::array<Float8, N>& f, Int8 won = Int8{}) {
         Int8 packed;
         std::memcpy(&packed, kCompactIndex[pass].data(), sizeof packed);
-        const Int8 index = __builtin_shuffle(packed, (kLaneIndex - count) & (kLanes - 1));
+        const Int8 index = permute(packed, (kLaneIndex - count) & (kLanes - 1));
         const Int8 waiting = kLaneIndex < count;
         if constexpr (kSampleMasks) put(samples, won, index, waiting);
         put(x, px, index, waiting);
@@ -247,7 +247,7 @@ struct FragmentQueue {
 private:
     template <class L>
     static void put(L (&lanes)[2], L row, Int8 index, Int8 waiting) {
-        const L turned = __builtin_shuffle(row, index);
+        const L turned = permute(row, index);
         lanes[0] = select(waiting, lanes[0], turned);
         lanes[1] = turned;
     }

@@ -130,6 +130,20 @@ inline constexpr auto kCompactIndex = [] {
     return index;
 }();
 
+// Lane i of the result is lane index[i] of v, for indices in [0, 8): one vpermps or vpermd in the AVX2 copy. Clang
+// (the fuzz tree) has no variable shuffle builtin, so it takes the lanes one by one.
+template <class L>
+L permute(L v, Int8 index) {
+    static_assert(kWidthOf<L> == kLanes);
+#if defined(__clang__)
+    L r = v;
+    for (int i = 0; i < kLanes; ++i) r[i] = v[index[i] & (kLanes - 1)];
+    return r;
+#else
+    return __builtin_shuffle(v, index);
+#endif
+}
+
 // The lanes that an 8-bit mask selects, moved to the front in their order (the lanes after them are unspecified):
 // with it a queue takes a row's chosen pixels in one permute and one store (vpermps in the AVX2 copy), not a store
 // per pixel.
@@ -138,7 +152,7 @@ L compact(L v, unsigned mask) {
     static_assert(kWidthOf<L> == kLanes);
     Int8 index;
     std::memcpy(&index, kCompactIndex[mask].data(), sizeof index);
-    return __builtin_shuffle(v, index);
+    return permute(v, index);
 }
 
 // IEEE square root, correctly rounded, as std::sqrt is. Written lane by lane so that the compiler vectorises it for
