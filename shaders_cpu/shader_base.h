@@ -28,10 +28,12 @@ struct MeshShaderBase {
     V facing(const V& n, bool front_facing) const { return two_sided && !front_facing ? -n : n; }
     // Per vertex or per face, where the rasterizer's facing is not known yet: the normal turned towards the eye. The
     // eye ray runs from the origin through pos_view in perspective, along -Z in an orthographic view (whose clip w
-    // does not depend on z).
-    glm::vec3 towards_eye(const glm::vec3& n, const glm::vec3& pos_view) const {
-        const glm::vec3 ray = transforms.clip_from_view[2][3] != 0.0f ? pos_view : glm::vec3(0.0f, 0.0f, -1.0f);
-        return two_sided && glm::dot(n, ray) > 0.0f ? -n : n;
+    // does not depend on z). V is glm::vec3 for one vertex, or WideVec3 for a vertex per lane.
+    template <class V>
+    V towards_eye(const V& n, const V& pos_view) const {
+        if (!two_sided) return n;
+        const V ray = transforms.clip_from_view[2][3] != 0.0f ? pos_view : V(glm::vec3(0.0f, 0.0f, -1.0f));
+        return raster::select(raster::dot(n, ray) > 0.0f, -n, n);
     }
     template <Albedo A>
     glm::vec3 albedo(std::uint32_t i) const {
@@ -58,11 +60,6 @@ struct MeshShaderBase {
     raster::WideVec4<raster::Float8> pos_clip_lanes(const Vec3x8& view) const { return transform_point(transforms.clip_from_view, view); }
     Vec3x8 normal_view_lanes(std::uint32_t first) const {
         return safe_normalize(transform_vector(transforms.normal_view_from_model, gather(mesh.normals, first)));
-    }
-    Vec3x8 towards_eye(const Vec3x8& n, const Vec3x8& pos_view) const {
-        if (!two_sided) return n;
-        const Vec3x8 ray = transforms.clip_from_view[2][3] != 0.0f ? pos_view : Vec3x8(glm::vec3(0.0f, 0.0f, -1.0f));
-        return raster::select(raster::dot(n, ray) > 0.0f, -n, n);
     }
     template <Albedo A>
     Vec3x8 albedo_lanes(std::uint32_t first) const {
