@@ -341,19 +341,33 @@ struct CoarseDepthWalk {
     }
     // z: the triangle's depth plane (moved to a sample, with multisampling), anchored at bounds' first pixel.
     bool enter_block(const DepthPlane& z, const PixelRect& bounds, const PixelRect& b, bool covered) {
-        const float zmax = block_zmax(b);
-        // The plane's nearest corner over the block, less a margin for the float rounding of each pixel's value.
-        const float ox0 = static_cast<float>(b.x0 - bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - bounds.x0);
-        const float oy0 = static_cast<float>(b.y0 - bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - bounds.y0);
-        const float zmin = z.f0 + std::min(z.dx * ox0, z.dx * ox1) + std::min(z.dy * oy0, z.dy * oy1);
-        const float magnitude = std::abs(z.f0) + std::abs(z.dx) * std::max(ox0, ox1) + std::abs(z.dy) * std::max(oy0, oy1);
-        if (zmin - 1e-6f * magnitude >= zmax) return false;
+        if (behind(z, bounds, b, block_zmax(b))) return false;
         const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
         whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width) &&
                 b.y1 == std::min(y0 + kBlockSize, fb.height);
         written = 0;
         written_max = Float8{} - std::numeric_limits<float>::infinity();
         return true;
+    }
+
+    // As enter_block, for a small triangle's box (rasterize_small), against the blocks it meets (one to four). Such a
+    // box never covers a block whole, so it leaves the blocks' bounds as they are.
+    bool enter_box(const DepthPlane& z, const PixelRect& bounds, const PixelRect& box) {
+        float zmax = -std::numeric_limits<float>::infinity();
+        for (int y = block_floor(box.y0); y < box.y1; y += kBlockSize)
+            for (int x = block_floor(box.x0); x < box.x1; x += kBlockSize) zmax = std::max(zmax, block_zmax(PixelRect{x, y, x, y}));
+        whole = false;
+        return !behind(z, bounds, box, zmax);
+    }
+
+    // Whether the plane's nearest point over rect b, less a margin for the float rounding of each pixel's value, is at
+    // or behind zmax.
+    static bool behind(const DepthPlane& z, const PixelRect& bounds, const PixelRect& b, float zmax) {
+        const float ox0 = static_cast<float>(b.x0 - bounds.x0), ox1 = static_cast<float>(b.x1 - 1 - bounds.x0);
+        const float oy0 = static_cast<float>(b.y0 - bounds.y0), oy1 = static_cast<float>(b.y1 - 1 - bounds.y0);
+        const float zmin = z.f0 + std::min(z.dx * ox0, z.dx * ox1) + std::min(z.dy * oy0, z.dy * oy1);
+        const float magnitude = std::abs(z.f0) + std::abs(z.dx) * std::max(ox0, ox1) + std::abs(z.dy) * std::max(oy0, oy1);
+        return zmin - 1e-6f * magnitude >= zmax;
     }
 
     void note_written(unsigned pass, Float8 z) {
@@ -396,13 +410,14 @@ struct DepthPass : CoarseDepthWalk {
     unsigned long long passed = 0;
 
     bool enter(const PixelRect& b, bool covered) { return enter_block(item->tri, b, covered); }
+    bool enter_box(const PixelRect& box, int) { return CoarseDepthWalk::enter_box(item->tri.z, item->tri.bounds, box); }
     void leave() { leave_block(); }
     void row(int x, int y, unsigned mask) {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const Float8 z = s.z.at(ox, static_cast<float>(y - s.bounds.y0));
         float* depth = fb.depth_at(x, y);
-        const int lanes = fb.width - x;
+        const int lanes = tile.x1 - x;  // a row reaches past the tile only where the tile ends the frame
         const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
         const unsigned pass = mask & sign_bits(z < stored);
         if (!pass) return;
@@ -455,6 +470,11 @@ struct TileFill : CoarseDepthWalk {
         column.start(item->tri, to_float8(Int8{} + (block_floor(b.x0) - item->tri.bounds.x0) + kLaneIndex));
         return true;
     }
+    bool enter_box(const PixelRect& box, int x) {
+        if (sw.depth && !CoarseDepthWalk::enter_box(item->tri.z, item->tri.bounds, box)) return false;
+        column.start(item->tri, to_float8(Int8{} + (x - item->tri.bounds.x0) + kLaneIndex));
+        return true;
+    }
     void leave() {
         if (sw.depth) leave_block();
     }
@@ -467,7 +487,7 @@ struct TileFill : CoarseDepthWalk {
         if (sw.depth) {
             // Depth first: the varyings of a hidden pixel are never interpolated.
             float* depth = fb.depth_at(x, y);
-            const int lanes = fb.width - x;
+            const int lanes = tile.x1 - x;  // a row reaches past the tile only where the tile ends the frame
             const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
             pass &= sign_bits(z < stored);
             if (!pass) return;

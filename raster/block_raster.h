@@ -50,14 +50,58 @@ void for_each_block(const TriangleSetup<N>& s, const PixelRect& rect, const std:
     }
 }
 
+// A triangle whose bounds span at most 8 columns and 8 rows, its vertices within 10 pixels of each other across and
+// down (|a| and |b| are its edges' spans in sub-pixel steps; the bounds alone may be a huge triangle's corner of the
+// viewport). Its edges then stay within +-2^24 over 8 pixels of any of its rows: 32-bit lanes hold them.
+template <int N>
+bool is_small(const TriangleSetup<N>& s) {
+    constexpr std::int32_t kSpan = 10 * kSubpixelScale;
+    for (int e = 0; e < 3; ++e)
+        if (s.edge_a[e] > kSpan || s.edge_a[e] < -kSpan || s.edge_b[e] > kSpan || s.edge_b[e] < -kSpan) return false;
+    return s.bounds.x1 - s.bounds.x0 <= kLanes && s.bounds.y1 - s.bounds.y0 <= kBlockSize;
+}
+
+// A small triangle's rows in rect, one vector of 8 pixels a row over its own columns: the block walk would cut each of
+// its rows at the blocks' columns (most bunny triangles meet two to four blocks) and test every block's corners.
+//   visit.enter_box(box, x)  box: the triangle's pixels inside rect; x: the rows' first column. false skips it.
+//   visit.row(x, y, mask)    as rasterize_blocks'.
+//   visit.leave()            after the rows.
+template <int N, class Visit>
+void rasterize_small(const TriangleSetup<N>& s, const PixelRect& box, const PixelRect& rect, Visit& visit) {
+    constexpr std::int32_t step = kSubpixelScale;
+    // The box's first column, moved left where the 8 pixels would pass rect's right side: a row never reaches into
+    // another tile's pixels, which another thread may be drawing.
+    const int x = std::max(rect.x0, std::min(box.x0, rect.x1 - kLanes));
+    if (!visit.enter_box(box, x)) return;
+    const unsigned columns = first_lanes(box.x1 - x) & ~first_lanes(box.x0 - x);
+    auto start = [&](int k) -> Int8 {
+        return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], x, box.y0)) + kLaneIndex * (s.edge_a[k] * step);
+    };
+    Int8 e0 = start(0), e1 = start(1), e2 = start(2);
+    const Int8 d0 = Int8{} + s.edge_b[0] * step, d1 = Int8{} + s.edge_b[1] * step, d2 = Int8{} + s.edge_b[2] * step;
+    for (int y = box.y0; y < box.y1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+        const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
+        if (mask) visit.row(x, y, mask);
+    }
+    visit.leave();
+}
+
 // Walks the blocks of rect (a tile, clipped here to the triangle's bounds) that the triangle may cover. For each:
 //   visit.enter(block, covered)  block: its pixels inside rect and bounds; covered: no edge crosses it. false skips it.
 //   visit.row(x, y, mask)        bit i of mask: pixel (x + i, y) is covered; x is the block's left column (a multiple
 //                                of 8), called only for rows with a covered pixel.
 //   visit.leave()                after the block's rows.
+// A small triangle (is_small) takes rasterize_small's walk instead, whose rows start at any column of rect; a row's 8
+// pixels pass rect's right side only where rect is narrower than 8.
 template <int N, class Visit>
 void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& visit) {
     constexpr std::int32_t step = kSubpixelScale;
+    if (is_small(s)) {
+        const PixelRect box{std::max(s.bounds.x0, rect.x0), std::max(s.bounds.y0, rect.y0), std::min(s.bounds.x1, rect.x1),
+                            std::min(s.bounds.y1, rect.y1)};
+        if (!box.empty()) rasterize_small(s, box, rect, visit);
+        return;
+    }
     for_each_block(s, rect, {}, {}, [&](int bx, const PixelRect& block, unsigned crossing) {
         const int cx0 = block.x0, cx1 = block.x1, cy0 = block.y0, cy1 = block.y1;
         if (!visit.enter(block, crossing == 0)) return;

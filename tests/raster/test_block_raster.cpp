@@ -22,12 +22,25 @@ using Pixels = std::set<std::pair<int, int>>;
 struct Collect {
     Pixels pixels;
     int blocks_covered = 0;
+    int small = 0;  // triangles walked by rasterize_small
+    bool in_box = false;
+    int box_x = 0;
     bool enter(const raster::PixelRect&, bool covered) {
         blocks_covered += covered;
+        in_box = false;
+        return true;
+    }
+    bool enter_box(const raster::PixelRect& box, int x) {
+        EXPECT_LE(x, box.x0);
+        EXPECT_LE(box.x1, x + raster::kLanes);
+        ++small;
+        in_box = true;
+        box_x = x;
         return true;
     }
     void row(int x, int y, unsigned mask) {
-        EXPECT_EQ(x % raster::kBlockSize, 0);
+        if (in_box) EXPECT_EQ(x, box_x);
+        else EXPECT_EQ(x % raster::kBlockSize, 0);
         for (int i = 0; i < raster::kLanes; ++i)
             if (mask & (1u << i)) {
                 EXPECT_TRUE(pixels.insert({x + i, y}).second) << "pixel visited twice";
@@ -44,23 +57,27 @@ bool set_up(std::array<raster::WindowVertex, 3> w, const raster::PixelRect& view
     return raster::setup_triangle<0>(w, {}, viewport, s);
 }
 
-void expect_same_pixels(const raster::TriangleSetup<0>& s, const raster::TileGrid& grid, bool& any_covered_block) {
+// Returns how many tiles took rasterize_small's walk.
+int expect_same_pixels(const raster::TriangleSetup<0>& s, const raster::TileGrid& grid, bool& any_covered_block) {
+    int small = 0;
     for (int t = 0; t < grid.count(); ++t) {
         const raster::PixelRect tile = grid.rect(t);
         Pixels want;
         raster::rasterize_halfspace(s, tile, [&](int x, int y, float, float) { want.insert({x, y}); });
         Collect got;
         raster::rasterize_blocks(s, tile, got);
-        ASSERT_EQ(got.pixels, want) << "tile " << t;
+        EXPECT_EQ(got.pixels, want) << "tile " << t;
         any_covered_block = any_covered_block || got.blocks_covered > 0;
+        small += got.small;
     }
+    return small;
 }
 
 TEST(BlockRaster, SamePixelsAsThePixelWalkOnRandomTriangles) {
     const raster::PixelRect viewport{0, 0, 301, 203};  // tiles and blocks cut at odd places
     const raster::TileGrid grid(viewport.x1, viewport.y1);
     std::mt19937 rng(7);
-    int drawn = 0, wide = 0;
+    int drawn = 0, wide = 0, small = 0;
     bool any_covered_block = false;
     for (int n = 0; n < 600; ++n) {
         // Scales from a pixel to 40x the screen: the large ones take the 64-bit path (TriangleSetup::narrow).
@@ -75,12 +92,38 @@ TEST(BlockRaster, SamePixelsAsThePixelWalkOnRandomTriangles) {
         if (!set_up(w, viewport, s)) continue;
         ++drawn;
         wide += !s.narrow;
-        expect_same_pixels(s, grid, any_covered_block);
-        if (HasFatalFailure()) return;
+        small += expect_same_pixels(s, grid, any_covered_block);
+        if (HasFailure()) return;
     }
     EXPECT_GT(drawn, 300);
-    EXPECT_GT(wide, 20);  // the 64-bit path ran
+    EXPECT_GT(wide, 20);    // the 64-bit path ran
+    EXPECT_GT(small, 40);   // and the small triangles' walk
     EXPECT_TRUE(any_covered_block);
+}
+
+// A frame narrower than a row of lanes, and huge triangles whose bounds there are as small as a small triangle's:
+// their edges take the block walk's 64-bit or per-edge steps, the small ones rows that pass the frame's right side.
+TEST(BlockRaster, SamePixelsInAFrameNarrowerThanEightPixels) {
+    const raster::PixelRect viewport{0, 0, 6, 5};
+    const raster::TileGrid grid(viewport.x1, viewport.y1);
+    std::mt19937 rng(5);
+    int drawn = 0, small = 0;
+    bool any_covered_block = false;
+    for (int n = 0; n < 400; ++n) {
+        const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-0.5, 5.0)(rng));
+        std::uniform_real_distribution<double> centre(-4.0, 10.0), offset(-scale, scale);
+        const double cx = centre(rng), cy = centre(rng);
+        std::array<raster::WindowVertex, 3> w;
+        for (auto& v : w) v = {cx + offset(rng), cy + offset(rng), 0.5f, 1.0f};
+        raster::TriangleSetup<0> s;
+        if (!set_up(w, viewport, s)) continue;
+        ++drawn;
+        small += expect_same_pixels(s, grid, any_covered_block);
+        if (HasFailure()) return;
+    }
+    EXPECT_GT(drawn, 100);
+    EXPECT_GT(small, 20);
+    EXPECT_LT(small, drawn - 20);  // the huge ones walked by blocks
 }
 
 // (x, y, sample) triples.
