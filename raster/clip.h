@@ -27,8 +27,9 @@ struct ClipVolume {
 };
 
 // Signed distance to plane `plane`, >= 0 inside: low depth z + z_low w, high depth w - z, then the four sides.
-inline double clip_distance(const glm::vec4& p, int plane, const ClipVolume& g) {
-    const double x = p.x, y = p.y, z = p.z, w = p.w;
+// D: double, or lanes of it (a vertex per lane).
+template <class D>
+D clip_distance(D x, D y, D z, D w, int plane, const ClipVolume& g) {
     switch (plane) {
         case 0: return z + g.z_low * w;
         case 1: return w - z;
@@ -37,6 +38,9 @@ inline double clip_distance(const glm::vec4& p, int plane, const ClipVolume& g) 
         case 4: return g.y * w - y;
         default: return g.y * w + y;
     }
+}
+inline double clip_distance(const glm::vec4& p, int plane, const ClipVolume& g) {
+    return clip_distance(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z), static_cast<double>(p.w), plane, g);
 }
 
 inline unsigned outcode(const glm::vec4& p, const ClipVolume& g) {

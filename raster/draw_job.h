@@ -349,10 +349,11 @@ public:
         const std::uint32_t end = std::min(vertex_count_, static_cast<std::uint32_t>(c + 1) * kVertexChunk);
         std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk;
         if constexpr (LaneVertexShader<S>) {
-            // The shader on 8 vertices at once, then the divide and viewport of each (in double, one by one).
+            // The shader, the clip planes, the divide and the viewport on 8 vertices at once (the last three in double).
             for (; i + kLanes <= end; i += kLanes) {
                 const auto lanes = shader_.vertex_lanes(i);
-                for (int j = 0; j < kLanes; ++j) project_into(i + static_cast<std::uint32_t>(j), vertex_of_lane<V>(lanes, j));
+                if (sw_.perspective) project_lanes<true, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);
+                else project_lanes<false, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);
             }
         }
         for (; i < end; ++i) project_into(i, shader_.vertex(i));

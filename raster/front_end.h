@@ -4,6 +4,7 @@
 #pragma once
 
 #include "raster/clip.h"
+#include "raster/lanes.h"
 #include "raster/pipeline_state.h"
 #include "raster/scanline_raster.h"
 #include "raster/scratch.h"
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <span>
 
 namespace raster {
@@ -90,19 +92,45 @@ inline ClipVolume clip_volume_of(const PixelRect& viewport, DepthMode depth) {
     return {kGuardBandPixels / std::max(1, viewport.x1), kGuardBandPixels / std::max(1, viewport.y1), depth == DepthMode::Reversed ? 0.0 : 1.0};
 }
 
-// Divide and viewport of one clip-space vertex, in double: window x, y and depth, 1/w, and the varyings over w.
-template <int N, bool kPerspective>
-void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width, int height, DepthMode depth, WindowVertex& win,
-                    std::array<float, N>& vary) {
-    const double inv_w = 1.0 / static_cast<double>(p.w);
-    const double x = p.x, y = p.y, z = p.z;
+// A clip-space vertex after the divide and the viewport: window x, y and depth, 1/w, and the varyings over w. F is
+// float for one vertex, Float8 for a vertex per lane; D the double (lanes) it is computed in.
+inline double to_double_of(float v) { return static_cast<double>(v); }
+inline Double8 to_double_of(Float8 v) { return to_double8(v); }
+inline float to_float_of(double v) { return static_cast<float>(v); }
+inline Float8 to_float_of(Double8 v) { return to_float8(v); }
+template <class F, int N>
+struct WindowOf {
+    using D = decltype(to_double_of(F{}));
+    D x, y;
+    F z, inv_w;
+    std::array<F, N> vary;
+};
+
+// Divide and viewport, in double, written once for one vertex and for a vertex per lane: the same operations.
+template <bool kPerspective, int N, class F>
+WindowOf<F, N> window_of(F px, F py, F pz, F pw, const std::array<F, N>& v, int width, int height, DepthMode depth) {
+    using D = typename WindowOf<F, N>::D;
+    const D inv_w = 1.0 / to_double_of(pw);
+    const D x = to_double_of(px), y = to_double_of(py), z = to_double_of(pz);
     // Held within the guard band, where every vertex inside the clip volume already is. One the clipper cut again and
     // again near the eye can be outside it by a rounding error that 1 / w magnifies: at w = 3.5e-44, x / w was 6e9
     // against a guard band of 27,594, and the edge functions overflowed 64 bits (found by tests/fuzz).
-    const auto in_guard_band = [](double window) { return std::clamp(window, -kGuardBandPixels, kGuardBandPixels); };
-    win = {in_guard_band((x * inv_w + 1.0) * 0.5 * width), in_guard_band((1.0 - y * inv_w) * 0.5 * height),
-           static_cast<float>(window_depth(z * inv_w, depth)), static_cast<float>(inv_w)};
-    for (int k = 0; k < N; ++k) vary[k] = kPerspective ? static_cast<float>(static_cast<double>(v[k]) * inv_w) : v[k];
+    const auto in_guard_band = [](D window) { return clamp_to(window, -kGuardBandPixels, kGuardBandPixels); };
+    WindowOf<F, N> r;
+    r.x = in_guard_band((x * inv_w + 1.0) * 0.5 * static_cast<double>(width));
+    r.y = in_guard_band((1.0 - y * inv_w) * 0.5 * static_cast<double>(height));
+    r.z = to_float_of(window_depth(z * inv_w, depth));
+    r.inv_w = to_float_of(inv_w);
+    for (int k = 0; k < N; ++k) r.vary[k] = kPerspective ? to_float_of(to_double_of(v[k]) * inv_w) : v[k];
+    return r;
+}
+
+template <int N, bool kPerspective>
+void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width, int height, DepthMode depth, WindowVertex& win,
+                    std::array<float, N>& vary) {
+    const WindowOf<float, N> r = window_of<kPerspective, N>(p.x, p.y, p.z, p.w, v, width, height, depth);
+    win = {r.x, r.y, r.z, r.inv_w};
+    vary = r.vary;
 }
 
 // Lane j of a lane vertex stage's output (LaneVertexShader), as vertex() gives it for that vertex.
@@ -129,6 +157,37 @@ ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect
     if (p.usable)
         project_vertex<kFloatCount<V>, kPerspective>(out.pos_clip, to_floats(out.varyings), viewport.x1, viewport.y1, depth, p.win, p.vary);
     return p;
+}
+
+// project() on the 8 vertices of a lane vertex stage, into out[0..7]: lane j gives the bits project() gives for
+// vertex_of_lane(lanes, j), the clip planes and the divide in the same double operations.
+template <bool kPerspective, class V, class L>
+void project_lanes(const LaneVertexOut<L>& lanes, const PixelRect& viewport, DepthMode depth, ProjectedVertex<kFloatCount<V>>* out) {
+    constexpr int N = kFloatCount<V>;
+    const WideVec4<Float8>& c = lanes.pos_clip;
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    // std::isfinite: neither infinite nor NaN, whose comparisons are false.
+    const Int8 finite = (abs(c.x) < kInfinity) & (abs(c.y) < kInfinity) & (abs(c.z) < kInfinity) & (abs(c.w) < kInfinity);
+    const Double8 x = to_double8(c.x), y = to_double8(c.y), z = to_double8(c.z), w = to_double8(c.w);
+    const ClipVolume g = clip_volume_of(viewport, depth);
+    Int8 code{};
+    for (int plane = 0; plane < kClipPlaneCount; ++plane) {
+        const unsigned outside = ~sign_bits(clip_distance(x, y, z, w, plane, g) >= 0.0) & 0xffu;  // NaN counts as outside
+        code |= lanes_of(outside) & static_cast<std::int32_t>(1u << plane);
+    }
+    code = select(finite, code, Int8{} + static_cast<std::int32_t>(kNotFinite));
+    const unsigned usable = sign_bits(finite & (c.w > 0.0f));
+    std::array<Float8, N> v;
+    std::memcpy(v.data(), &lanes.varyings, sizeof v);
+    const WindowOf<Float8, N> r = window_of<kPerspective, N>(c.x, c.y, c.z, c.w, v, viewport.x1, viewport.y1, depth);
+    for (int j = 0; j < kLanes; ++j) {
+        ProjectedVertex<N>& p = out[j];
+        p.outcode = static_cast<unsigned>(code[j]);
+        p.usable = (usable >> j & 1u) != 0;
+        if (!p.usable) continue;
+        p.win = {r.x[j], r.y[j], r.z[j], r.inv_w[j]};
+        for (int k = 0; k < N; ++k) p.vary[k] = r.vary[k][j];
+    }
 }
 
 // What the front end needs of the draw's state.

@@ -3,6 +3,7 @@
 // same expression computes on one float (the build turns off FMA contraction, which would change the rounding).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -33,6 +34,11 @@ using Int16 = IntLanes<16>;
 using Float16 = FloatLanes<16>;
 
 template <class L> inline constexpr int kWidthOf = static_cast<int>(sizeof(L) / 4);
+
+// 8 lanes of double, and of the int64 their comparisons give: the vertex stage's divide and viewport, in double as
+// one vertex's are.
+typedef double Double8 __attribute__((vector_size(64)));
+typedef std::int64_t Long8 __attribute__((vector_size(64)));
 template <class F> concept FloatVector = std::is_same_v<F, Float8> || std::is_same_v<F, Float16>;
 template <class I> concept IntVector = std::is_same_v<I, Int8> || std::is_same_v<I, Int16>;
 template <class F> using IntOf = IntLanes<kWidthOf<F>>;    // a comparison's result on F
@@ -129,6 +135,18 @@ inline constexpr auto kCompactIndex = [] {
     }
     return index;
 }();
+
+// Bit i is set when lane i is negative (for a comparison's result, when lane i is true).
+inline unsigned sign_bits(Long8 v) { return sign_bits(__builtin_convertvector(v, Int8)); }
+inline Double8 to_double8(Float8 v) { return __builtin_convertvector(v, Double8); }
+// Rounded to nearest, as static_cast<float> of each lane.
+inline Float8 to_float8(Double8 v) { return __builtin_convertvector(v, Float8); }
+// std::clamp, on a double or lane by lane in its order, min(max(v, lo), hi), so that a NaN lane stays NaN.
+inline double clamp_to(double v, double lo, double hi) { return std::clamp(v, lo, hi); }
+inline Double8 clamp_to(Double8 v, double lo, double hi) {
+    const Double8 at_least = v < lo ? Double8{} + lo : v;
+    return hi < at_least ? Double8{} + hi : at_least;
+}
 
 // Lane i of the result is lane index[i] of v, for indices in [0, 8): one vpermps or vpermd in the AVX2 copy. Clang
 // (the fuzz tree) has no variable shuffle builtin, so it takes the lanes one by one.

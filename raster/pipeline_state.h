@@ -2,6 +2,8 @@
 // into template parameters, never tested per pixel.
 #pragma once
 
+#include "raster/lanes.h"
+
 #include <algorithm>
 
 namespace raster {
@@ -24,8 +26,10 @@ inline constexpr float far_depth(DepthMode mode) { return mode == DepthMode::Rev
 // Window depth (as stored) of clip-space z over w, in double, held within the depth range. A clipped vertex lies on
 // the near or far plane only up to rounding: a cut point that a later side plane moves to w ~ 1e-39 keeps a z that
 // no longer matches: one vertex's z / w came out at -1.0e9 (found by tests/fuzz). OpenGL clamps depth to the range too.
-inline double window_depth(double z_over_w, DepthMode mode) {
-    return mode == DepthMode::Reversed ? std::clamp(-z_over_w, -1.0, 0.0) : std::clamp(z_over_w * 0.5 + 0.5, 0.0, 1.0);
+// D: double, or Double8 for a vertex per lane.
+template <class D>
+D window_depth(D z_over_w, DepthMode mode) {
+    return mode == DepthMode::Reversed ? clamp_to(-z_over_w, -1.0, 0.0) : clamp_to(z_over_w * 0.5 + 0.5, 0.0, 1.0);
 }
 
 struct PipelineState {

@@ -274,6 +274,67 @@ float random_coordinate(std::mt19937& rng) {
     }
 }
 
+// The clip planes, the divide and the viewport in lanes (project_lanes) against project() on each lane's vertex: the
+// outcode, whether the vertex can be divided, then its window position, depth, 1/w and varyings, bit for bit. Clip
+// positions from the ordinary to the extreme: on every plane, w at or below 0, huge and tiny, NaN and infinities.
+template <bool kPerspective>
+void expect_projection_lanes_match_scalar(const raster::PixelRect& viewport, raster::DepthMode depth) {
+    using S = shaders::PhongShader<shaders::Albedo::Uniform>;
+    using V = S::Varyings;
+    constexpr int N = raster::kFloatCount<V>;
+    std::mt19937 rng(3);
+    int usable = 0, outside = 0;
+    for (int round = 0; round < 400; ++round) {
+        raster::LaneVertexOut<raster::LaneVaryings<S>> lanes{};
+        std::array<raster::Float8, N> v{};
+        for (int j = 0; j < kLanes; ++j) {
+            float w = rng() % 4 == 0 ? random_coordinate(rng) : std::uniform_real_distribution<float>(1e-3f, 60.0f)(rng);
+            float x = rng() % 3 == 0 ? random_coordinate(rng) : w * std::uniform_real_distribution<float>(-1.2f, 1.2f)(rng);
+            float y = rng() % 3 == 0 ? random_coordinate(rng) : w * std::uniform_real_distribution<float>(-1.2f, 1.2f)(rng);
+            float z = rng() % 3 == 0 ? random_coordinate(rng) : w * std::uniform_real_distribution<float>(-1.1f, 1.1f)(rng);
+            switch (rng() % 6) {  // exactly on a plane
+                case 0: z = w; break;
+                case 1: z = -w; break;
+                case 2: z = 0.0f; break;
+                default: break;
+            }
+            lanes.pos_clip.x[j] = x;
+            lanes.pos_clip.y[j] = y;
+            lanes.pos_clip.z[j] = z;
+            lanes.pos_clip.w[j] = w;
+            for (int k = 0; k < N; ++k) v[k][j] = random_coordinate(rng);
+        }
+        std::memcpy(&lanes.varyings, v.data(), sizeof v);
+        std::array<raster::detail::ProjectedVertex<N>, kLanes> got;
+        raster::detail::project_lanes<kPerspective, V>(lanes, viewport, depth, got.data());
+        for (int j = 0; j < kLanes; ++j) {
+            const auto want = raster::detail::project<kPerspective>(raster::detail::vertex_of_lane<V>(lanes, j), viewport, depth);
+            const auto& g = got[j];
+            ASSERT_EQ(g.outcode, want.outcode) << "round " << round << " lane " << j;
+            ASSERT_EQ(g.usable, want.usable) << "round " << round << " lane " << j;
+            outside += want.outcode != 0;
+            if (!want.usable) continue;
+            ++usable;
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(g.win.x), std::bit_cast<std::uint64_t>(want.win.x)) << "round " << round << " lane " << j;
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(g.win.y), std::bit_cast<std::uint64_t>(want.win.y)) << "round " << round << " lane " << j;
+            ASSERT_EQ(bits(g.win.z), bits(want.win.z)) << "round " << round << " lane " << j;
+            ASSERT_EQ(bits(g.win.inv_w), bits(want.win.inv_w)) << "round " << round << " lane " << j;
+            for (int k = 0; k < N; ++k) ASSERT_EQ(bits(g.vary[k]), bits(want.vary[k])) << "round " << round << " lane " << j << " varying " << k;
+        }
+    }
+    EXPECT_GT(usable, 1500);
+    EXPECT_GT(outside, 500);
+}
+
+TEST(Lanes, TheDivideAndViewportInLanesGiveTheScalarBits) {
+    for (const raster::DepthMode depth : {raster::DepthMode::Standard, raster::DepthMode::Reversed}) {
+        for (const raster::PixelRect viewport : {raster::PixelRect{0, 0, 1024, 768}, raster::PixelRect{0, 0, 7, 5}}) {
+            expect_projection_lanes_match_scalar<true>(viewport, depth);
+            expect_projection_lanes_match_scalar<false>(viewport, depth);
+        }
+    }
+}
+
 TEST(Lanes, CompactMovesTheChosenLanesToTheFrontInOrder) {
     const raster::Float8 values = raster::to_float8(raster::kLaneIndex) * 1.5f + 0.25f;
     for (unsigned mask = 0; mask < 256; ++mask) {
