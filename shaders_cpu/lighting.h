@@ -64,9 +64,6 @@ raster::FloatOf<I> to_float(I v) { return raster::to_float(v); }
 inline std::int32_t to_int(float v) { return static_cast<std::int32_t>(v); }
 template <raster::FloatVector F>
 raster::IntOf<F> to_int(F v) { return raster::to_int(v); }
-inline float floor(float v) { return std::floor(v); }
-template <raster::FloatVector F>
-F floor(F v) { return raster::floor(v); }
 
 // log2 x for a normal x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), then log2 m = (2 / ln 2) atanh t with
 // t = (m - 1) / (m + 1), |t| < 0.172, by its series to t^7 (the first term left out is below 5e-8).
@@ -83,10 +80,13 @@ F log2_normal(F x) {
 }
 
 // exp2 y for y in [-126, 0]: y = n + f with n the nearest integer, 2^f by its Taylor series to f^6 on [-1/2, 1/2]
-// (within 2.5e-7), times 2^n made from its exponent bits.
+// (within 2.5e-7), times 2^n made from its exponent bits. n is y rounded to an integer (ties to even) by adding and
+// taking away 1.5 2^23, where floats are 1 apart: two adds, where floor(y + 0.5) took a conversion each way, a
+// compare and three blends in lanes.
 template <class F>
 F exp2_nonpositive(F y) {
-    const F n = floor(y + 0.5f);
+    constexpr float kRound = 0x1.8p23f;
+    const F n = (y + kRound) - kRound;
     const F f = y - n;
     F p = 1.5403530393381609e-4f * f + 1.3333558146428443e-3f;
     p = p * f + 9.6181291076284772e-3f;
