@@ -350,7 +350,7 @@ struct CoarseDepthWalk {
         return true;
     }
 
-    // As enter_block, for a small triangle's box (rasterize_small), against the blocks it meets (one to four). Such a
+    // As enter_block, for a small triangle's box (rasterize_small), against the blocks it meets (one to six). Such a
     // box never covers a block whole, so it leaves the blocks' bounds as they are.
     bool enter_box(const DepthPlane& z, const PixelRect& bounds, const PixelRect& box) {
         float zmax = -std::numeric_limits<float>::infinity();

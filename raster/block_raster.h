@@ -50,19 +50,19 @@ void for_each_block(const TriangleSetup<N>& s, const PixelRect& rect, const std:
     }
 }
 
-// A triangle whose bounds span at most 8 columns and 8 rows, its vertices within 10 pixels of each other across and
+// A triangle whose bounds span at most 8 columns and 16 rows, its vertices within 18 pixels of each other across and
 // down (|a| and |b| are its edges' spans in sub-pixel steps; the bounds alone may be a huge triangle's corner of the
-// viewport). Its edges then stay within +-2^24 over 8 pixels of any of its rows: 32-bit lanes hold them.
+// viewport). Its edges then stay within +-2^26 over 8 pixels of any of its rows: 32-bit lanes hold them.
 template <int N>
 bool is_small(const TriangleSetup<N>& s) {
-    constexpr std::int32_t kSpan = 10 * kSubpixelScale;
+    constexpr std::int32_t kSpan = 18 * kSubpixelScale;
     for (int e = 0; e < 3; ++e)
         if (s.edge_a[e] > kSpan || s.edge_a[e] < -kSpan || s.edge_b[e] > kSpan || s.edge_b[e] < -kSpan) return false;
-    return s.bounds.x1 - s.bounds.x0 <= kLanes && s.bounds.y1 - s.bounds.y0 <= kBlockSize;
+    return s.bounds.x1 - s.bounds.x0 <= kLanes && s.bounds.y1 - s.bounds.y0 <= 2 * kBlockSize;
 }
 
 // A small triangle's rows in rect, one vector of 8 pixels a row over its own columns: the block walk would cut each of
-// its rows at the blocks' columns (most bunny triangles meet two to four blocks) and test every block's corners.
+// its rows at the blocks' columns (most bunny triangles meet two to six blocks) and test every block's corners.
 //   visit.enter_box(box, x)  box: the triangle's pixels inside rect; x: the rows' first column. false skips it.
 //   visit.row(x, y, mask)    as rasterize_blocks'.
 //   visit.leave()            after the rows.
