@@ -35,10 +35,12 @@ using Float16 = FloatLanes<16>;
 
 template <class L> inline constexpr int kWidthOf = static_cast<int>(sizeof(L) / 4);
 
-// 8 lanes of double, and of the int64 their comparisons give: the vertex stage's divide and viewport, in double as
-// one vertex's are.
+// 8 lanes of double, and the 64-bit integer lanes their comparisons give: the vertex stage's divide and viewport, in
+// double as one vertex's are. Long8 is the comparison's own type (GCC's lanes of long, Clang's of long long), so that
+// sign_bits takes it with no conversion to choose.
 typedef double Double8 __attribute__((vector_size(64)));
-typedef std::int64_t Long8 __attribute__((vector_size(64)));
+using Long8 = decltype(Double8{} < Double8{});
+static_assert(sizeof(Long8) == 64);
 template <class F> concept FloatVector = std::is_same_v<F, Float8> || std::is_same_v<F, Float16>;
 template <class I> concept IntVector = std::is_same_v<I, Int8> || std::is_same_v<I, Int16>;
 template <class F> using IntOf = IntLanes<kWidthOf<F>>;    // a comparison's result on F
