@@ -314,11 +314,12 @@ struct CoarseDepthWalk {
     int written = 0;
     Float8 written_max{};  // lane by lane, across the block's rows
 
-    float& block_zmax(const PixelRect& b) {
-        slot = ((b.y0 - tile.y0) / kBlockSize) * CoarseDepth::kBlocks + (b.x0 - tile.x0) / kBlockSize;
+    // The coarse depth of the block that holds pixel (px, py), read from the depth buffer the first time.
+    float& block_zmax(int px, int py) {
+        slot = ((py - tile.y0) / kBlockSize) * CoarseDepth::kBlocks + (px - tile.x0) / kBlockSize;
         float& zmax = coarse.zmax[static_cast<std::size_t>(slot)];
         if (zmax == CoarseDepth::kUnknown) {
-            const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
+            const int x0 = block_floor(px), y0 = block_floor(py);
             const int x1 = std::min(x0 + kBlockSize, fb.width), y1 = std::min(y0 + kBlockSize, fb.height);
             // Lane-wise max over the rows, then across the lanes. NaN is never passed: leaving it out keeps the bound.
             Float8 m = Float8{} - std::numeric_limits<float>::infinity();
@@ -341,7 +342,7 @@ struct CoarseDepthWalk {
     }
     // z: the triangle's depth plane (moved to a sample, with multisampling), anchored at bounds' first pixel.
     bool enter_block(const DepthPlane& z, const PixelRect& bounds, const PixelRect& b, bool covered) {
-        if (behind(z, bounds, b, block_zmax(b))) return false;
+        if (behind(z, bounds, b, block_zmax(b.x0, b.y0))) return false;
         const int x0 = block_floor(b.x0), y0 = block_floor(b.y0);
         whole = covered && b.x0 == x0 && b.y0 == y0 && b.x1 == std::min(x0 + kBlockSize, fb.width) &&
                 b.y1 == std::min(y0 + kBlockSize, fb.height);
@@ -355,7 +356,7 @@ struct CoarseDepthWalk {
     bool enter_box(const DepthPlane& z, const PixelRect& bounds, const PixelRect& box) {
         float zmax = -std::numeric_limits<float>::infinity();
         for (int y = block_floor(box.y0); y < box.y1; y += kBlockSize)
-            for (int x = block_floor(box.x0); x < box.x1; x += kBlockSize) zmax = std::max(zmax, block_zmax(PixelRect{x, y, x, y}));
+            for (int x = block_floor(box.x0); x < box.x1; x += kBlockSize) zmax = std::max(zmax, block_zmax(x, y));
         whole = false;
         return !behind(z, bounds, box, zmax);
     }

@@ -61,6 +61,24 @@ bool is_small(const TriangleSetup<N>& s) {
     return s.bounds.x1 - s.bounds.x0 <= kLanes && s.bounds.y1 - s.bounds.y0 <= 2 * kBlockSize;
 }
 
+// The rows [y0, y1) of 8 pixels from column x, in 32-bit lanes: each edge that `edges` names (bit e for edge e)
+// starts at (x, y0) and steps down a row at a time; the others count as passed.
+template <int N, class Visit>
+void walk_rows(const TriangleSetup<N>& s, unsigned edges, int x, int y0, int y1, unsigned columns, Visit& visit) {
+    constexpr std::int32_t step = kSubpixelScale;
+    auto start = [&](int k) -> Int8 {
+        if (!(edges & (1u << k))) return Int8{};
+        return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], x, y0)) + kLaneIndex * (s.edge_a[k] * step);
+    };
+    auto down = [&](int k) -> Int8 { return Int8{} + ((edges & (1u << k)) ? s.edge_b[k] * step : 0); };
+    Int8 e0 = start(0), e1 = start(1), e2 = start(2);
+    const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
+    for (int y = y0; y < y1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+        const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
+        if (mask) visit.row(x, y, mask);
+    }
+}
+
 // A small triangle's rows in rect, one vector of 8 pixels a row over its own columns: the block walk would cut each of
 // its rows at the blocks' columns (most bunny triangles meet two to six blocks) and test every block's corners.
 //   visit.enter_box(box, x)  box: the triangle's pixels inside rect; x: the rows' first column. false skips it.
@@ -68,21 +86,12 @@ bool is_small(const TriangleSetup<N>& s) {
 //   visit.leave()            after the rows.
 template <int N, class Visit>
 void rasterize_small(const TriangleSetup<N>& s, const PixelRect& box, const PixelRect& rect, Visit& visit) {
-    constexpr std::int32_t step = kSubpixelScale;
     // The box's first column, moved left where the 8 pixels would pass rect's right side: a row never reaches into
     // another tile's pixels, which another thread may be drawing.
     const int x = std::max(rect.x0, std::min(box.x0, rect.x1 - kLanes));
     if (!visit.enter_box(box, x)) return;
     const unsigned columns = first_lanes(box.x1 - x) & ~first_lanes(box.x0 - x);
-    auto start = [&](int k) -> Int8 {
-        return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], x, box.y0)) + kLaneIndex * (s.edge_a[k] * step);
-    };
-    Int8 e0 = start(0), e1 = start(1), e2 = start(2);
-    const Int8 d0 = Int8{} + s.edge_b[0] * step, d1 = Int8{} + s.edge_b[1] * step, d2 = Int8{} + s.edge_b[2] * step;
-    for (int y = box.y0; y < box.y1; ++y, e0 += d0, e1 += d1, e2 += d2) {
-        const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
-        if (mask) visit.row(x, y, mask);
-    }
+    walk_rows(s, 0b111u, x, box.y0, box.y1, columns, visit);  // every edge: is_small keeps them all within 32 bits
     visit.leave();
 }
 
@@ -95,7 +104,6 @@ void rasterize_small(const TriangleSetup<N>& s, const PixelRect& box, const Pixe
 // pixels pass rect's right side only where rect is narrower than 8.
 template <int N, class Visit>
 void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& visit) {
-    constexpr std::int32_t step = kSubpixelScale;
     if (is_small(s)) {
         const PixelRect box{std::max(s.bounds.x0, rect.x0), std::max(s.bounds.y0, rect.y0), std::min(s.bounds.x1, rect.x1),
                             std::min(s.bounds.y1, rect.y1)};
@@ -109,18 +117,7 @@ void rasterize_blocks(const TriangleSetup<N>& s, const PixelRect& rect, Visit& v
         if (crossing == 0) {
             for (int y = cy0; y < cy1; ++y) visit.row(bx, y, columns);
         } else if (s.narrow) {
-            // The edges that cross the block stay within +-2^31 over it (TriangleSetup::narrow): 32-bit lanes.
-            auto start = [&](int k) -> Int8 {
-                if (!(crossing & (1u << k))) return Int8{};
-                return static_cast<std::int32_t>(edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx, cy0)) + kLaneIndex * (s.edge_a[k] * step);
-            };
-            auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
-            Int8 e0 = start(0), e1 = start(1), e2 = start(2);
-            const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
-            for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
-                const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
-                if (mask) visit.row(bx, y, mask);
-            }
+            walk_rows(s, crossing, bx, cy0, cy1, columns, visit);  // the crossing edges stay within +-2^31 over it
         } else {
             for (int y = cy0; y < cy1; ++y) {
                 unsigned mask = 0;

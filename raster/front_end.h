@@ -133,17 +133,6 @@ void project_vertex(const glm::vec4& p, const std::array<float, N>& v, int width
     vary = r.vary;
 }
 
-// Lane j of a lane vertex stage's output (LaneVertexShader), as vertex() gives it for that vertex.
-template <class V, class L>
-VertexOut<V> vertex_of_lane(const LaneVertexOut<L>& lanes, int j) {
-    constexpr int N = kFloatCount<V>;
-    std::array<Float8, N> lane_floats;
-    std::memcpy(lane_floats.data(), &lanes.varyings, sizeof lane_floats);
-    FloatArray<V> f;
-    for (int k = 0; k < N; ++k) f[k] = lane_floats[k][j];
-    return {{lanes.pos_clip.x[j], lanes.pos_clip.y[j], lanes.pos_clip.z[j], lanes.pos_clip.w[j]}, from_floats<V>(f)};
-}
-
 template <bool kPerspective, class V>
 ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect& viewport, DepthMode depth) {
     ProjectedVertex<kFloatCount<V>> p;
@@ -159,8 +148,8 @@ ProjectedVertex<kFloatCount<V>> project(const VertexOut<V>& out, const PixelRect
     return p;
 }
 
-// project() on the 8 vertices of a lane vertex stage, into out[0..7]: lane j gives the bits project() gives for
-// vertex_of_lane(lanes, j), the clip planes and the divide in the same double operations.
+// project() on the 8 vertices of a lane vertex stage, into out[0..7]: lane j gives the bits project() gives for the
+// vertex in lane j, the clip planes and the divide in the same double operations.
 template <bool kPerspective, class V, class L>
 void project_lanes(const LaneVertexOut<L>& lanes, const PixelRect& viewport, DepthMode depth, ProjectedVertex<kFloatCount<V>>* out) {
     constexpr int N = kFloatCount<V>;

@@ -143,11 +143,12 @@ inline unsigned sign_bits(Long8 v) { return sign_bits(__builtin_convertvector(v,
 inline Double8 to_double8(Float8 v) { return __builtin_convertvector(v, Double8); }
 // Rounded to nearest, as static_cast<float> of each lane.
 inline Float8 to_float8(Double8 v) { return __builtin_convertvector(v, Float8); }
-// std::clamp, on a double or lane by lane in its order, min(max(v, lo), hi), so that a NaN lane stays NaN.
-inline double clamp_to(double v, double lo, double hi) { return std::clamp(v, lo, hi); }
-inline Double8 clamp_to(Double8 v, double lo, double hi) {
-    const Double8 at_least = v < lo ? Double8{} + lo : v;
-    return hi < at_least ? Double8{} + hi : at_least;
+// std::clamp's order, min(max(v, lo), hi), on a double or lane by lane on Double8, so that a NaN stays NaN: the
+// window arithmetic is written once for a vertex and for a vertex per lane.
+template <class D>
+D clamp_to(D v, double lo, double hi) {
+    const D at_least = v < lo ? D{} + lo : v;
+    return hi < at_least ? D{} + hi : at_least;
 }
 
 // Lane i of the result is lane index[i] of v, for indices in [0, 8): one vpermps or vpermd in the AVX2 copy. Clang

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -198,6 +199,18 @@ TEST(Lanes, EveryLaneShaderGivesTheScalarBits) {
                               FlatShader<Albedo::Uniform>::Face{{0.1f, 0.7f, 0.3f}});
 }
 
+// Lane j of a lane vertex stage's output (LaneVertexShader), as vertex() gives it for that vertex: the reference the
+// lane stages are held to.
+template <class V, class L>
+raster::VertexOut<V> vertex_of_lane(const raster::LaneVertexOut<L>& lanes, int j) {
+    constexpr int N = raster::kFloatCount<V>;
+    std::array<raster::Float8, N> lane_floats;
+    std::memcpy(lane_floats.data(), &lanes.varyings, sizeof lane_floats);
+    raster::FloatArray<V> f;
+    for (int k = 0; k < N; ++k) f[k] = lane_floats[k][j];
+    return {{lanes.pos_clip.x[j], lanes.pos_clip.y[j], lanes.pos_clip.z[j], lanes.pos_clip.w[j]}, raster::from_floats<V>(f)};
+}
+
 // The vertex stage in lanes (vertex_lanes) against vertex() on each vertex: the clip position and every varying, bit
 // for bit, for a perspective and an orthographic camera, one- and two-sided, with degenerate normals among them.
 template <class S>
@@ -207,7 +220,7 @@ void expect_vertex_lanes_match_scalar(const S& shader, std::size_t vertex_count)
         const auto lanes = shader.vertex_lanes(first);
         for (int j = 0; j < kLanes; ++j) {
             const raster::VertexOut<V> want = shader.vertex(first + static_cast<std::uint32_t>(j));
-            const raster::VertexOut<V> got = raster::detail::vertex_of_lane<V>(lanes, j);
+            const raster::VertexOut<V> got = vertex_of_lane<V>(lanes, j);
             for (int c = 0; c < 4; ++c) ASSERT_EQ(bits(got.pos_clip[c]), bits(want.pos_clip[c])) << "vertex " << first + j << " clip " << c;
             const auto g = raster::to_floats(got.varyings), w = raster::to_floats(want.varyings);
             for (std::size_t k = 0; k < g.size(); ++k) ASSERT_EQ(bits(g[k]), bits(w[k])) << "vertex " << first + j << " varying " << k;
@@ -308,7 +321,7 @@ void expect_projection_lanes_match_scalar(const raster::PixelRect& viewport, ras
         std::array<raster::detail::ProjectedVertex<N>, kLanes> got;
         raster::detail::project_lanes<kPerspective, V>(lanes, viewport, depth, got.data());
         for (int j = 0; j < kLanes; ++j) {
-            const auto want = raster::detail::project<kPerspective>(raster::detail::vertex_of_lane<V>(lanes, j), viewport, depth);
+            const auto want = raster::detail::project<kPerspective>(vertex_of_lane<V>(lanes, j), viewport, depth);
             const auto& g = got[j];
             ASSERT_EQ(g.outcode, want.outcode) << "round " << round << " lane " << j;
             ASSERT_EQ(g.usable, want.usable) << "round " << round << " lane " << j;
