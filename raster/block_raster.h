@@ -31,21 +31,34 @@ void for_each_block(const TriangleSetup<N>& s, const PixelRect& rect, const std:
     const int x0 = std::max(s.bounds.x0, rect.x0), x1 = std::min(s.bounds.x1, rect.x1);
     const int y0 = std::max(s.bounds.y0, rect.y0), y1 = std::min(s.bounds.y1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
+    // E is linear: its extremes over a rectangle are at the corners its gradient points to and away from. Of `edges`,
+    // the ones that fail somewhere in [cx0, cx1) x [cy0, cy1) (bit e for edge e), or kOutside when one fails all over
+    // it. An edge that passes at its lowest corner there passes in every block inside.
+    constexpr unsigned kOutside = 1u << 3;
+    auto crossing_of = [&](unsigned edges, int cx0, int cy0, int cx1, int cy1) {
+        unsigned crossing = 0;
+        for (int e = 0; e < 3; ++e) {
+            if (!(edges & (1u << e))) continue;
+            const std::int32_t a = s.edge_a[e], b = s.edge_b[e];
+            const std::int64_t highest = edge_at(a, b, s.edge_c[e], a > 0 ? cx1 - 1 : cx0, b > 0 ? cy1 - 1 : cy0) + high[e];
+            if (highest < 0) return kOutside;
+            const std::int64_t lowest = edge_at(a, b, s.edge_c[e], a > 0 ? cx0 : cx1 - 1, b > 0 ? cy0 : cy1 - 1) + low[e];
+            if (lowest < 0) crossing |= 1u << e;
+        }
+        return crossing;
+    };
+    // A large triangle covers most of the tiles it meets whole, or is crossed there by one edge: its blocks then test
+    // that edge alone, or none (on the one shaded layer, most of the walk's time went to the blocks' corners). One
+    // that meets a few blocks tests them all.
+    const bool large = x1 - x0 > 2 * kBlockSize && y1 - y0 > 2 * kBlockSize;
+    const unsigned edges = large ? crossing_of(0b111u, x0, y0, x1, y1) : 0b111u;
+    if (edges == kOutside) return;
     for (int by = block_floor(y0); by < y1; by += kBlockSize) {
         const int cy0 = std::max(by, y0), cy1 = std::min(by + kBlockSize, y1);
         for (int bx = block_floor(x0); bx < x1; bx += kBlockSize) {
             const int cx0 = std::max(bx, x0), cx1 = std::min(bx + kBlockSize, x1);
-            // E is linear: its extremes over the block are at the corners its gradient points to and away from.
-            unsigned crossing = 0;
-            bool outside = false;
-            for (int e = 0; e < 3; ++e) {
-                const std::int32_t a = s.edge_a[e], b = s.edge_b[e];
-                const std::int64_t highest = edge_at(a, b, s.edge_c[e], a > 0 ? cx1 - 1 : cx0, b > 0 ? cy1 - 1 : cy0) + high[e];
-                if (highest < 0) { outside = true; break; }
-                const std::int64_t lowest = edge_at(a, b, s.edge_c[e], a > 0 ? cx0 : cx1 - 1, b > 0 ? cy0 : cy1 - 1) + low[e];
-                if (lowest < 0) crossing |= 1u << e;
-            }
-            if (!outside) f(bx, PixelRect{cx0, cy0, cx1, cy1}, crossing);
+            const unsigned crossing = crossing_of(edges, cx0, cy0, cx1, cy1);
+            if (crossing != kOutside) f(bx, PixelRect{cx0, cy0, cx1, cy1}, crossing);
         }
     }
 }
