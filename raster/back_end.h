@@ -599,7 +599,10 @@ struct MultisampleFill {
     // planes: the tile's samples, as the target gives them for it (RenderTarget::tile_planes).
     MultisampleFill(const S& s, Sw switches, std::span<const PlaneView> p, const SamplePattern& sp, const PixelRect& r, std::span<CoarseDepth> coarse)
         : shader(s), sw(switches), planes(p), pattern(sp), tile(r), samples(static_cast<int>(p.size())) {
-        for (int k = 0; k < samples; ++k) walks[k].emplace(planes[k], tile, coarse[k]);
+        for (int k = 0; k < samples; ++k) {
+            walks[k].emplace(planes[k], tile, coarse[k]);
+            offsets[k] = glm::vec2(subpixel_offset(pattern, k)) / static_cast<float>(kSubpixelScale);
+        }
     }
     const S& shader;
     [[no_unique_address]] Sw sw;
@@ -609,7 +612,8 @@ struct MultisampleFill {
     int samples;
     std::array<std::optional<CoarseDepthWalk>, kMaxSamples> walks;
     const Item* item = nullptr;
-    std::array<DepthPlane, kMaxSamples> z;  // the triangle's depth moved to each sample (setup_at_sample's)
+    std::array<glm::vec2, kMaxSamples> offsets;  // each sample's from the pixel centre, in pixels
+    std::array<DepthPlane, kMaxSamples> z;        // the triangle's depth moved to each sample (setup_at_sample's)
     unsigned live = 0;                      // the samples the block's coarse depth lets through
     unsigned long long shaded = 0;
     static constexpr bool kAcrossTriangles = TileFill<S, Sw, Item>::kAcrossTriangles;  // as there
@@ -619,7 +623,7 @@ struct MultisampleFill {
     void begin(const Item& i) {
         item = &i;
         for (int k = 0; k < samples; ++k)
-            z[k] = plane_at_offset(i.tri.z, glm::vec2(subpixel_offset(pattern, k)) / static_cast<float>(kSubpixelScale));
+            z[k] = plane_at_offset(i.tri.z, offsets[k]);
     }
     bool enter(const PixelRect& b, bool covered) {
         if (!sw.depth) return true;
@@ -636,6 +640,10 @@ struct MultisampleFill {
         const auto& s = item->tri;
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
+        // Each sample's plane is the triangle's moved (plane_at_offset): the same gradients, so dx ox and dy oy are
+        // found once for them all, and each sample's depth is Plane::at's (f0 + dx ox) + dy oy, bit for bit.
+        const Float8 dx_ox = s.z.dx * ox;
+        const float dy_oy = s.z.dy * oy;
         const int lanes = planes[0].width - x;
         const std::ptrdiff_t offset = planes[0].offset(x, y);  // every sample's: they share one layout
         std::array<unsigned, kMaxSamples> won;
@@ -646,7 +654,7 @@ struct MultisampleFill {
             if (sw.depth) {
                 pass &= live >> k & 1u ? 0xffu : 0u;
                 if (pass) {
-                    const Float8 zk = z[k].at(ox, oy);
+                    const Float8 zk = z[k].clamped((z[k].f0 + dx_ox) + dy_oy);
                     float* depth = planes[k].depth + offset;
                     const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
                     pass &= sign_bits(zk < stored);
@@ -662,7 +670,7 @@ struct MultisampleFill {
         }
         if (!pixels) return;
         shaded += static_cast<unsigned>(std::popcount(pixels));
-        const Float8 zc = s.z.at(ox, oy);
+        const Float8 zc = s.z.clamped((s.z.f0 + dx_ox) + dy_oy);
         if constexpr (kAcrossTriangles) {
             if (pixels != 0xffu) {
                 ColumnPlanes<kFloatCount<typename S::Varyings>> column;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
 
@@ -148,6 +149,37 @@ TEST(Multisample, ShadesOncePerPixelAtItsCentreOrAtEverySample) {
             }
         }
     EXPECT_GT(interior, 500);
+}
+
+// Each sample's depth, as the one walk over every sample finds it (shading per pixel), against sample shading, which
+// draws each sample with its own moved setup (setup_at_sample): the same bits in every plane, over random overlapping
+// triangles whose depth runs across the whole range and slivers whose depth is clamped.
+TEST(Multisample, EachSamplesDepthIsItsOwnSetupsBitForBit) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> window_x(-20.0f, kW + 20.0f), window_y(-20.0f, kH + 20.0f), depth(-1.2f, 1.2f);
+    PositionShader shader;
+    std::vector<glm::uvec3> triangles;
+    for (std::uint32_t t = 0; t < 40; ++t) {
+        for (int i = 0; i < 3; ++i)
+            shader.clip.push_back(fixtures::clip_from_window(window_x(rng), window_y(rng), kW, kH, depth(rng)));
+        triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+    }
+    raster::DrawState state;
+    state.cull = raster::Cull::None;
+    for (const int samples : {4, 8}) {
+        const Multisampled once = draw_multisampled(shader, triangles, samples, false, state);
+        const Multisampled each = draw_multisampled(shader, triangles, samples, true, state);
+        int written = 0;
+        for (int s = 0; s < samples; ++s)
+            for (int y = 0; y < kH; ++y)
+                for (int x = 0; x < kW; ++x) {
+                    const float got = once.ms.plane(s).depth(x, y), want = each.ms.plane(s).depth(x, y);
+                    ASSERT_EQ(std::bit_cast<std::uint32_t>(got), std::bit_cast<std::uint32_t>(want))
+                        << samples << " samples, sample " << s << " at " << x << "," << y;
+                    written += want < 1.0f;
+                }
+        EXPECT_GT(written, samples * kW * kH / 2);
+    }
 }
 
 // Loading and resolving tile by tile (begin, then each submission's tiles) gives the image that loading every sample
