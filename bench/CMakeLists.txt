@@ -1,7 +1,7 @@
 # Benchmarks (Google Benchmark). They are not tests: nothing here is registered with ctest; scripts/bench.sh builds
 # and runs them. docs/benchmarks.md says what each one measures.
 add_executable(bench_pipeline bench_pipeline.cpp)
-target_link_libraries(bench_pipeline PRIVATE app_render app_io benchmark::benchmark rendu_warnings)
+target_link_libraries(bench_pipeline PRIVATE app_render app_io app_report benchmark::benchmark rendu_warnings)
 
 # The fragment stage's arithmetic at 8 and 16 lanes, per instruction set: whether wider lanes pay before the back
 # end is widened to them.

@@ -4,6 +4,7 @@
 // one batch. docs/benchmarks.md says how to read the counters.
 #include "app/render/aov.h"
 #include "app/render/renderer.h"
+#include "app/report/report_scenes.h"
 #include "app/scene/camera.h"
 #include "app/scene/default_scene.h"
 #include "app/scene/mesh_transform.h"
@@ -27,6 +28,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace {
 
@@ -145,9 +147,9 @@ void register_draw(const std::string& shader_name, bool colored, DrawModes modes
 // msaa > 1: that many samples per pixel, shaded once per pixel, or at every sample with sample_shading.
 // The built-in scene at width x height, drawn with Phong, these threads and these samples.
 struct BuiltInFrame {
-    app::Scene scene = app::default_scene();
+    app::Scene scene;
     app::RenderSettings settings;
-    BuiltInFrame(int width, int height, int threads, int msaa) {
+    BuiltInFrame(int width, int height, int threads, int msaa, app::Scene s = app::default_scene()) : scene(std::move(s)) {
         scene.width = width;
         scene.height = height;
         settings = scene.settings;
@@ -171,8 +173,9 @@ void time_frames(benchmark::State& state, Body&& body) {
     state.counters["ms_per_frame"] = seconds * 1e3 / static_cast<double>(state.iterations());
 }
 
-void bm_render_frame(benchmark::State& state, int width, int height, int threads, int msaa, bool sample_shading) {
-    BuiltInFrame f(width, height, threads, msaa);
+void bm_render_frame(benchmark::State& state, int width, int height, int threads, int msaa, bool sample_shading,
+                     app::Scene scene = app::default_scene()) {
+    BuiltInFrame f(width, height, threads, msaa, std::move(scene));
     f.settings.sample_shading = sample_shading;
     raster::Framebuffer frame;
     app::FrameStats stats;
@@ -305,6 +308,16 @@ int main(int argc, char** argv) {
                                      msaa + "/threads:" + std::to_string(threads);
             benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
                 bm_render_frame(st, c.size.x, c.size.y, threads, c.msaa, c.sample_shading);
+            })->UseManualTime()->Unit(benchmark::kMillisecond);
+        }
+    // The report's thin features (rendu report, 640x480), whose target is 4 samples at most 1.6 times one: thin wedges,
+    // posts and wires, where most pixels a triangle meets are at its edges.
+    for (const int msaa : {1, 4})
+        for (const int threads : {1, 2}) {
+            const std::string name = std::string("render_frame/thin_features/640x480/phong") + (msaa == 1 ? "" : "/msaa:4") +
+                                     "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+                bm_render_frame(st, 640, 480, threads, msaa, false, app::thin_features_scene());
             })->UseManualTime()->Unit(benchmark::kMillisecond);
         }
     // --aov at full HD: the ids alone (the visibility pass and its decoding), and every buffer.
