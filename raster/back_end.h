@@ -598,16 +598,15 @@ template <class S, class Sw, class Item>
 struct MultisampleFill {
     // planes: the tile's samples, as the target gives them for it (RenderTarget::tile_planes).
     MultisampleFill(const S& s, Sw switches, std::span<const PlaneView> p, const SamplePattern& sp, const PixelRect& r, std::span<CoarseDepth> coarse)
-        : shader(s), sw(switches), planes(p), pattern(sp), tile(r), samples(static_cast<int>(p.size())) {
+        : shader(s), sw(switches), planes(p), tile(r), samples(static_cast<int>(p.size())) {
         for (int k = 0; k < samples; ++k) {
             walks[k].emplace(planes[k], tile, coarse[k]);
-            offsets[k] = glm::vec2(subpixel_offset(pattern, k)) / static_cast<float>(kSubpixelScale);
+            offsets[k] = glm::vec2(subpixel_offset(sp, k)) / static_cast<float>(kSubpixelScale);
         }
     }
     const S& shader;
     [[no_unique_address]] Sw sw;
     std::span<const PlaneView> planes;
-    const SamplePattern& pattern;
     const PixelRect& tile;
     int samples;
     std::array<std::optional<CoarseDepthWalk>, kMaxSamples> walks;
@@ -641,7 +640,7 @@ struct MultisampleFill {
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
         // Each sample's plane is the triangle's moved (plane_at_offset): the same gradients, so dx ox and dy oy are
-        // found once for them all, and each sample's depth is Plane::at's (f0 + dx ox) + dy oy, bit for bit.
+        // found once for them all (Plane::from_products: at()'s bits).
         const Float8 dx_ox = s.z.dx * ox;
         const float dy_oy = s.z.dy * oy;
         const int lanes = planes[0].width - x;
@@ -654,7 +653,7 @@ struct MultisampleFill {
             if (sw.depth) {
                 pass &= live >> k & 1u ? 0xffu : 0u;
                 if (pass) {
-                    const Float8 zk = z[k].clamped((z[k].f0 + dx_ox) + dy_oy);
+                    const Float8 zk = z[k].from_products(dx_ox, dy_oy);
                     float* depth = planes[k].depth + offset;
                     const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
                     pass &= sign_bits(zk < stored);
@@ -670,7 +669,7 @@ struct MultisampleFill {
         }
         if (!pixels) return;
         shaded += static_cast<unsigned>(std::popcount(pixels));
-        const Float8 zc = s.z.clamped((s.z.f0 + dx_ox) + dy_oy);
+        const Float8 zc = s.z.from_products(dx_ox, dy_oy);
         if constexpr (kAcrossTriangles) {
             if (pixels != 0xffu) {
                 ColumnPlanes<kFloatCount<typename S::Varyings>> column;

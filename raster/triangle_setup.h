@@ -36,6 +36,10 @@ struct Plane {
         static_assert(!std::is_same_v<X, double> && !std::is_same_v<Y, double>, "float arithmetic, as the lanes do");
         return along_row(along_column(ox), oy);
     }
+    // at() from its two products, dx ox and dy oy, found by the caller: planes that share their gradients (a
+    // triangle's depth moved to each sample) share them too. The same operations in the same order as at().
+    template <class X, class Y>
+    auto from_products(X dx_ox, Y dy_oy) const { return (f0 + dx_ox) + dy_oy; }
     // at() in its two steps, for the rows of a block that share their columns: f0 + dx ox once per column, then + dy oy
     // per row. The same operations in the same order, so the same bits.
     template <class X>
@@ -53,6 +57,8 @@ struct DepthPlane : Plane {
     auto at(X ox, Y oy) const { return clamped(Plane::at(ox, oy)); }
     template <class C, class Y>
     auto along_row(C column, Y oy) const { return clamped(Plane::along_row(column, oy)); }
+    template <class X, class Y>
+    auto from_products(X dx_ox, Y dy_oy) const { return clamped(Plane::from_products(dx_ox, dy_oy)); }
     template <class Z>
     Z clamped(Z z) const { return z < lo ? Z{} + lo : (z > hi ? Z{} + hi : z); }
 };
