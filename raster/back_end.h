@@ -373,8 +373,16 @@ struct CoarseDepthWalk {
 
     void note_written(unsigned pass, Float8 z) {
         if (!whole) return;  // only a block covered whole can learn its new depth bound
-        written += std::popcount(pass);
-        const Float8 z_written = select(lanes_of(pass), z, Float8{} - std::numeric_limits<float>::infinity());
+        note_whole(std::popcount(pass), lanes_of(pass), z);
+    }
+    // pass: all ones in the lanes written, as a comparison gives.
+    void note_written(Int8 pass, Float8 z) {
+        if (!whole) return;
+        note_whole(std::popcount(sign_bits(pass)), pass, z);
+    }
+    void note_whole(int count, Int8 pass, Float8 z) {
+        written += count;
+        const Float8 z_written = select(pass, z, Float8{} - std::numeric_limits<float>::infinity());
         written_max = select(written_max < z_written, z_written, written_max);  // a NaN is never taken, as std::max
     }
 
@@ -640,33 +648,44 @@ struct MultisampleFill {
         const Float8 ox = to_float8(Int8{} + (x - s.bounds.x0) + kLaneIndex);
         const float oy = static_cast<float>(y - s.bounds.y0);
         // Each sample's plane is the triangle's moved (plane_at_offset): the same gradients, so dx ox and dy oy are
-        // found once for them all (Plane::from_products: at()'s bits).
+        // found once for them all (Plane::from_products: at()'s bits), and the same clamp, held here where no depth
+        // store can alias it (the compiler reloaded it from the planes for each sample).
         const Float8 dx_ox = s.z.dx * ox;
         const float dy_oy = s.z.dy * oy;
+        const DepthPlane clamp = s.z;
         const int lanes = planes[0].width - x;
         const std::ptrdiff_t offset = planes[0].offset(x, y);  // every sample's: they share one layout
-        std::array<unsigned, kMaxSamples> won;
+        // In lanes, as comparisons give them: the depth test's result goes to the store, the coarse bound and the
+        // colour writes without a bit mask between (two movmskps and a broadcast a sample in the AVX2 copy).
+        std::array<Int8, kMaxSamples> won;
         Int8 lane_samples{};  // bit k of lane i: sample k of pixel x + i passed
-        unsigned pixels = 0;
+        Int8 any{};
         for (int k = 0; k < samples; ++k) {
-            unsigned pass = covered.mask[k];
+            Int8 pass = covered.inside[static_cast<std::size_t>(k)];
             if (sw.depth) {
-                pass &= live >> k & 1u ? 0xffu : 0u;
-                if (pass) {
-                    const Float8 zk = z[k].from_products(dx_ox, dy_oy);
-                    float* depth = planes[k].depth + offset;
-                    const Float8 stored = lanes >= kLanes ? load8(depth) : load_partial8(depth, lanes, 0.0f);
-                    pass &= sign_bits(zk < stored);
-                    if (pass) {
-                        walks[k]->note_written(pass, zk);
-                        store_depth_lanes(depth, zk, pass, lanes);
-                    }
+                if (!(live >> k & 1u)) {
+                    won[k] = Int8{};
+                    continue;
                 }
+                const Float8 zk = clamp.clamped(z[k].Plane::from_products(dx_ox, dy_oy));
+                float* depth = planes[k].depth + offset;
+                if (lanes >= kLanes) {
+                    // The whole row is the tile's: what did not pass is written back as it was.
+                    const Float8 stored = load8(depth);
+                    pass &= zk < stored;
+                    const Float8 kept = select(pass, zk, stored);
+                    std::memcpy(depth, &kept, sizeof kept);
+                } else {
+                    pass &= zk < load_partial8(depth, lanes, 0.0f);
+                    store_depth_lanes(depth, zk, sign_bits(pass), lanes);
+                }
+                walks[k]->note_written(pass, zk);
             }
             won[k] = pass;
-            pixels |= pass;
-            lane_samples |= lanes_of(pass) & static_cast<std::int32_t>(1u << k);
+            any |= pass;
+            lane_samples |= pass & static_cast<std::int32_t>(1u << k);
         }
+        const unsigned pixels = sign_bits(any);
         if (!pixels) return;
         shaded += static_cast<unsigned>(std::popcount(pixels));
         const Float8 zc = s.z.from_products(dx_ox, dy_oy);
@@ -737,11 +756,14 @@ private:
         const std::ptrdiff_t offset = planes[0].offset(x, y);
         for (; bits; bits &= bits - 1) planes[std::countr_zero(bits)].color[offset] = c;
     }
-    // A full row of 8 (the pixels the row's walk covered) at `offset` in the samples: every one of them is in the tile.
-    void write_row(int k, std::ptrdiff_t offset, unsigned pass, Int8 words) const {
-        auto* color = reinterpret_cast<std::uint32_t*>(planes[k].color + offset);
-        if (pass == 0xffu) std::memcpy(color, &words, sizeof words);
-        else if (pass) store_selected(color, words, pass);
+    // A full row of 8 (the pixels the row's walk covered) at `offset` in the samples: every one of them is in the tile,
+    // so the lanes that did not pass are written back as they were. pass: all ones in the lanes that did.
+    void write_row(int k, std::ptrdiff_t offset, Int8 pass, Int8 words) const {
+        auto* color = planes[k].color + offset;
+        Int8 old;
+        std::memcpy(&old, static_cast<const void*>(color), sizeof old);
+        const Int8 merged = select(pass, words, old);
+        std::memcpy(static_cast<void*>(color), &merged, sizeof merged);
     }
 };
 

@@ -34,9 +34,11 @@ SampleEdgeOffsets sample_edge_offsets(const TriangleSetup<N>& s, const SamplePat
     return r;
 }
 
-// Bit i of mask[s]: sample s of pixel (x + i, y) is covered.
+// Lane i of inside[s] is all ones when sample s of pixel (x + i, y) is covered, as a comparison gives: the fill
+// tests and writes each sample's depth in lanes from it, with no mask to turn into lanes and back.
 struct SampleRowMasks {
-    std::array<unsigned, kMaxSamples> mask;
+    std::array<Int8, kMaxSamples> inside;
+    unsigned mask(int s) const { return sign_bits(inside[static_cast<std::size_t>(s)]); }  // bit i for pixel x + i
 };
 
 // As rasterize_blocks, with visit.row(x, y, const SampleRowMasks&) called for the rows with a sample covered; a block
@@ -56,8 +58,9 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
         const int cx0 = block.x0, cx1 = block.x1, cy0 = block.y0, cy1 = block.y1;
         if (!visit.enter(block, crossing == 0)) return;
         const unsigned columns = first_lanes(cx1 - bx) & ~first_lanes(cx0 - bx);
+        const Int8 column_lanes = lanes_of(columns);
         if (crossing == 0) {
-            std::fill(row.mask.begin(), row.mask.begin() + n, columns);
+            std::fill(row.inside.begin(), row.inside.begin() + n, column_lanes);
             for (int y = cy0; y < cy1; ++y) visit.row(bx, y, row);
         } else if (s.narrow) {
             // An edge crossing the block spans less than 2^31 over its pixels and samples (TriangleSetup::narrow) and
@@ -71,12 +74,12 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
             Int8 e0 = start(0), e1 = start(1), e2 = start(2);
             const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
             for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
-                unsigned any = 0;
+                Int8 any{};
                 for (int i = 0; i < n; ++i) {
-                    row.mask[i] = columns & ~sign_bits((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i]));
-                    any |= row.mask[i];
+                    row.inside[i] = column_lanes & (((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i])) >= 0);
+                    any |= row.inside[i];
                 }
-                if (any) visit.row(bx, y, row);
+                if (sign_bits(any)) visit.row(bx, y, row);
             }
         } else {
             for (int y = cy0; y < cy1; ++y) {
@@ -90,8 +93,8 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
                                 inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + lane, y) + samples.offset[k][i] >= 0;
                         mask |= (inside ? 1u : 0u) << lane;
                     }
-                    row.mask[i] = mask & columns;
-                    any |= row.mask[i];
+                    row.inside[i] = lanes_of(mask & columns);
+                    any |= mask & columns;
                 }
                 if (any) visit.row(bx, y, row);
             }
