@@ -126,10 +126,23 @@ struct TileJob {
     // Calls f(item) for each triangle of tile t, in submission order.
     template <class F>
     void for_each_item(int t, F&& f) const {
+        // A tile's triangles lie scattered through their chunk's items, long out of cache, and each one's first touch
+        // stalled the walk (4% of the multisampled tile function, on one load): the triangle kAhead on is fetched
+        // while this one is drawn.
+        constexpr std::ptrdiff_t kAhead = 4;
         for (int c = 0; c < chunk_count; ++c) {
             const auto [first, last] = bins[c].of(t);
-            for (const std::uint32_t* i = first; i != last; ++i) f(outputs[c].items[*i]);
+            const auto& items = outputs[c].items;
+            for (const std::uint32_t* i = first; i != last; ++i) {
+                if (last - i > kAhead) prefetch(items[i[kAhead]]);
+                f(items[*i]);
+            }
         }
+    }
+    static void prefetch(const Item& item) {
+        const char* p = reinterpret_cast<const char*>(&item);
+        for (std::size_t b = 0; b < sizeof item; b += 64) __builtin_prefetch(p + b);
+        __builtin_prefetch(p + sizeof item - 1);  // an item need not start a cache line
     }
 
     // Multisampling (multisample.h), triangle by triangle: one walk tests coverage and depth at every sample, then the
