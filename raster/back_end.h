@@ -373,17 +373,13 @@ struct CoarseDepthWalk {
 
     void note_written(unsigned pass, Float8 z) {
         if (!whole) return;  // only a block covered whole can learn its new depth bound
-        note_whole(std::popcount(pass), lanes_of(pass), z);
+        add_written(std::popcount(pass), lanes_of(pass), z);
     }
-    // pass: all ones in the lanes written, as a comparison gives.
+    // pass: all ones in the lanes written, as a comparison gives. Counted with a movmskps: a count kept in lanes made
+    // the one-sample bunny 2 to 4% slower.
     void note_written(Int8 pass, Float8 z) {
         if (!whole) return;
-        note_whole(std::popcount(sign_bits(pass)), pass, z);
-    }
-    void note_whole(int count, Int8 pass, Float8 z) {
-        written += count;
-        const Float8 z_written = select(pass, z, Float8{} - std::numeric_limits<float>::infinity());
-        written_max = select(written_max < z_written, z_written, written_max);  // a NaN is never taken, as std::max
+        add_written(std::popcount(sign_bits(pass)), pass, z);
     }
 
     void leave_block() {
@@ -398,6 +394,14 @@ struct CoarseDepthWalk {
     int area_of_slot() const {
         const int bx = tile.x0 + (slot % CoarseDepth::kBlocks) * kBlockSize, by = tile.y0 + (slot / CoarseDepth::kBlocks) * kBlockSize;
         return (std::min(bx + kBlockSize, fb.width) - bx) * (std::min(by + kBlockSize, fb.height) - by);
+    }
+
+private:
+    // count: how many of `lanes` (all ones where written) are set.
+    void add_written(int count, Int8 lanes, Float8 z) {
+        written += count;
+        const Float8 z_written = select(lanes, z, Float8{} - std::numeric_limits<float>::infinity());
+        written_max = select(written_max < z_written, z_written, written_max);  // a NaN is never taken, as std::max
     }
 };
 
@@ -652,11 +656,12 @@ struct MultisampleFill {
         // store can alias it (the compiler reloaded it from the planes for each sample).
         const Float8 dx_ox = s.z.dx * ox;
         const float dy_oy = s.z.dy * oy;
-        const DepthPlane clamp = s.z;
+        const DepthPlane depth_range = s.z;
         const int lanes = planes[0].width - x;
         const std::ptrdiff_t offset = planes[0].offset(x, y);  // every sample's: they share one layout
-        // In lanes, as comparisons give them: the depth test's result goes to the store, the coarse bound and the
-        // colour writes without a bit mask between (two movmskps and a broadcast a sample in the AVX2 copy).
+        // In lanes, as comparisons give them: the depth test's result goes to the depth store and the colour writes as it
+        // is, not through a bit mask and back (each sample's two movmskps, and a broadcast, an and and a compare a use,
+        // in the AVX2 copy). The coarse bound and a row at the frame's edge still take its bits.
         std::array<Int8, kMaxSamples> won;
         Int8 lane_samples{};  // bit k of lane i: sample k of pixel x + i passed
         Int8 any{};
@@ -667,7 +672,7 @@ struct MultisampleFill {
                     won[k] = Int8{};
                     continue;
                 }
-                const Float8 zk = clamp.clamped(z[k].Plane::from_products(dx_ox, dy_oy));
+                const Float8 zk = depth_range.clamped(z[k].Plane::from_products(dx_ox, dy_oy));
                 float* depth = planes[k].depth + offset;
                 if (lanes >= kLanes) {
                     // The whole row is the tile's: what did not pass is written back as it was.
@@ -756,14 +761,10 @@ private:
         const std::ptrdiff_t offset = planes[0].offset(x, y);
         for (; bits; bits &= bits - 1) planes[std::countr_zero(bits)].color[offset] = c;
     }
-    // A full row of 8 (the pixels the row's walk covered) at `offset` in the samples: every one of them is in the tile,
-    // so the lanes that did not pass are written back as they were. pass: all ones in the lanes that did.
+    // A full row of 8 (the pixels the row's walk covered) at `offset` in the samples: every one of them is in the tile.
+    // pass: all ones in the lanes that passed.
     void write_row(int k, std::ptrdiff_t offset, Int8 pass, Int8 words) const {
-        auto* color = planes[k].color + offset;
-        Int8 old;
-        std::memcpy(&old, static_cast<const void*>(color), sizeof old);
-        const Int8 merged = select(pass, words, old);
-        std::memcpy(static_cast<void*>(color), &merged, sizeof merged);
+        store_selected(reinterpret_cast<std::uint32_t*>(planes[k].color + offset), words, pass);
     }
 };
 

@@ -58,6 +58,15 @@ inline DrawScratchPool& draw_scratch_pool() {
     return pool;
 }
 
+// Every cache line of t, fetched for reading.
+template <class T>
+void prefetch_lines(const T& t) {
+    constexpr std::size_t kCacheLine = 64;
+    const char* p = reinterpret_cast<const char*>(&t);
+    for (std::size_t b = 0; b < sizeof t; b += kCacheLine) __builtin_prefetch(p + b);
+    __builtin_prefetch(p + sizeof t - 1);  // t need not start a line
+}
+
 // Enough chunks to keep every thread busy through the front end, each big enough to be worth a task.
 inline int chunk_count_for(std::size_t triangles, int threads) {
     constexpr std::size_t kMinChunk = 512;
@@ -127,23 +136,19 @@ struct TileJob {
     template <class F>
     void for_each_item(int t, F&& f) const {
         // A tile's triangles lie scattered through their chunk's items, long out of cache, and each one's first touch
-        // stalled the walk (4% of the multisampled tile function, on one load): the triangle kAhead on is fetched
-        // while this one is drawn.
+        // stalled the walk (4% of the multisampled tile function, on one load): the triangle kAhead on in the chunk is
+        // fetched while this one is drawn. Every pass over the items takes it; docs/pipeline.md has the figures.
         constexpr std::ptrdiff_t kAhead = 4;
         for (int c = 0; c < chunk_count; ++c) {
             const auto [first, last] = bins[c].of(t);
             const auto& items = outputs[c].items;
             for (const std::uint32_t* i = first; i != last; ++i) {
-                if (last - i > kAhead) prefetch(items[i[kAhead]]);
+                if (last - i > kAhead) prefetch_lines(items[i[kAhead]]);
                 f(items[*i]);
             }
         }
     }
-    static void prefetch(const Item& item) {
-        const char* p = reinterpret_cast<const char*>(&item);
-        for (std::size_t b = 0; b < sizeof item; b += 64) __builtin_prefetch(p + b);
-        __builtin_prefetch(p + sizeof item - 1);  // an item need not start a cache line
-    }
+
 
     // Multisampling (multisample.h), triangle by triangle: one walk tests coverage and depth at every sample, then the
     // pixels with a sample won are shaded once (MultisampleFill). Part of the hot path, so flattened with it.

@@ -118,14 +118,17 @@ inline Int8 lanes_of(unsigned mask) {
 
 // Stores the lanes of v that mask selects to p[0..7], keeping the others: a load, a blend and a store instead of a
 // store per lane. All 8 of p's places are read and written back, so they must be the caller's own (inside its tile).
+// The mask as lanes, all ones where selected (a comparison's result), or as bits.
 template <class T, class L>
-void store_selected(T* p, L v, unsigned mask) {
+void store_selected(T* p, L v, IntOf<L> mask) {
     static_assert(sizeof(L) == kLanes * sizeof(T));
     L old;
     std::memcpy(&old, p, sizeof old);
-    const L merged = select(lanes_of(mask), v, old);
+    const L merged = select(mask, v, old);
     std::memcpy(p, &merged, sizeof merged);
 }
+template <class T, class L>
+void store_selected(T* p, L v, unsigned mask) { store_selected(p, v, lanes_of(mask)); }
 
 // compact's permutations: row m lists the set bits of m in increasing order.
 inline constexpr auto kCompactIndex = [] {

@@ -38,7 +38,6 @@ SampleEdgeOffsets sample_edge_offsets(const TriangleSetup<N>& s, const SamplePat
 // tests and writes each sample's depth in lanes from it, with no mask to turn into lanes and back.
 struct SampleRowMasks {
     std::array<Int8, kMaxSamples> inside;
-    unsigned mask(int s) const { return sign_bits(inside[static_cast<std::size_t>(s)]); }  // bit i for pixel x + i
 };
 
 // As rasterize_blocks, with visit.row(x, y, const SampleRowMasks&) called for the rows with a sample covered; a block

@@ -142,8 +142,8 @@ struct CollectSamples {
         for (int k = 0; k < count; ++k)
             for (int i = 0; i < raster::kLanes; ++i) {
                 const std::int32_t lane = m.inside[static_cast<std::size_t>(k)][i];
-                EXPECT_TRUE(lane == 0 || lane == -1) << "a lane of a mask is all ones or none, as the fill's selects need";
-                if (m.mask(k) & (1u << i)) {
+                EXPECT_TRUE(lane == 0 || lane == -1) << "a lane of a mask is all ones or none, so sign_bits and select read it alike";
+                if (lane != 0) {
                     EXPECT_TRUE(samples.insert({x + i, y, k}).second) << "sample visited twice";
                 }
             }
