@@ -149,7 +149,6 @@ struct TileJob {
         }
     }
 
-
     // Multisampling (multisample.h), triangle by triangle: one walk tests coverage and depth at every sample, then the
     // pixels with a sample won are shaded once (MultisampleFill). Part of the hot path, so flattened with it.
     unsigned long long run_multisample(int t, const PixelRect& tile) const {

@@ -118,7 +118,7 @@ inline Int8 lanes_of(unsigned mask) {
 
 // Stores the lanes of v that mask selects to p[0..7], keeping the others: a load, a blend and a store instead of a
 // store per lane. All 8 of p's places are read and written back, so they must be the caller's own (inside its tile).
-// The mask as lanes, all ones where selected (a comparison's result), or as bits.
+// The mask is lanes, all ones where selected (a comparison's result), or bits (the overload after this one).
 template <class T, class L>
 void store_selected(T* p, L v, IntOf<L> mask) {
     static_assert(sizeof(L) == kLanes * sizeof(T));

@@ -92,8 +92,9 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
                                 inside = inside && edge_at(s.edge_a[k], s.edge_b[k], s.edge_c[k], bx + lane, y) + samples.offset[k][i] >= 0;
                         mask |= (inside ? 1u : 0u) << lane;
                     }
-                    row.inside[i] = lanes_of(mask & columns);
-                    any |= mask & columns;
+                    mask &= columns;
+                    row.inside[i] = lanes_of(mask);
+                    any |= mask;
                 }
                 if (any) visit.row(bx, y, row);
             }
