@@ -11,6 +11,7 @@
 #include "raster/draw.h"
 #include "raster/isa.h"
 #include "raster/multisample.h"
+#include "raster/tile_clear.h"
 #include "shaders_cpu/gouraud.h"
 #include "shaders_cpu/phong.h"
 #include "tests/glref/gl_reference.h"
@@ -256,12 +257,16 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
     draw_state.cull = raster::Cull::Back;
     raster::Framebuffer fb(r.width, r.height);
     raster::MultisampleFramebuffer multisampled;
+    raster::TileClear tile_clear;
     const glref::GlScene gl_scene = gl_scene_of(scene, r, mode, samples);
     const auto vertex_count = static_cast<std::uint32_t>(scene.mesh.positions.size());
     auto rendu_frame = [&] {
         if (samples == 1) {
-            fb.clear(raster::Color(0.0f), threads);
-            return raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, fb);
+            // As render_3d draws a frame of filled triangles: cleared tile by tile, as the draw reaches the tiles.
+            tile_clear.begin(fb, raster::ClearedFrame{raster::to_rgba8(raster::Color(0.0f)), 1.0f});
+            const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, raster::RenderTarget(fb, &tile_clear));
+            tile_clear.finish(threads);
+            return stats;
         }
         // One draw, no lines: as render_3d draws such a frame, its samples live tile by tile and start cleared.
         multisampled.begin_tiles(fb, samples, raster::ClearedFrame{raster::to_rgba8(raster::Color(0.0f)), 1.0f});

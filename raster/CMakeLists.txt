@@ -11,6 +11,7 @@ add_library(raster
   isa.cpp
   framebuffer.cpp
   multisample.cpp
+  tile_clear.cpp
   parallel.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -299,7 +299,8 @@ struct CoarseDepth {
     static constexpr int kBlocks = kTileSize / kBlockSize;
     static constexpr float kUnknown = -std::numeric_limits<float>::infinity();
     std::array<float, kBlocks * kBlocks> zmax;
-    CoarseDepth() { zmax.fill(kUnknown); }
+    // bound: a depth the tile's stored ones are known not to exceed (RenderTarget::depth_bound), else read as asked.
+    explicit CoarseDepth(std::optional<float> bound = std::nullopt) { zmax.fill(bound.value_or(kUnknown)); }
 };
 
 // The coarse-depth bookkeeping of a walk over one tile's blocks, shared by the passes that test depth.

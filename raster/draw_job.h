@@ -154,6 +154,7 @@ struct TileJob {
     unsigned long long run_multisample(int t, const PixelRect& tile) const {
         if (target.sample_shading || color_write_of<S>() != ColorWrite::Replace) return run_sample_shading(t, tile);
         std::array<CoarseDepth, kMaxSamples> coarse;
+        coarse.fill(CoarseDepth(target.depth_bound(t)));
         std::array<PlaneView, kMaxSamples> storage;
         MultisampleFill<S, Sw, Item> visit(shader, sw, target.tile_planes(t, storage), *target.pattern, tile, coarse);
         for_each_item(t, [&](const Item& item) {
@@ -173,6 +174,7 @@ struct TileJob {
         const std::span<const PlaneView> planes = target.tile_planes(t, storage);
         const int samples = target.samples();
         std::array<CoarseDepth, kMaxSamples> coarse;
+        coarse.fill(CoarseDepth(target.depth_bound(t)));
         unsigned long long shaded = 0;
         for_each_item(t, [&](const Item& item) {
             for (int s = 0; s < samples; ++s) {
@@ -217,7 +219,7 @@ struct TileJob {
     }
 
     unsigned long long run_immediate(int t, const PixelRect& tile) const {
-        CoarseDepth coarse;
+        CoarseDepth coarse(target.depth_bound(t));
         TileFill<S, Sw, Item> visit(shader, sw, PlaneView(*fb), tile, coarse);
         for_each_item(t, [&](const Item& item) {
             visit.item = &item;
@@ -237,7 +239,7 @@ struct TileJob {
         TileWinners winners;
         thread_local ScratchBuffer won_buffer;
         winners.id.fill(TileWinners::kNone);
-        CoarseDepth coarse;
+        CoarseDepth coarse(target.depth_bound(t));
         DepthPass<Item> depth(PlaneView(*fb), tile, coarse, winners);
         std::uint32_t count = 0;
         for_each_item(t, [&](const Item& item) {

@@ -95,12 +95,6 @@ void fill_rect(const PixelRect& r, const ClearedFrame& c, std::span<const PlaneV
     }
 }
 
-void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& single) {
-    const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
-    fill_rows(r.y0, r.y1, w, c.color, [&](int y) { return single.color.row(y).data() + r.x0; });
-    fill_rows(r.y0, r.y1, w, c.depth, [&](int y) { return single.depth.row(y).data() + r.x0; });
-}
-
 // The mean of n samples, rounded, channel by channel: (sum + n / 2) / n, a shift as n is a power of two. Sums of at
 // most 16 bytes fit 16 bits; 16 bytes at a time in lanes, the rest of a row one by one. The count is a template
 // parameter, so that each row's sample pointers are found once and the sums stay in registers: over a span of planes,
@@ -231,6 +225,11 @@ void MultisampleFramebuffer::end_tile(int tile) {
 
 const PlaneView* MultisampleFramebuffer::tile_planes(int tile) const {
     return tile_local_ && single_ ? held_[static_cast<std::size_t>(tile)] : nullptr;
+}
+
+std::optional<float> MultisampleFramebuffer::depth_bound(int /*tile*/) const {
+    // Held by tiles, a tile is drawn by one submission, from the cleared start: no depth it stores exceeds the clear's.
+    return tile_local_ && single_ && cleared_ ? std::optional(cleared_->depth) : std::nullopt;
 }
 
 void MultisampleFramebuffer::load_all(int threads) {

@@ -6,6 +6,7 @@
 
 #include "raster/framebuffer.h"
 #include "raster/pipeline_state.h"
+#include "raster/tile_clear.h"
 #include "raster/tile_hooks.h"
 #include "raster/tiles.h"
 #include "raster/triangle_setup.h"
@@ -63,6 +64,7 @@ struct RenderTarget {
     void end_tile(int tile) const {
         if (hooks) hooks->end_tile(tile);
     }
+    std::optional<float> depth_bound(int tile) const { return hooks ? hooks->depth_bound(tile) : std::nullopt; }
     // Tile `tile`'s samples as its back end reaches them, between begin_tile and end_tile, all of one layout (stride
     // and origin); `storage` holds the views of whole planes.
     std::span<const PlaneView> tile_planes(int tile, std::array<PlaneView, kMaxSamples>& storage) const {
@@ -71,12 +73,6 @@ struct RenderTarget {
         for (std::size_t k = 0; k < n; ++k) storage[k] = PlaneView(planes[k]);
         return {storage.data(), n};
     }
-};
-
-// A frame's start as Framebuffer::clear leaves it.
-struct ClearedFrame {
-    Rgba8 color;
-    float depth = 1.0f;
 };
 
 // The samples of a multisampled frame, and its resolve. Either all at once: load(), draws, resolve(); or tile by tile:
@@ -116,6 +112,7 @@ public:
     void begin_tile(int tile) override;
     void end_tile(int tile) override;
     const PlaneView* tile_planes(int tile) const override;
+    std::optional<float> depth_bound(int tile) const override;
 
 private:
     enum class TileState : std::uint8_t { Unloaded, Drawn, Resolved };

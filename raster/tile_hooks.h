@@ -6,6 +6,8 @@
 
 #include "raster/framebuffer.h"
 
+#include <optional>
+
 namespace raster {
 
 class TileHooks {
@@ -15,6 +17,10 @@ public:
     // Between begin_tile and end_tile: the tile's samples where the hooks hold them apart from the target's planes (a
     // buffer of one tile), one view per sample; null where they are the planes themselves.
     virtual const PlaneView* tile_planes(int /*tile*/) const { return nullptr; }
+    // Between begin_tile and end_tile: a depth no stored depth of the tile's exceeds, where the hooks know one without
+    // reading the tile (the depth they cleared it to, which the less-than test only lowers). The back end's coarse
+    // depth starts from it.
+    virtual std::optional<float> depth_bound(int /*tile*/) const { return std::nullopt; }
 
 protected:
     ~TileHooks() = default;

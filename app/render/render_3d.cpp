@@ -145,7 +145,12 @@ raster::DrawState draw_state(const RenderSettings& settings) {
 
 FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading, SampleStorage storage,
                                std::optional<raster::ClearedFrame> cleared) {
-    if (msaa <= 1) return {nullptr, raster::RenderTarget(frame)};
+    if (msaa <= 1) {
+        if (storage != SampleStorage::Tiles || !cleared) return {nullptr, nullptr, raster::RenderTarget(frame)};
+        thread_local raster::TileClear tile_clear;
+        tile_clear.begin(frame, *cleared);
+        return {nullptr, &tile_clear, raster::RenderTarget(frame, &tile_clear)};
+    }
     thread_local raster::MultisampleFramebuffer samples;
     if (storage == SampleStorage::Tiles) {
         samples.begin_tiles(frame, msaa, cleared);
@@ -153,7 +158,12 @@ FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample
         samples.resize(frame.width(), frame.height(), msaa);
         samples.begin(frame);
     }
-    return {&samples, samples.target(sample_shading)};
+    return {&samples, nullptr, samples.target(sample_shading)};
+}
+
+void FrameTarget::finish(raster::Framebuffer& frame, int threads) const {
+    if (samples) samples->resolve(frame, threads);
+    if (tile_clear) tile_clear->finish(threads);
 }
 
 FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const RenderSettings& settings, raster::Framebuffer& frame,
@@ -204,14 +214,16 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         return !mesh.lines.empty() || !mesh.points.empty();
     });
     const bool by_tiles = !has_lines && state.polygon_mode == raster::PolygonMode::Fill && state.rasterizer == raster::Rasterizer::Halfspace;
-    // Samples held by tiles start from the cleared colour and depth, and resolve writes each pixel once: the frame's
-    // clear, and the loads' reads of it, are skipped.
-    const bool clear_by_tiles = clear && by_tiles && settings.msaa > 1;
+    // Drawn by tiles, the frame is cleared a tile at a time as the draws reach it, or its samples held by tiles start
+    // from the cleared colour and depth and resolve writes each pixel once: the whole frame's clear is skipped.
+    const bool clear_by_tiles = clear && by_tiles;
     if (clear && !clear_by_tiles) frame.clear(*clear, state.threads, state.depth_mode);
     const std::optional<raster::ClearedFrame> cleared =
         clear_by_tiles ? std::optional(raster::ClearedFrame{raster::to_rgba8(*clear), raster::far_depth(state.depth_mode)}) : std::nullopt;
-    const auto [multisampled, target] = begin_frame_target(frame, settings.msaa, settings.sample_shading,
-                                                           by_tiles ? SampleStorage::Tiles : SampleStorage::WholeFrame, cleared);
+    const FrameTarget frame_target =
+        begin_frame_target(frame, settings.msaa, settings.sample_shading, by_tiles ? SampleStorage::Tiles : SampleStorage::WholeFrame, cleared);
+    const raster::RenderTarget& target = frame_target.target;
+    raster::MultisampleFramebuffer* const multisampled = frame_target.samples;
     raster::DrawBatch batch(target, state.threads);
     std::vector<std::shared_ptr<const raster::Texture2D>> bound;  // the batch's textures, alive until it is submitted
     const raster::Cull cull = state.cull;
@@ -258,7 +270,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
         }
     }
     total += batch.submit();
-    if (multisampled) multisampled->resolve(frame, state.threads);
+    frame_target.finish(frame, state.threads);
     cache->end_frame();
     stats.triangles_in = total.triangles_in;
     stats.triangles_clipped = total.triangles_clipped;

@@ -29,17 +29,21 @@ raster::Cull mesh_cull(const Model& model, const Mesh& mesh, raster::Cull frame_
 raster::DrawState draw_state(const RenderSettings& settings);
 
 // Where a frame's triangles are drawn: `frame` itself, or for msaa > 1 the samples, begun on `frame` (they start from
-// what it holds, and are resolved into it by samples->resolve). The samples are this thread's, kept from frame to frame
-// and shared by every pass it draws, so each pass must be resolved before the next begins.
+// what it holds, and are resolved into it by finish). The samples are this thread's, kept from frame to frame and
+// shared by every pass it draws, so each pass must be finished before the next begins.
 // SampleStorage::Tiles is for a pass of one submission of filled triangles by the halfspace rasterizer whose samples
 // nothing reads but the resolve: each tile's samples then live in a per-thread buffer of one tile, in cache, while it
 // is drawn (MultisampleFramebuffer::begin_tiles).
 enum class SampleStorage { WholeFrame, Tiles };
 struct FrameTarget {
     raster::MultisampleFramebuffer* samples = nullptr;  // null at one sample
+    raster::TileClear* tile_clear = nullptr;            // one sample, SampleStorage::Tiles and a cleared start
     raster::RenderTarget target;
+    // After the pass's last submission: the samples resolved into `frame`, or the tiles no draw reached cleared.
+    void finish(raster::Framebuffer& frame, int threads) const;
 };
-// `cleared`: the frame is to start cleared to that, which the samples held by tiles start from without clearing it.
+// `cleared`: the frame is to start cleared to that. A pass by tiles then clears each tile as a draw first reaches it,
+// in cache (raster::TileClear), or starts the samples held by tiles from it: `frame` is not cleared first.
 FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample_shading, SampleStorage storage,
                                std::optional<raster::ClearedFrame> cleared = std::nullopt);
 

@@ -37,7 +37,7 @@ FrameStats render_frame(const Scene& scene, const CameraSettings& camera, const 
     // Overdraw counts fragments in the red channel, so it starts from black.
     const raster::DepthMode depth_mode = raster_depth_mode(settings.depth);
     const raster::Color background = settings.view == ViewMode::Overdraw ? raster::Color(0.0f) : scene.background;
-    // A frame of 3D alone is cleared by render_3d, which a multisampled frame lets skip the clear.
+    // A frame of 3D alone is cleared by render_3d, which can clear it a tile at a time as its draws reach the tiles.
     const bool only_3d = scene.draws.empty() && scene.has_3d();
     if (!only_3d) frame.clear(background, settings.thread_count(), depth_mode);
     FrameStats stats;

@@ -3,6 +3,7 @@
 // Both must give the same bytes of colour and the same bits of depth.
 #include "pipeline_fixtures.h"
 #include "raster/halfspace.h"
+#include "raster/tile_clear.h"
 #include "shaders_cpu/phong.h"
 
 #include <gtest/gtest.h>
@@ -81,27 +82,50 @@ Phong shader_for(const Scene& s, float aspect) {
     return shader;
 }
 
+// The pixels whose colour bytes or depth bits differ.
+unsigned long long differences(const raster::Framebuffer& a, const raster::Framebuffer& b) {
+    unsigned long long differ = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const auto i = static_cast<std::size_t>(x);
+            differ += !(a.color.row(y)[i] == b.color.row(y)[i]) ||
+                      std::bit_cast<std::uint32_t>(a.depth.row(y)[i]) != std::bit_cast<std::uint32_t>(b.depth.row(y)[i]);
+        }
+    return differ;
+}
+
 void expect_same_as_reference(const Scene& scene, int width, int height, unsigned long long min_covered) {
     const Phong shader = shader_for(scene, static_cast<float>(width) / static_cast<float>(height));
+    const raster::Color background(0.1f);
     raster::Framebuffer want(width, height);
-    want.clear(raster::Color(0.1f));
+    want.clear(background);
     draw_reference(shader, scene, want);
+    unsigned long long covered = 0;
+    for (const float z : std::span(want.depth.data(), want.depth.size())) covered += z != 1.0f;
+    EXPECT_GE(covered, min_covered);
+    const auto vertex_count = static_cast<std::uint32_t>(scene.positions.size());
     for (const int threads : {1, 2, 3}) {
-        raster::Framebuffer got(width, height);
-        got.clear(raster::Color(0.1f));
         raster::DrawState state;
         state.threads = threads;
-        raster::draw(shader, static_cast<std::uint32_t>(scene.positions.size()), scene.triangles, state, got);
-        unsigned long long covered = 0, differ = 0;
-        for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) {
-                const auto i = static_cast<std::size_t>(x);
-                covered += want.depth.row(y)[i] != 1.0f;
-                differ += !(want.color.row(y)[i] == got.color.row(y)[i]) ||
-                          std::bit_cast<std::uint32_t>(want.depth.row(y)[i]) != std::bit_cast<std::uint32_t>(got.depth.row(y)[i]);
-            }
-        EXPECT_GE(covered, min_covered);
-        EXPECT_EQ(differ, 0u) << threads << " threads";
+        raster::Framebuffer got(width, height);
+        got.clear(background);
+        raster::draw(shader, vertex_count, scene.triangles, state, got);
+        EXPECT_EQ(differences(want, got), 0u) << threads << " threads";
+
+        // Cleared a tile at a time as the draws reach it (raster::TileClear), its coarse depth starting from the
+        // clear's, over a frame that held something else: in two draws, the second reaching tiles the first left,
+        // which it finds as the first left them, and tiles the first did not reach.
+        raster::Framebuffer by_tiles(width, height);
+        by_tiles.clear(raster::Color(0.9f, 0.2f, 0.6f));
+        by_tiles.depth.fill(0.25f);
+        raster::TileClear tile_clear;
+        tile_clear.begin(by_tiles, raster::ClearedFrame{raster::to_rgba8(background), 1.0f});
+        const std::span<const glm::uvec3> triangles(scene.triangles);
+        const std::size_t half = triangles.size() / 2;
+        raster::draw(shader, vertex_count, triangles.first(half), state, raster::RenderTarget(by_tiles, &tile_clear));
+        raster::draw(shader, vertex_count, triangles.subspan(half), state, raster::RenderTarget(by_tiles, &tile_clear));
+        tile_clear.finish(threads);
+        EXPECT_EQ(differences(want, by_tiles), 0u) << threads << " threads, cleared by tiles";
     }
 }
 
@@ -167,6 +191,45 @@ TEST(TiledBackEnd, SmallTrianglesSharingBatchesAsThePlainPipeline) {
         if (k % 100 == 50) add_quad(scene, d - 0.01f, 0.15f * d, {0.2f, 0.9f, 0.4f}, 0.0f);  // 18 pixels across
     }
     expect_same_as_reference(scene, 160, 120, 300);
+}
+
+// Each tile is cleared when a submission first reaches it, once; its depth is the clear's from then to that
+// submission's end, known without reading it; the tiles none reached are cleared by finish.
+TEST(TileClear, ClearsEachTileWhenFirstReachedAndTheRestAtTheEnd) {
+    raster::Framebuffer fb(150, 90);  // 3 x 2 tiles, cut
+    fb.clear(raster::Color(1.0f, 0.0f, 0.0f));
+    fb.depth.fill(0.5f);
+    const raster::Rgba8 red{255, 0, 0, 255}, blue{0, 0, 255, 255}, green{0, 255, 0, 255};
+    raster::TileClear tiles;
+    EXPECT_THROW(tiles.finish(1), raster::ContractError);
+    tiles.begin(fb, raster::ClearedFrame{blue, 0.75f});
+    EXPECT_EQ(fb.color(10, 10), red);  // nothing is cleared before a draw reaches it
+    EXPECT_EQ(tiles.depth_bound(0), std::nullopt);
+    tiles.begin_tile(0);
+    EXPECT_EQ(fb.color(10, 10), blue);
+    EXPECT_EQ(fb.depth(63, 63), 0.75f);
+    EXPECT_EQ(fb.color(64, 10), red);  // tile 1 is not reached yet
+    EXPECT_EQ(tiles.depth_bound(0), std::optional(0.75f));
+    fb.color(10, 10) = green;
+    fb.depth(10, 10) = 0.25f;
+    tiles.end_tile(0);
+    EXPECT_EQ(tiles.depth_bound(0), std::nullopt);  // drawn: a later submission's bound is read from the tile
+    tiles.begin_tile(0);
+    EXPECT_EQ(fb.color(10, 10), green);  // cleared once only
+    EXPECT_EQ(tiles.depth_bound(0), std::nullopt);
+    tiles.end_tile(0);
+    tiles.begin_tile(4);
+    tiles.end_tile(4);
+    fb.color(70, 70) = green;  // tile 4's, drawn
+    tiles.finish(2);
+    EXPECT_EQ(fb.color(10, 10), green);
+    EXPECT_EQ(fb.depth(10, 10), 0.25f);
+    EXPECT_EQ(fb.color(70, 70), green);
+    for (const auto& [x, y] : {std::pair{64, 10}, {149, 0}, {10, 89}, {149, 89}}) {
+        EXPECT_EQ(fb.color(x, y), blue) << x << ", " << y;
+        EXPECT_EQ(fb.depth(x, y), 0.75f) << x << ", " << y;
+    }
+    EXPECT_EQ(tiles.depth_bound(0), std::nullopt);
 }
 
 }  // namespace
