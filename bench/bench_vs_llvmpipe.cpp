@@ -264,7 +264,7 @@ void bm_vs(benchmark::State& state, glref::GlReference& gl, const BenchScene& sc
         if (samples == 1) {
             // As render_3d draws a frame of filled triangles: cleared tile by tile, as the draw reaches the tiles.
             tile_clear.begin(fb, raster::ClearedFrame{raster::to_rgba8(raster::Color(0.0f)), 1.0f});
-            const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, raster::RenderTarget(fb, &tile_clear));
+            const raster::DrawStats stats = raster::draw(shader, vertex_count, scene.mesh.triangles, draw_state, tile_clear.target());
             tile_clear.finish(threads);
             return stats;
         }

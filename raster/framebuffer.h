@@ -39,6 +39,12 @@ struct Framebuffer {
     void clear(const Color& background, int threads = 1, DepthMode depth_mode = DepthMode::Standard);
 };
 
+// A frame's start as Framebuffer::clear leaves it: the colour, and the depth as stored.
+struct ClearedFrame {
+    Rgba8 color;
+    float depth = 1.0f;
+};
+
 // One sample's colour and depth as the tile back end reaches them, in the frame's coordinates: a whole framebuffer,
 // or a buffer that holds one tile of it (a multisampled frame's samples kept in cache, multisample.h).
 struct PlaneView {

@@ -2,6 +2,7 @@
 
 #include "raster/error.h"
 #include "raster/parallel.h"
+#include "raster/tile_clear.h"
 
 #include <algorithm>
 #include <bit>

@@ -6,7 +6,6 @@
 
 #include "raster/framebuffer.h"
 #include "raster/pipeline_state.h"
-#include "raster/tile_clear.h"
 #include "raster/tile_hooks.h"
 #include "raster/tiles.h"
 #include "raster/triangle_setup.h"

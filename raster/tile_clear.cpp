@@ -5,17 +5,22 @@
 
 namespace raster {
 
+void TileClear::begin(Framebuffer& fb, const ClearedFrame& cleared) {
+    fb_ = &fb;
+    grid_ = TileGrid(fb.width(), fb.height());
+    cleared_ = cleared;
+    tiles_.assign(static_cast<std::size_t>(grid_.count()), TileState::Pending);
+}
+
 void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& fb) {
     const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
     fill_rows(r.y0, r.y1, w, c.color, [&](int y) { return fb.color.row(y).data() + r.x0; });
     fill_rows(r.y0, r.y1, w, c.depth, [&](int y) { return fb.depth.row(y).data() + r.x0; });
 }
 
-void TileClear::begin(Framebuffer& fb, const ClearedFrame& cleared) {
-    fb_ = &fb;
-    grid_ = TileGrid(fb.width(), fb.height());
-    cleared_ = cleared;
-    tiles_.assign(static_cast<std::size_t>(grid_.count()), TileState::Pending);
+RenderTarget TileClear::target() {
+    if (!fb_) throw ContractError("a frame cleared tile by tile has no target before it begins");
+    return RenderTarget(*fb_, this);
 }
 
 void TileClear::finish(int threads) {

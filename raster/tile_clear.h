@@ -5,6 +5,7 @@
 #pragma once
 
 #include "raster/framebuffer.h"
+#include "raster/multisample.h"
 #include "raster/tile_hooks.h"
 #include "raster/tiles.h"
 
@@ -14,20 +15,18 @@
 
 namespace raster {
 
-// A frame's start as Framebuffer::clear leaves it: the colour, and the depth as stored (pipeline_state.h).
-struct ClearedFrame {
-    Rgba8 color;
-    float depth = 1.0f;
-};
-
 // Rectangle r of fb takes the cleared colour and depth.
 void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& fb);
 
-// Between begin() and finish(), fb is drawn only by submissions to RenderTarget(fb, &hooks) (filled triangles, lines
-// drawn with them included); a pixel of it is not to be read or written otherwise.
+// Between begin() and finish(), fb is drawn only by submissions to target(): their triangles, and the edges a
+// polygon mode draws with them. Nothing else reads or writes it (raster::draw_lines and draw_points included: they
+// reach no tile's hooks). A begin() before finish() starts a new frame, and the tiles left of the last are not
+// cleared.
 class TileClear final : public TileHooks {
 public:
     void begin(Framebuffer& fb, const ClearedFrame& cleared);
+    // Where the draws go: begin()'s framebuffer, with these hooks.
+    RenderTarget target();
     // Clears the tiles no draw reached: fb is then as Framebuffer::clear and the draws would have left it.
     void finish(int threads);
 

@@ -44,7 +44,9 @@ const raster::Image<raster::Rgba8>& draw_visibility(const Scene& scene, const Re
     const raster::DrawState base = draw_state(settings);
     frame.clear(raster::Color(0.0f), base.threads, base.depth_mode);  // bytes 0: VisibilityShader::kNone
     // Sample shading changes where colour is evaluated, not which triangle each sample holds.
-    const auto [multisampled, tile_clear, target] = begin_frame_target(frame, settings.msaa, false, SampleStorage::WholeFrame);  // plane 0 is read
+    const FrameTarget frame_target = begin_frame_target(frame, settings.msaa, false, SampleStorage::WholeFrame);  // plane 0 is read
+    raster::MultisampleFramebuffer* const multisampled = frame_target.samples;
+    const raster::RenderTarget& target = frame_target.target;
     raster::DrawBatch batch(target, base.threads);
     for (std::size_t m = 0; m < scene.model.meshes.size(); ++m) {
         const Mesh& mesh = scene.model.meshes[m];

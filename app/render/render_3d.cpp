@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -149,7 +150,7 @@ FrameTarget begin_frame_target(raster::Framebuffer& frame, int msaa, bool sample
         if (storage != SampleStorage::Tiles || !cleared) return {nullptr, nullptr, raster::RenderTarget(frame)};
         thread_local raster::TileClear tile_clear;
         tile_clear.begin(frame, *cleared);
-        return {nullptr, &tile_clear, raster::RenderTarget(frame, &tile_clear)};
+        return {nullptr, &tile_clear, tile_clear.target()};
     }
     thread_local raster::MultisampleFramebuffer samples;
     if (storage == SampleStorage::Tiles) {
@@ -229,6 +230,7 @@ FrameStats render_3d(const Scene& scene, const CameraSettings& camera, const Ren
     const raster::Cull cull = state.cull;
     for (const Mesh& mesh : scene.model.meshes) {
         if (shows_lines && (!mesh.lines.empty() || !mesh.points.empty())) {
+            assert(!frame_target.tile_clear);  // a frame with lines is not drawn by tiles: they reach no tile's hooks
             total += batch.submit();  // the lines go on top of what came before them, as in submission order
             if (multisampled) multisampled->load_all(state.threads);  // lines reach the samples outside the tiles' hooks
             total += draw_lines_and_points(mesh, view, projection, scene.model.base_color_of(mesh), state, target);

@@ -8,6 +8,7 @@
 #include "raster/framebuffer.h"
 #include "raster/mesh_view.h"
 #include "raster/multisample.h"
+#include "raster/tile_clear.h"
 #include "shaders_cpu/lighting.h"
 
 #include <glm/mat4x4.hpp>

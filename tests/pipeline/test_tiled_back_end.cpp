@@ -2,6 +2,7 @@
 // pipeline it replaced: one triangle after another over the whole screen, pixel by pixel, scalar fragment stage.
 // Both must give the same bytes of colour and the same bits of depth.
 #include "pipeline_fixtures.h"
+#include "raster/draw_batch.h"
 #include "raster/halfspace.h"
 #include "raster/tile_clear.h"
 #include "shaders_cpu/phong.h"
@@ -94,6 +95,38 @@ unsigned long long differences(const raster::Framebuffer& a, const raster::Frame
     return differ;
 }
 
+// Cleared a tile at a time as the draws reach it (raster::TileClear), the coarse depth starting from the clear's, over
+// a frame that held something else, the scene's halves draw `want` with as many fragments shaded: in one submission,
+// whose second draw finds the tiles as the first left them under a bound that is the clear's; and in two, the second
+// reaching tiles the first drew (their bound read from them) and tiles it did not.
+void expect_cleared_by_tiles_as(const raster::Framebuffer& want, unsigned long long want_fragments, raster::Color background, const Phong& shader,
+                                const Scene& scene, const raster::DrawState& state) {
+    const raster::ClearedFrame cleared{raster::to_rgba8(background), raster::far_depth(state.depth_mode)};
+    const auto vertex_count = static_cast<std::uint32_t>(scene.positions.size());
+    const std::span<const glm::uvec3> triangles(scene.triangles);
+    const std::size_t half = triangles.size() / 2;
+    for (const bool one_submission : {true, false}) {
+        raster::Framebuffer by_tiles(want.width(), want.height());
+        by_tiles.clear(raster::Color(0.9f, 0.2f, 0.6f));
+        by_tiles.depth.fill(0.25f);
+        raster::TileClear tile_clear;
+        tile_clear.begin(by_tiles, cleared);
+        unsigned long long fragments = 0;
+        if (one_submission) {
+            raster::DrawBatch batch(tile_clear.target(), state.threads);
+            batch.add(shader, vertex_count, triangles.first(half), state);
+            batch.add(shader, vertex_count, triangles.subspan(half), state);
+            fragments = batch.submit().fragments_shaded;
+        } else {
+            fragments += raster::draw(shader, vertex_count, triangles.first(half), state, tile_clear.target()).fragments_shaded;
+            fragments += raster::draw(shader, vertex_count, triangles.subspan(half), state, tile_clear.target()).fragments_shaded;
+        }
+        tile_clear.finish(state.threads);
+        EXPECT_EQ(differences(want, by_tiles), 0u) << state.threads << " threads, one submission " << one_submission;
+        EXPECT_EQ(fragments, want_fragments) << state.threads << " threads, one submission " << one_submission;
+    }
+}
+
 void expect_same_as_reference(const Scene& scene, int width, int height, unsigned long long min_covered) {
     const Phong shader = shader_for(scene, static_cast<float>(width) / static_cast<float>(height));
     const raster::Color background(0.1f);
@@ -109,23 +142,9 @@ void expect_same_as_reference(const Scene& scene, int width, int height, unsigne
         state.threads = threads;
         raster::Framebuffer got(width, height);
         got.clear(background);
-        raster::draw(shader, vertex_count, scene.triangles, state, got);
+        const unsigned long long fragments = raster::draw(shader, vertex_count, scene.triangles, state, got).fragments_shaded;
         EXPECT_EQ(differences(want, got), 0u) << threads << " threads";
-
-        // Cleared a tile at a time as the draws reach it (raster::TileClear), its coarse depth starting from the
-        // clear's, over a frame that held something else: in two draws, the second reaching tiles the first left,
-        // which it finds as the first left them, and tiles the first did not reach.
-        raster::Framebuffer by_tiles(width, height);
-        by_tiles.clear(raster::Color(0.9f, 0.2f, 0.6f));
-        by_tiles.depth.fill(0.25f);
-        raster::TileClear tile_clear;
-        tile_clear.begin(by_tiles, raster::ClearedFrame{raster::to_rgba8(background), 1.0f});
-        const std::span<const glm::uvec3> triangles(scene.triangles);
-        const std::size_t half = triangles.size() / 2;
-        raster::draw(shader, vertex_count, triangles.first(half), state, raster::RenderTarget(by_tiles, &tile_clear));
-        raster::draw(shader, vertex_count, triangles.subspan(half), state, raster::RenderTarget(by_tiles, &tile_clear));
-        tile_clear.finish(threads);
-        EXPECT_EQ(differences(want, by_tiles), 0u) << threads << " threads, cleared by tiles";
+        expect_cleared_by_tiles_as(got, fragments, background, shader, scene, state);
     }
 }
 
@@ -191,6 +210,38 @@ TEST(TiledBackEnd, SmallTrianglesSharingBatchesAsThePlainPipeline) {
         if (k % 100 == 50) add_quad(scene, d - 0.01f, 0.15f * d, {0.2f, 0.9f, 0.4f}, 0.0f);  // 18 pixels across
     }
     expect_same_as_reference(scene, 160, 120, 300);
+}
+
+// Reversed depth (stored as minus the depth, cleared to 0): the frame cleared tile by tile draws what the whole
+// frame's clear does, with the same fragments shaded.
+TEST(TileClear, ReversedDepthAsTheWholeFrameClear) {
+    Scene scene;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), depth(1.0f, 20.0f), size(0.05f, 1.0f);
+    for (int k = 0; k < 300; ++k) {
+        const float d = depth(rng), r = size(rng) * d;
+        const glm::vec3 centre(u(rng) * d * 0.8f, u(rng) * d * 0.6f, -d);
+        const auto base = static_cast<unsigned>(scene.positions.size());
+        for (int i = 0; i < 3; ++i) {
+            const float a = 2.1f * static_cast<float>(i);
+            scene.positions.push_back(centre + glm::vec3(r * std::cos(a), r * std::sin(a), 0.3f * r * u(rng)));
+            scene.normals.push_back({0.0f, 0.0f, 1.0f});
+            scene.colors.push_back({0.5f + 0.5f * u(rng), 0.5f, 0.5f});
+        }
+        scene.triangles.push_back({base, base + 1, base + 2});
+    }
+    constexpr int width = 200, height = 150;
+    const Phong shader = shader_for(scene, static_cast<float>(width) / static_cast<float>(height));
+    for (const int threads : {1, 2}) {
+        raster::DrawState state;
+        state.threads = threads;
+        state.depth_mode = raster::DepthMode::Reversed;
+        raster::Framebuffer want(width, height);
+        want.clear(raster::Color(0.1f), threads, state.depth_mode);
+        const unsigned long long fragments = raster::draw(shader, static_cast<std::uint32_t>(scene.positions.size()), scene.triangles, state, want).fragments_shaded;
+        EXPECT_GT(fragments, 5000u);
+        expect_cleared_by_tiles_as(want, fragments, raster::Color(0.1f), shader, scene, state);
+    }
 }
 
 // Each tile is cleared when a submission first reaches it, once; its depth is the clear's from then to that
