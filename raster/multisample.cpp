@@ -250,9 +250,7 @@ void MultisampleFramebuffer::resolve(Framebuffer& single, int threads) {
     // Begun tile by tile, every tile drawn was resolved when its submission was done with it; a cleared frame's
     // others are cleared now.
     if (tile_local_ && cleared_ && single_) {
-        parallel_for(grid.count(), threads, [&](int t) {
-            if (tiles_[static_cast<std::size_t>(t)] == TileState::Unloaded) clear_rect(grid.rect(t), *cleared_, single);
-        });
+        clear_tiles(grid, *cleared_, single, threads, [&](int t) { return tiles_[static_cast<std::size_t>(t)] == TileState::Unloaded; });
         cleared_.reset();
     }
     if (!tile_local_) {

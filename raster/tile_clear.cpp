@@ -18,6 +18,23 @@ void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& fb) {
     fill_rows(r.y0, r.y1, w, c.depth, [&](int y) { return fb.depth.row(y).data() + r.x0; });
 }
 
+void clear_tiles(const TileGrid& grid, const ClearedFrame& c, Framebuffer& fb, int threads, const std::function<bool(int)>& pending) {
+    parallel_for(grid.rows, threads, [&](int row) {
+        const int first = row * grid.columns, last = first + grid.columns;
+        for (int t = first; t < last;) {
+            if (!pending(t)) {
+                ++t;
+                continue;
+            }
+            int end = t + 1;
+            while (end < last && pending(end)) ++end;
+            const PixelRect a = grid.rect(t), b = grid.rect(end - 1);
+            clear_rect({a.x0, a.y0, b.x1, b.y1}, c, fb);
+            t = end;
+        }
+    });
+}
+
 RenderTarget TileClear::target() {
     if (!fb_) throw ContractError("a frame cleared tile by tile has no target before it begins");
     return RenderTarget(*fb_, this);
@@ -25,9 +42,7 @@ RenderTarget TileClear::target() {
 
 void TileClear::finish(int threads) {
     if (!fb_) throw ContractError("a frame cleared tile by tile was finished before it began");
-    parallel_for(grid_.count(), threads, [&](int t) {
-        if (tiles_[static_cast<std::size_t>(t)] == TileState::Pending) clear_rect(grid_.rect(t), cleared_, *fb_);
-    });
+    clear_tiles(grid_, cleared_, *fb_, threads, [&](int t) { return tiles_[static_cast<std::size_t>(t)] == TileState::Pending; });
     fb_ = nullptr;
 }
 

@@ -10,6 +10,7 @@
 #include "raster/tiles.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,11 @@ namespace raster {
 
 // Rectangle r of fb takes the cleared colour and depth.
 void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& fb);
+
+// The tiles of `grid` for which pending(t) holds take the cleared colour and depth, on up to `threads` threads. A row
+// of tiles is cleared by runs of such tiles side by side: tile by tile, rows of 64 pixels, a frame drawn small (most
+// tiles unreached) took 3% longer than with the whole frame's clear.
+void clear_tiles(const TileGrid& grid, const ClearedFrame& c, Framebuffer& fb, int threads, const std::function<bool(int)>& pending);
 
 // Between begin() and finish(), fb is drawn only by submissions to target(): their triangles, and the edges a
 // polygon mode draws with them. Nothing else reads or writes it (raster::draw_lines and draw_points included: they
