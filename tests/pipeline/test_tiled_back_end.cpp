@@ -167,12 +167,12 @@ TEST(TiledBackEnd, FrontToBackStackAsThePlainPipeline) {
     expect_same_as_reference(scene, 301, 203, 301u * 203u);
 }
 
-TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) {
-    // Triangles of every size at random depths: some tiles deep, others not, small and large triangles mixed.
+// Triangles of every size at random depths: some tiles deep, others not, small and large triangles mixed.
+Scene random_triangles(unsigned seed, int count) {
     Scene scene;
-    std::mt19937 rng(11);
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f), depth(1.0f, 20.0f), size(0.01f, 1.2f);
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < count; ++k) {
         const float d = depth(rng), r = size(rng) * d;
         const glm::vec3 centre(u(rng) * d * 0.8f, u(rng) * d * 0.6f, -d);
         const auto base = static_cast<unsigned>(scene.positions.size());
@@ -184,8 +184,10 @@ TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) {
         }
         scene.triangles.push_back({base, base + 1, base + 2});
     }
-    expect_same_as_reference(scene, 333, 257, 20000);
+    return scene;
 }
+
+TEST(TiledBackEnd, RandomOverlapsAsThePlainPipeline) { expect_same_as_reference(random_triangles(11, 400), 333, 257, 20000); }
 
 TEST(TiledBackEnd, SmallTrianglesSharingBatchesAsThePlainPipeline) {
     // A batch of 8 holds the pixels of several small triangles (FragmentQueue): here they are stacked on the same few
@@ -215,21 +217,7 @@ TEST(TiledBackEnd, SmallTrianglesSharingBatchesAsThePlainPipeline) {
 // Reversed depth (stored as minus the depth, cleared to 0): the frame cleared tile by tile draws what the whole
 // frame's clear does, with the same fragments shaded.
 TEST(TileClear, ReversedDepthAsTheWholeFrameClear) {
-    Scene scene;
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f), depth(1.0f, 20.0f), size(0.05f, 1.0f);
-    for (int k = 0; k < 300; ++k) {
-        const float d = depth(rng), r = size(rng) * d;
-        const glm::vec3 centre(u(rng) * d * 0.8f, u(rng) * d * 0.6f, -d);
-        const auto base = static_cast<unsigned>(scene.positions.size());
-        for (int i = 0; i < 3; ++i) {
-            const float a = 2.1f * static_cast<float>(i);
-            scene.positions.push_back(centre + glm::vec3(r * std::cos(a), r * std::sin(a), 0.3f * r * u(rng)));
-            scene.normals.push_back({0.0f, 0.0f, 1.0f});
-            scene.colors.push_back({0.5f + 0.5f * u(rng), 0.5f, 0.5f});
-        }
-        scene.triangles.push_back({base, base + 1, base + 2});
-    }
+    const Scene scene = random_triangles(3, 300);
     constexpr int width = 200, height = 150;
     const Phong shader = shader_for(scene, static_cast<float>(width) / static_cast<float>(height));
     for (const int threads : {1, 2}) {
