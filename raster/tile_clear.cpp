@@ -5,13 +5,6 @@
 
 namespace raster {
 
-void TileClear::begin(Framebuffer& fb, const ClearedFrame& cleared) {
-    fb_ = &fb;
-    grid_ = TileGrid(fb.width(), fb.height());
-    cleared_ = cleared;
-    tiles_.assign(static_cast<std::size_t>(grid_.count()), TileState::Pending);
-}
-
 void clear_rect(const PixelRect& r, const ClearedFrame& c, Framebuffer& fb) {
     const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
     fill_rows(r.y0, r.y1, w, c.color, [&](int y) { return fb.color.row(y).data() + r.x0; });
@@ -33,6 +26,13 @@ void clear_tiles(const TileGrid& grid, const ClearedFrame& c, Framebuffer& fb, i
             t = end;
         }
     });
+}
+
+void TileClear::begin(Framebuffer& fb, const ClearedFrame& cleared) {
+    fb_ = &fb;
+    grid_ = TileGrid(fb.width(), fb.height());
+    cleared_ = cleared;
+    tiles_.assign(static_cast<std::size_t>(grid_.count()), TileState::Pending);
 }
 
 RenderTarget TileClear::target() {
