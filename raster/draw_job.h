@@ -11,6 +11,7 @@
 #include "raster/multisample.h"
 #include "raster/parallel.h"
 #include "raster/pipeline_state.h"
+#include "raster/prefetch.h"
 #include "raster/scratch.h"
 #include "raster/shader_contract.h"
 #include "raster/switches.h"
@@ -56,15 +57,6 @@ private:
 inline DrawScratchPool& draw_scratch_pool() {
     thread_local DrawScratchPool pool;
     return pool;
-}
-
-// Every cache line of t, fetched for reading.
-template <class T>
-void prefetch_lines(const T& t) {
-    constexpr std::size_t kCacheLine = 64;
-    const char* p = reinterpret_cast<const char*>(&t);
-    for (std::size_t b = 0; b < sizeof t; b += kCacheLine) __builtin_prefetch(p + b);
-    __builtin_prefetch(p + sizeof t - 1);  // t need not start a line
 }
 
 // Enough chunks to keep every thread busy through the front end, each big enough to be worth a task.
@@ -369,7 +361,9 @@ public:
         std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk;
         if constexpr (LaneVertexShader<S>) {
             // The shader, the clip planes, the divide and the viewport on 8 vertices at once (the last three in double).
+            constexpr std::uint32_t kAhead = 4 * kLanes;
             for (; i + kLanes <= end; i += kLanes) {
+                if (i + kAhead + kLanes <= end) prefetch_bytes_for_write(&projected_[i + kAhead], kLanes * sizeof(ProjectedVertex<N>));
                 const auto lanes = shader_.vertex_lanes(i);
                 if (sw_.perspective) project_lanes<true, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);
                 else project_lanes<false, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);

@@ -6,6 +6,7 @@
 #include "raster/clip.h"
 #include "raster/lanes.h"
 #include "raster/pipeline_state.h"
+#include "raster/prefetch.h"
 #include "raster/scanline_raster.h"
 #include "raster/scratch.h"
 #include "raster/shader_contract.h"
@@ -80,12 +81,17 @@ struct ChunkOutput {
 // A vertex after the divide and the viewport, computed once per vertex and shared by the triangles that use it.
 // A triangle whose three vertices are inside every clip plane takes these values as they are.
 template <int N>
-struct ProjectedVertex {
+struct ProjectedVertexFields {
     WindowVertex win;
     std::array<float, N> vary;  // the varyings, divided by w when perspective-correct
     unsigned outcode;           // clip planes outside (clip.h), or kNotFinite
     bool usable;                // w > 0: it can be divided
 };
+// A cache line to itself where it fits in one: a triangle's first read of a vertex is then one line, fetched ahead
+// with one prefetch (run_front_end), where 56 bytes packed straddle two lines three times in four.
+template <int N>
+struct alignas(sizeof(ProjectedVertexFields<N>) <= kCacheLine ? kCacheLine : alignof(ProjectedVertexFields<N>)) ProjectedVertex
+    : ProjectedVertexFields<N> {};
 inline constexpr unsigned kNotFinite = 1u << 31;
 
 inline ClipVolume clip_volume_of(const PixelRect& viewport, DepthMode depth) {
@@ -201,7 +207,14 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
     const int width = viewport.x1, height = viewport.y1;
     const ClipVolume guard = clip_volume_of(viewport, state.depth);
     DrawStats& stats = out.stats;
+    // Fetched ahead: a triangle's vertices, shaded on any core, and the slot of a set-up triangle still to come.
+    constexpr std::size_t kVerticesAhead = 8, kItemsAhead = 4;
     for (const glm::uvec3& t : triangles) {
+        if (static_cast<std::size_t>(triangles.data() + triangles.size() - &t) > kVerticesAhead) {
+            const glm::uvec3& next = (&t)[kVerticesAhead];
+            for (const std::uint32_t i : {next.x, next.y, next.z})
+                if (i < vertex_count) prefetch_lines(projected[i]);
+        }
         ++stats.triangles_in;
         if (t.x >= vertex_count || t.y >= vertex_count || t.z >= vertex_count) continue;
         const ProjectedVertex<N>* corner[3] = {&projected[t.x], &projected[t.y], &projected[t.z]};
@@ -321,6 +334,7 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
             any_drawn = true;
             if (reach.empty()) continue;  // a scanline triangle wholly off screen: it reached the rasterizer, drew nothing
             out.items.push_back(item);
+            out.items.prefetch_for_write(kItemsAhead);
             out.spans.push_back(tile_span(reach));
             if (wireframe) out.edges.push_back(e);
         }

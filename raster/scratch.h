@@ -10,6 +10,8 @@
 #include <new>
 #include <type_traits>
 
+#include "raster/prefetch.h"
+
 namespace raster {
 
 class ScratchBuffer {
@@ -48,6 +50,10 @@ public:
     void push_back(const T& value) {
         if (size_ == capacity_) grow(capacity_ * 2);
         data_[size_++] = value;
+    }
+    // The slot k past the end, fetched to be written (raster/prefetch.h), if it is there.
+    void prefetch_for_write(std::size_t k) const {
+        if (size_ + k < capacity_) prefetch_bytes_for_write(data_ + size_ + k, sizeof(T));
     }
     T* data() { return data_; }
     const T* data() const { return data_; }
