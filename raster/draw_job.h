@@ -361,9 +361,10 @@ public:
         std::uint32_t i = static_cast<std::uint32_t>(c) * kVertexChunk;
         if constexpr (LaneVertexShader<S>) {
             // The shader, the clip planes, the divide and the viewport on 8 vertices at once (the last three in double).
-            constexpr std::uint32_t kAhead = 4 * kLanes;
+            // The last frame's front ends read these vertices on either core: their lines are taken for writing ahead.
+            constexpr std::uint32_t kStoresAhead = 4 * kLanes;
             for (; i + kLanes <= end; i += kLanes) {
-                if (i + kAhead + kLanes <= end) prefetch_bytes_for_write(&projected_[i + kAhead], kLanes * sizeof(ProjectedVertex<N>));
+                if (i + kStoresAhead + kLanes <= end) prefetch_lines_for_write(&projected_[i + kStoresAhead], kLanes);
                 const auto lanes = shader_.vertex_lanes(i);
                 if (sw_.perspective) project_lanes<true, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);
                 else project_lanes<false, V>(lanes, viewport_, state_.depth_mode, &projected_[i]);

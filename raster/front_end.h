@@ -81,17 +81,12 @@ struct ChunkOutput {
 // A vertex after the divide and the viewport, computed once per vertex and shared by the triangles that use it.
 // A triangle whose three vertices are inside every clip plane takes these values as they are.
 template <int N>
-struct ProjectedVertexFields {
+struct ProjectedVertex {
     WindowVertex win;
     std::array<float, N> vary;  // the varyings, divided by w when perspective-correct
     unsigned outcode;           // clip planes outside (clip.h), or kNotFinite
     bool usable;                // w > 0: it can be divided
 };
-// A cache line to itself where it fits in one: a triangle's first read of a vertex is then one line, fetched ahead
-// with one prefetch (run_front_end), where 56 bytes packed straddle two lines three times in four.
-template <int N>
-struct alignas(sizeof(ProjectedVertexFields<N>) <= kCacheLine ? kCacheLine : alignof(ProjectedVertexFields<N>)) ProjectedVertex
-    : ProjectedVertexFields<N> {};
 inline constexpr unsigned kNotFinite = 1u << 31;
 
 inline ClipVolume clip_volume_of(const PixelRect& viewport, DepthMode depth) {
@@ -208,10 +203,10 @@ void run_front_end(const S& shader, Sw sw, const ProjectedVertex<kFloatCount<typ
     const ClipVolume guard = clip_volume_of(viewport, state.depth);
     DrawStats& stats = out.stats;
     // Fetched ahead: a triangle's vertices, shaded on any core, and the slot of a set-up triangle still to come.
-    constexpr std::size_t kVerticesAhead = 8, kItemsAhead = 4;
+    constexpr std::size_t kTrianglesAhead = 8, kItemsAhead = 4;
     for (const glm::uvec3& t : triangles) {
-        if (static_cast<std::size_t>(triangles.data() + triangles.size() - &t) > kVerticesAhead) {
-            const glm::uvec3& next = (&t)[kVerticesAhead];
+        if (static_cast<std::size_t>(triangles.data() + triangles.size() - &t) > kTrianglesAhead) {
+            const glm::uvec3& next = (&t)[kTrianglesAhead];
             for (const std::uint32_t i : {next.x, next.y, next.z})
                 if (i < vertex_count) prefetch_lines(projected[i]);
         }

@@ -3,37 +3,51 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace raster {
 
 inline constexpr std::size_t kCacheLine = 64;
 
-// Every cache line of [p, p + bytes), fetched for reading.
-inline void prefetch_bytes(const void* p, std::size_t bytes) {
-    const char* c = static_cast<const char*>(p);
-    for (std::size_t b = 0; b < bytes; b += kCacheLine) __builtin_prefetch(c + b);
-    __builtin_prefetch(c + bytes - 1);  // p need not start a line
-}
-template <class T>
-void prefetch_lines(const T& t) {
-    if constexpr (alignof(T) >= kCacheLine) {  // t starts a line
-        for (std::size_t b = 0; b < sizeof t; b += kCacheLine) __builtin_prefetch(reinterpret_cast<const char*>(&t) + b);
-    } else {
-        prefetch_bytes(&t, sizeof t);
+namespace detail {
+
+// PREFETCHW by hand, as GCC emits it for __builtin_prefetch(p, 1) only where the target names the PRFCHW extension
+// (AMD since K6, Intel since Broadwell; the opcode is a hint that earlier Intel cores take as a no-op).
+inline void prefetch_line(const char* line, bool for_write) {
+    if (!for_write) {
+        __builtin_prefetch(line);
+        return;
     }
+#if defined(__x86_64__)
+    __asm__ __volatile__("prefetchw (%0)" : : "r"(line));
+#else
+    __builtin_prefetch(line, 1);
+#endif
 }
 
-// Every cache line of [p, p + bytes), fetched to be written: the core takes each line for itself ahead of the stores,
-// which would otherwise each wait for the core holding the line to give it up. PREFETCHW by hand, as GCC emits it
-// for __builtin_prefetch only where the target names the PRFCHW extension; where a CPU lacks it, it is a no-op.
-inline void prefetch_bytes_for_write(const void* p, std::size_t bytes) {
-#if defined(__x86_64__)
-    const char* c = static_cast<const char*>(p);
-    for (std::size_t b = 0; b < bytes; b += kCacheLine) asm volatile("prefetchw %0" : : "m"(c[b]));
-    asm volatile("prefetchw %0" : : "m"(c[bytes - 1]));
-#else
-    for (std::size_t b = 0; b < bytes; b += kCacheLine) __builtin_prefetch(static_cast<const char*>(p) + b, 1);
-#endif
+// Every cache line of first[0, count), the count known at compile time where it matters, so that the loop unrolls.
+template <class T>
+void prefetch_objects(const T* first, std::size_t count, bool for_write) {
+    if (count == 0) return;
+    const char* c = reinterpret_cast<const char*>(first);
+    const std::size_t bytes = count * sizeof(T);
+    for (std::size_t b = 0; b < bytes; b += kCacheLine) prefetch_line(c + b, for_write);
+    if constexpr (alignof(T) < kCacheLine) prefetch_line(c + bytes - 1, for_write);  // first need not start a line
+}
+
+}  // namespace detail
+
+// Every cache line of t, fetched for reading.
+template <class T>
+void prefetch_lines(const T& t) {
+    detail::prefetch_objects(&t, 1, false);
+}
+
+// Every cache line of first[0, count), fetched to be written: the core takes each line for itself ahead of the
+// stores, which would otherwise each wait for the core holding the line to give it up.
+template <class T>
+void prefetch_lines_for_write(const T* first, std::size_t count) {
+    detail::prefetch_objects(first, count, true);
 }
 
 }  // namespace raster

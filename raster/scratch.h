@@ -33,7 +33,7 @@ public:
     }
 
 private:
-    static constexpr std::size_t kAlignment = 64;
+    static constexpr std::size_t kAlignment = kCacheLine;
     struct Free {
         void operator()(std::byte* p) const { ::operator delete(p, std::align_val_t{kAlignment}); }
     };
@@ -53,7 +53,7 @@ public:
     }
     // The slot k past the end, fetched to be written (raster/prefetch.h), if it is there.
     void prefetch_for_write(std::size_t k) const {
-        if (size_ + k < capacity_) prefetch_bytes_for_write(data_ + size_ + k, sizeof(T));
+        if (size_ + k < capacity_) prefetch_lines_for_write(data_ + size_ + k, 1);
     }
     T* data() { return data_; }
     const T* data() const { return data_; }
