@@ -9,14 +9,17 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace raster {
 
-// Where each sample's edge functions stand from the pixel centre's: E_s(P) = E(P) + offset[e][s].
+// Where each sample's edge functions stand from the pixel centre's: E_s(P) = E(P) + offset[e][s], for s < count.
+// Found for each triangle in each tile it reaches, so nothing past count is written: zeroing all 16 samples' worth,
+// here and in the walk's 32-bit copy, was 2% of the 4-sample bunny's tile function (perf).
 struct SampleEdgeOffsets {
     int count = 1;
-    std::array<std::array<std::int64_t, kMaxSamples>, 3> offset{};
-    std::array<std::int64_t, 3> low{}, high{};  // the least and the greatest offset of each edge over the samples
+    std::array<std::array<std::int64_t, kMaxSamples>, 3> offset;
+    std::array<std::int64_t, 3> low, high;  // the least and the greatest offset of each edge over the samples
 };
 
 template <int N>
@@ -24,12 +27,16 @@ SampleEdgeOffsets sample_edge_offsets(const TriangleSetup<N>& s, const SamplePat
     SampleEdgeOffsets r;
     r.count = pattern.count;
     for (int e = 0; e < 3; ++e) {
+        std::int64_t low = std::numeric_limits<std::int64_t>::max(), high = std::numeric_limits<std::int64_t>::min();
         for (int k = 0; k < pattern.count; ++k) {
             const glm::ivec2 d = subpixel_offset(pattern, k);
-            r.offset[e][k] = std::int64_t{s.edge_a[e]} * d.x + std::int64_t{s.edge_b[e]} * d.y;
+            const std::int64_t o = std::int64_t{s.edge_a[e]} * d.x + std::int64_t{s.edge_b[e]} * d.y;
+            r.offset[e][k] = o;
+            low = std::min(low, o);
+            high = std::max(high, o);
         }
-        r.low[e] = *std::min_element(r.offset[e].begin(), r.offset[e].begin() + r.count);
-        r.high[e] = *std::max_element(r.offset[e].begin(), r.offset[e].begin() + r.count);
+        r.low[e] = low;
+        r.high[e] = high;
     }
     return r;
 }
@@ -49,7 +56,7 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
     SampleRowMasks row;
     // Each sample's offset over the least one, >= 0 and below 2^28 when narrow: an edge that does not cross a block
     // starts at 0 there and stays >= 0 with it.
-    std::array<std::array<std::int32_t, kMaxSamples>, 3> offset{};
+    std::array<std::array<std::int32_t, kMaxSamples>, 3> offset;  // read only when narrow, as samples.offset is
     if (s.narrow)
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < n; ++i) offset[k][i] = static_cast<std::int32_t>(samples.offset[k][i] - samples.low[k]);
