@@ -105,6 +105,7 @@ std::vector<std::string> run_headless(const Options& options) {
     std::vector<double> frame_ms;
     FrameStats last;
     raster::Framebuffer frame;
+    Rgb8Image stdout_rgb;
     // Two frames may wait for the encoder: enough to keep it busy, and a bound on memory at any size.
     FrameWriter writer(2);
     for (int i = first; i < end; ++i) {
@@ -114,8 +115,12 @@ std::vector<std::string> run_headless(const Options& options) {
         last = render_frame(scene, camera, scene.settings, frame);
         frame_ms.push_back(last.ms);
         if (to_stdout) {
-            const std::vector<std::uint8_t> ppm = encode_ppm(to_rgb8(frame.color), PpmEncoding::Binary);
-            if (std::fwrite(ppm.data(), 1, ppm.size(), stdout) != ppm.size() || std::fflush(stdout) != 0)
+            // The header and the samples written as they are, from one buffer kept across frames: no copy of the frame
+            // into an encoded file first.
+            to_rgb8(frame.color, stdout_rgb);
+            const std::string header = ppm_header(stdout_rgb.width, stdout_rgb.height, PpmEncoding::Binary);
+            if (std::fwrite(header.data(), 1, header.size(), stdout) != header.size() ||
+                std::fwrite(stdout_rgb.rgb.data(), 1, stdout_rgb.rgb.size(), stdout) != stdout_rgb.rgb.size() || std::fflush(stdout) != 0)
                 throw InputError("-: cannot write frame " + std::to_string(i) + " to stdout: " + std::strerror(errno));
             written.push_back("-");
         } else {

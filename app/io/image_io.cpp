@@ -41,14 +41,25 @@ Rgb8Image to_rgb8(const raster::ColorImage& image) {
 }
 
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image) {
-    Rgb8Image out{image.width(), image.height(), std::vector<std::uint8_t>(image.size() * 3)};
-    const raster::Rgba8* p = image.data();
-    for (std::size_t i = 0; i < image.size(); ++i) {
-        out.rgb[3 * i] = p[i].r;
-        out.rgb[3 * i + 1] = p[i].g;
-        out.rgb[3 * i + 2] = p[i].b;
-    }
+    Rgb8Image out;
+    to_rgb8(image, out);
     return out;
+}
+
+void to_rgb8(const raster::Image<raster::Rgba8>& image, Rgb8Image& out) {
+    const std::size_t n = image.size();
+    out.width = image.width();
+    out.height = image.height();
+    out.rgb.resize(n * 3);
+    if (n == 0) return;
+    const raster::Rgba8* p = image.data();
+    std::uint8_t* q = out.rgb.data();
+    // A pixel's four bytes stored whole, the next pixel's store overwriting its alpha: one store a pixel, where three
+    // byte stores made this copy the longest part of a frame written to stdout.
+    for (std::size_t i = 0; i + 1 < n; ++i) std::memcpy(q + 3 * i, &p[i], 4);
+    q[3 * n - 3] = p[n - 1].r;
+    q[3 * n - 2] = p[n - 1].g;
+    q[3 * n - 1] = p[n - 1].b;
 }
 
 raster::ColorImage to_color_image(const Rgb8Image& image) {
@@ -64,9 +75,12 @@ bool is_supported_output(const fs::path& path) {
     return ext == ".png" || ext == ".ppm" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga";
 }
 
+std::string ppm_header(int width, int height, PpmEncoding encoding) {
+    return (encoding == PpmEncoding::Ascii ? "P3\n" : "P6\n") + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+}
+
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding) {
-    std::string header = (encoding == PpmEncoding::Ascii ? "P3\n" : "P6\n") + std::to_string(image.width) + " " +
-                         std::to_string(image.height) + "\n255\n";
+    const std::string header = ppm_header(image.width, image.height, encoding);
     std::vector<std::uint8_t> out(header.begin(), header.end());
     if (encoding == PpmEncoding::Binary) {
         out.insert(out.end(), image.rgb.begin(), image.rgb.end());

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct Image16 {
 
 Rgb8Image to_rgb8(const raster::ColorImage& image);
 Rgb8Image to_rgb8(const raster::Image<raster::Rgba8>& image);
+// Into `out`, whose storage is kept when the size does not change: a stream of frames allocates once.
+void to_rgb8(const raster::Image<raster::Rgba8>& image, Rgb8Image& out);
 raster::ColorImage to_color_image(const Rgb8Image& image);
 
 // The extensions write_image knows, for messages and --help.
@@ -53,6 +56,8 @@ Rgb8Image decode_image(std::string_view bytes, const std::string& name);
 // 2^28 pixels, as declared) whose PNG chunks all lie inside the file: checked before stb allocates for what it reads.
 void check_declared_size(std::string_view bytes, const std::string& name);
 std::vector<std::uint8_t> encode_ppm(const Rgb8Image& image, PpmEncoding encoding);
+// What encode_ppm puts before the samples: a P6 file is this header and then image.rgb, as they are.
+std::string ppm_header(int width, int height, PpmEncoding encoding);
 std::vector<std::uint8_t> encode_png(const Rgb8Image& image, PngCompression compression = PngCompression::Fast);
 std::vector<std::uint8_t> encode_png16(const Image16& image, PngCompression compression = PngCompression::Fast);
 // stb_image_write's baseline JPEG; 90 keeps a flat colour within a few levels while still showing the handout's point

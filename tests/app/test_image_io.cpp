@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <utility>
 #include <string>
 #include <unistd.h>
 
@@ -89,6 +90,39 @@ TEST(BmpAndTga, RoundTripThroughStbImage) {
             EXPECT_TRUE(same_image(decoded, image)) << (bmp ? "BMP " : "TGA ") << w << "x" << h;
         }
     }
+}
+
+TEST(Rgb8, DropsAlphaPixelByPixelAndReusesTheBuffer) {
+    // Each size from none to a few rows, so that the last pixel (written apart from the others) is checked at every
+    // position; one buffer goes through all of them, growing and shrinking.
+    std::mt19937 random(7);
+    std::uniform_int_distribution<int> byte(0, 255);
+    app::Rgb8Image out;
+    for (const auto& [w, h] : {std::pair{0, 0}, {1, 1}, {2, 1}, {3, 2}, {17, 5}, {1, 9}, {4, 4}}) {
+        raster::Image<raster::Rgba8> image(w, h);
+        std::vector<std::uint8_t> expected;
+        for (std::size_t i = 0; i < image.size(); ++i) {
+            const raster::Rgba8 c{static_cast<std::uint8_t>(byte(random)), static_cast<std::uint8_t>(byte(random)),
+                                  static_cast<std::uint8_t>(byte(random)), static_cast<std::uint8_t>(byte(random))};
+            image.data()[i] = c;
+            expected.insert(expected.end(), {c.r, c.g, c.b});
+        }
+        app::to_rgb8(image, out);
+        EXPECT_EQ(out.width, w);
+        EXPECT_EQ(out.height, h);
+        EXPECT_EQ(out.rgb, expected) << w << "x" << h;
+        EXPECT_EQ(app::to_rgb8(image).rgb, expected) << w << "x" << h;
+    }
+}
+
+TEST(Ppm, BinaryIsItsHeaderThenTheSamples) {
+    const app::Rgb8Image image = random_image(5, 3, 2);
+    std::vector<std::uint8_t> expected;
+    const std::string header = app::ppm_header(5, 3, app::PpmEncoding::Binary);
+    EXPECT_EQ(header, "P6\n5 3\n255\n");
+    expected.insert(expected.end(), header.begin(), header.end());
+    expected.insert(expected.end(), image.rgb.begin(), image.rgb.end());
+    EXPECT_EQ(app::encode_ppm(image, app::PpmEncoding::Binary), expected);
 }
 
 TEST(Ppm, AsciiLayoutIsTheHandoutsOnePixelPerLine) {
