@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 
 namespace raster {
 
@@ -74,10 +75,11 @@ bool is_small(const TriangleSetup<N>& s) {
     return s.bounds.x1 - s.bounds.x0 <= kLanes && s.bounds.y1 - s.bounds.y0 <= 2 * kBlockSize;
 }
 
-// The rows [y0, y1) of 8 pixels from column x, in 32-bit lanes: each edge that `edges` names (bit e for edge e)
-// starts at (x, y0) and steps down a row at a time; the others count as passed.
+// The rows [y0, y1) of 8 pixels from column x, at most 16 of them, in 32-bit lanes: each edge that `edges` names (bit
+// e for edge e) starts at (x, y0) and steps down a row at a time; the others count as passed.
 template <int N, class Visit>
 void walk_rows(const TriangleSetup<N>& s, unsigned edges, int x, int y0, int y1, unsigned columns, Visit& visit) {
+    constexpr int kMaxRows = 2 * kBlockSize;  // a small triangle's box (is_small) or a block
     constexpr std::int32_t step = kSubpixelScale;
     auto start = [&](int k) -> Int8 {
         if (!(edges & (1u << k))) return Int8{};
@@ -86,9 +88,19 @@ void walk_rows(const TriangleSetup<N>& s, unsigned edges, int x, int y0, int y1,
     auto down = [&](int k) -> Int8 { return Int8{} + ((edges & (1u << k)) ? s.edge_b[k] * step : 0); };
     Int8 e0 = start(0), e1 = start(1), e2 = start(2);
     const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
-    for (int y = y0; y < y1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+    // Every row's mask first, in a loop of its own, then the rows with a pixel: with the fill inlined into the one loop,
+    // the edges and the row number lived on the stack across it.
+    std::array<std::uint8_t, kMaxRows> masks;
+    unsigned rows = 0;  // bit r: row y0 + r has a pixel
+    const int count = std::min(y1 - y0, kMaxRows);  // the callers never pass more; the min keeps masks in bounds
+    for (int r = 0; r < count; ++r, e0 += d0, e1 += d1, e2 += d2) {
         const unsigned mask = columns & ~sign_bits(e0 | e1 | e2);
-        if (mask) visit.row(x, y, mask);
+        masks[static_cast<std::size_t>(r)] = static_cast<std::uint8_t>(mask);
+        rows |= (mask != 0 ? 1u : 0u) << r;
+    }
+    for (; rows; rows &= rows - 1) {
+        const int r = std::countr_zero(rows);
+        visit.row(x, y0 + r, masks[static_cast<std::size_t>(r)]);
     }
 }
 
