@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <limits>
 
 namespace raster {
@@ -54,6 +55,7 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
     constexpr std::int32_t step = kSubpixelScale;
     const int n = samples.count;
     SampleRowMasks row;
+    std::array<SampleRowMasks, kBlockSize> rows;  // a crossed block's, each row's written before any is visited
     // Each sample's offset over the least one, >= 0 and below 2^28 when narrow: an edge that does not cross a block
     // starts at 0 there and stays >= 0 with it.
     std::array<std::array<std::int32_t, kMaxSamples>, 3> offset;  // read only when narrow, as samples.offset is
@@ -79,13 +81,20 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
             auto down = [&](int k) -> Int8 { return Int8{} + ((crossing & (1u << k)) ? s.edge_b[k] * step : 0); };
             Int8 e0 = start(0), e1 = start(1), e2 = start(2);
             const Int8 d0 = down(0), d1 = down(1), d2 = down(2);
-            for (int y = cy0; y < cy1; ++y, e0 += d0, e1 += d1, e2 += d2) {
+            // Every row's masks first, then the rows with a sample covered, as walk_rows does.
+            unsigned covered_rows = 0;  // bit r: row cy0 + r
+            for (int r = 0; r < cy1 - cy0; ++r, e0 += d0, e1 += d1, e2 += d2) {
                 Int8 any{};
+                SampleRowMasks& masks = rows[static_cast<std::size_t>(r)];
                 for (int i = 0; i < n; ++i) {
-                    row.inside[i] = column_lanes & (((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i])) >= 0);
-                    any |= row.inside[i];
+                    masks.inside[i] = column_lanes & (((e0 + offset[0][i]) | (e1 + offset[1][i]) | (e2 + offset[2][i])) >= 0);
+                    any |= masks.inside[i];
                 }
-                if (sign_bits(any)) visit.row(bx, y, row);
+                covered_rows |= (sign_bits(any) != 0 ? 1u : 0u) << r;
+            }
+            for (; covered_rows; covered_rows &= covered_rows - 1) {
+                const int r = std::countr_zero(covered_rows);
+                visit.row(bx, cy0 + r, rows[static_cast<std::size_t>(r)]);
             }
         } else {
             for (int y = cy0; y < cy1; ++y) {
