@@ -58,7 +58,7 @@ void rasterize_sample_blocks(const TriangleSetup<N>& s, const SampleEdgeOffsets&
     std::array<SampleRowMasks, kBlockSize> rows;  // a crossed block's, each row's written before any is visited
     // Each sample's offset over the least one, >= 0 and below 2^28 when narrow: an edge that does not cross a block
     // starts at 0 there and stays >= 0 with it.
-    std::array<std::array<std::int32_t, kMaxSamples>, 3> offset;  // read only when narrow, as samples.offset is
+    std::array<std::array<std::int32_t, kMaxSamples>, 3> offset;  // set and read when narrow, the first n of each
     if (s.narrow)
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < n; ++i) offset[k][i] = static_cast<std::int32_t>(samples.offset[k][i] - samples.low[k]);

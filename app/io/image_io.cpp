@@ -55,7 +55,9 @@ void to_rgb8(const raster::Image<raster::Rgba8>& image, Rgb8Image& out) {
     const raster::Rgba8* p = image.data();
     std::uint8_t* q = out.rgb.data();
     // A pixel's four bytes stored whole, the next pixel's store overwriting its alpha: one store a pixel, where three
-    // byte stores made this copy the longest part of a frame written to stdout.
+    // byte stores made this copy the longest part of a frame written to stdout. The last pixel's store would pass the
+    // end by a byte, so it is written byte by byte.
+    static_assert(sizeof(raster::Rgba8) == 4);
     for (std::size_t i = 0; i + 1 < n; ++i) std::memcpy(q + 3 * i, &p[i], 4);
     q[3 * n - 3] = p[n - 1].r;
     q[3 * n - 2] = p[n - 1].g;

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <iterator>
 #include <random>
-#include <utility>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
 namespace {
