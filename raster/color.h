@@ -38,14 +38,16 @@ inline Rgba8 to_rgba8(const Color& c) { return {to_byte(c.r), to_byte(c.g), to_b
 // to_byte on lanes, to the same byte: 255 c in float, rounded half up, in 32-bit lanes. The scalar's + 0.5 in double
 // and truncation round half up exactly; so does this, as a float's fraction s - trunc(s) is exact: s rounds up just
 // when it is >= 0.5. Two conversions, a subtraction and a compare, where the double took four conversions and two adds.
+// c is clamped first, by the two ?: that are maxps and minps: NaN and c <= 0 become 0 (255 c = 0), c >= 1 becomes 1
+// (255 c = 255, no fraction), and inside (0, 1) c is kept, so the bytes are the scalar's at either end too.
 template <FloatVector F>
 IntOf<F> to_byte(F c) {
     using I = IntOf<F>;
-    const I inside = (c > 0.0f) & (c < 1.0f);
-    const F scaled = select(inside, 255.0f * c, F{});  // off the ends nothing is converted: no overflow
+    const F above_zero = c > 0.0f ? c : F{};
+    const F clamped = above_zero < 1.0f ? above_zero : F{} + 1.0f;
+    const F scaled = 255.0f * clamped;
     const I whole = to_int(scaled);
-    const I rounded = whole - ((scaled - to_float(whole)) >= 0.5f);  // a true comparison is -1
-    return inside ? rounded : (c >= 1.0f ? I{} + 255 : I{});
+    return whole - ((scaled - to_float(whole)) >= 0.5f);  // a true comparison is -1
 }
 
 // Lanes of colours as Rgba8 words (r in the low byte, alpha 255), ready to store.
