@@ -36,11 +36,12 @@ struct Rgba8 {
 inline Rgba8 to_rgba8(const Color& c) { return {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255}; }
 
 // to_byte on lanes, to the same byte: 255 c in float, rounded half up, in 32-bit lanes. The scalar's + 0.5 in double
-// and truncation round half up exactly; so does this, as a float's fraction s - trunc(s) is exact: s rounds up just
-// when it is >= 0.5. Two conversions, a subtraction and a compare, where the double took four conversions and two adds.
-// c is clamped first (GCC makes a compare and an and of the first ?:, a compare and a blend of the second): NaN and
-// c <= 0 become 0 (255 c = 0), c >= 1 becomes 1 (255 c = 255, no fraction), and inside (0, 1) c is kept, so the bytes
-// are the scalar's at either end too, with no choice among three results after the conversion.
+// and truncation round half up exactly; so does this, as the fraction of scaled, scaled - trunc(scaled), is exact: it
+// rounds up just when that fraction is >= 0.5. Two conversions, a subtraction and a compare, where the double took
+// four conversions and two adds.
+// c is clamped before it is converted, so every lane converted is in [0, 255] (to_int is undefined outside the int
+// range) and no choice among three results follows the conversion. The bottom clamp comes first: its failing compare
+// sends NaN to 0 with c <= 0, so the top clamp never sees a NaN. c >= 1 becomes 1 (255 c = 255, no fraction).
 template <FloatVector F>
 IntOf<F> to_byte(F c) {
     using I = IntOf<F>;

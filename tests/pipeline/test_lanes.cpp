@@ -31,7 +31,12 @@ TEST(Lanes, ColourBytesAsTheScalarRounding) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<float> any(-0.5f, 1.5f);
     std::vector<float> values = {0.0f, -0.0f, 1.0f, 0.999999f, 1.0000001f, std::nanf(""), std::numeric_limits<float>::infinity(),
-                                 -std::numeric_limits<float>::infinity(), 1e-30f, 0.5f / 255.0f, 1.5f / 255.0f, 254.5f / 255.0f};
+                                 -std::numeric_limits<float>::infinity(), 1e-30f, 0.5f / 255.0f, 1.5f / 255.0f, 254.5f / 255.0f,
+                                 // denormals, the smallest normal, a NaN with its sign bit set, the largest float below 1
+                                 // (255 c = 255 - 2^-16), and values whose 255 c overflows an int if converted unclamped
+                                 std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(), 1e-40f,
+                                 std::numeric_limits<float>::min(), -std::numeric_limits<float>::min(), -std::nanf(""),
+                                 std::nextafter(1.0f, 0.0f), std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), 1e7f};
     for (int k = 0; k < 255; ++k) values.push_back((k + 0.5f) / 255.0f);  // the rounding ties, and their neighbours
     for (int k = 0; k < 255; ++k) values.push_back(std::nextafter((k + 0.5f) / 255.0f, 0.0f));
     // Every c within 8 ulps of each tie of 255 c, so that the products fall on, just under and just over k + 0.5.
@@ -41,12 +46,19 @@ TEST(Lanes, ColourBytesAsTheScalarRounding) {
         for (int step = 0; step < 17; ++step, c = std::nextafter(c, 1.0f)) values.push_back(c);
     }
     for (int k = 0; k < 20000; ++k) values.push_back(any(rng));
-    while (values.size() % kLanes) values.push_back(0.25f);
+    while (values.size() % 16) values.push_back(0.25f);
     for (std::size_t i = 0; i < values.size(); i += kLanes) {
         Float8 v;
         std::memcpy(&v, &values[i], sizeof v);
         const raster::Int8 got = raster::to_byte(v);
         for (int l = 0; l < kLanes; ++l) ASSERT_EQ(got[l], raster::to_byte(values[i + l])) << "c = " << values[i + l];
+    }
+    // The 16-lane copy (AVX-512's width) from the same source.
+    for (std::size_t i = 0; i < values.size(); i += 16) {
+        raster::Float16 v;
+        std::memcpy(&v, &values[i], sizeof v);
+        const raster::Int16 got = raster::to_byte(v);
+        for (int l = 0; l < 16; ++l) ASSERT_EQ(got[l], raster::to_byte(values[i + l])) << "c = " << values[i + l] << " (16 lanes)";
     }
 }
 
