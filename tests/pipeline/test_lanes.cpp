@@ -47,19 +47,18 @@ TEST(Lanes, ColourBytesAsTheScalarRounding) {
     }
     for (int k = 0; k < 20000; ++k) values.push_back(any(rng));
     while (values.size() % 16) values.push_back(0.25f);
-    for (std::size_t i = 0; i < values.size(); i += kLanes) {
-        Float8 v;
-        std::memcpy(&v, &values[i], sizeof v);
-        const raster::Int8 got = raster::to_byte(v);
-        for (int l = 0; l < kLanes; ++l) ASSERT_EQ(got[l], raster::to_byte(values[i + l])) << "c = " << values[i + l];
-    }
-    // The 16-lane copy (AVX-512's width) from the same source.
-    for (std::size_t i = 0; i < values.size(); i += 16) {
-        raster::Float16 v;
-        std::memcpy(&v, &values[i], sizeof v);
-        const raster::Int16 got = raster::to_byte(v);
-        for (int l = 0; l < 16; ++l) ASSERT_EQ(got[l], raster::to_byte(values[i + l])) << "c = " << values[i + l] << " (16 lanes)";
-    }
+    // At 8 lanes and at 16 (AVX-512's width), from the same source.
+    const auto each_width = [&]<class F>(F) {
+        constexpr int W = raster::kWidthOf<F>;
+        for (std::size_t i = 0; i < values.size(); i += W) {
+            F v;
+            std::memcpy(&v, &values[i], sizeof v);
+            const raster::IntOf<F> got = raster::to_byte(v);
+            for (int l = 0; l < W; ++l) ASSERT_EQ(got[l], raster::to_byte(values[i + l])) << "c = " << values[i + l] << ", " << W << " lanes";
+        }
+    };
+    each_width(Float8{});
+    each_width(raster::Float16{});
 }
 
 TEST(Lanes, SpecularPowerAndNormalisationAsScalar) {
